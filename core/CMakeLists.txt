@@ -1,0 +1,22 @@
+# Lucent core: one library per layer, so the include graph shows the layering
+# (base/math <- geometry <- accel; image; materials, lights, scene, render on top).
+# Sources are globbed per folder so each folder stays self-contained.
+
+function(lucent_layer name)
+  cmake_parse_arguments(L "" "" "DIRS;DEPS;PRIVATE_DEPS" ${ARGN})
+  set(srcs)
+  foreach(d ${L_DIRS})
+    file(GLOB s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/*.cpp)
+    list(APPEND srcs ${s})
+  endforeach()
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${L_DEPS} PRIVATE ${L_PRIVATE_DEPS})
+endfunction()
+
+lucent_layer(lucent_math DIRS base math DEPS glm::glm)
+lucent_layer(lucent_geometry DIRS geometry DEPS lucent_math)
+lucent_layer(lucent_image DIRS image DEPS lucent_math PRIVATE_DEPS OpenImageIO::OpenImageIO)
+lucent_layer(lucent_accel DIRS accel DEPS lucent_geometry PRIVATE_DEPS embree)
+lucent_layer(lucent_render DIRS materials lights scene render
+             DEPS lucent_accel lucent_image TBB::tbb)

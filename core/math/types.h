@@ -1,0 +1,27 @@
+// The vector types Lucent uses everywhere: GLM, in double precision for
+// geometry and shading. Float appears only at the Embree boundary and the film.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <cmath>
+#include <limits>
+
+namespace lucent {
+
+using Vec2 = glm::dvec2;
+using Vec3 = glm::dvec3;
+using Vec4 = glm::dvec4;
+using Mat4 = glm::dmat4;
+using Color = glm::dvec3;  // linear RGB
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+inline double max_component(const Vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
+inline double min_component(const Vec3& v) { return std::min(v.x, std::min(v.y, v.z)); }
+inline double radians(double degrees) { return degrees * (kPi / 180.0); }
+inline bool is_finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+}  // namespace lucent

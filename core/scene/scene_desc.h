@@ -1,0 +1,131 @@
+// SceneDesc: the neutral, plain-data scene that every importer (POV-Ray SDL,
+// glTF) and the C ABI write, and that the scene builder turns into a
+// render-ready Scene. Nothing here knows about Embree, integrators or films.
+// Everything an importer can get wrong carries a SourceLoc.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/base/source_loc.h"
+#include "core/math/transform.h"
+#include "core/math/types.h"
+#include "core/scene/material_desc.h"
+
+namespace lucent {
+
+// ---- Camera ---------------------------------------------------------------
+// The resolved POV-Ray camera vectors (after look_at, angle and sky).
+struct CameraDesc {
+  enum class Kind { Perspective, Orthographic };
+  Kind kind = Kind::Perspective;
+  Vec3 location{0.0, 0.0, 0.0};
+  Vec3 direction{0.0, 0.0, 1.0};
+  Vec3 right{1.33, 0.0, 0.0};
+  Vec3 up{0.0, 1.0, 0.0};
+  SourceLoc loc;
+};
+
+// ---- Lights ---------------------------------------------------------------
+struct LightDesc {
+  enum class Kind { Point, Spot, Parallel };
+  Kind kind = Kind::Point;
+  Vec3 position{0.0};
+  Color color{1.0};
+  Vec3 point_at{0.0, 0.0, 1.0};  // spot axis target; parallel: light travels position -> point_at
+  double radius = 30.0;          // spot: full-intensity cone half-angle, degrees
+  double falloff = 45.0;         // spot: zero-intensity cone half-angle, degrees
+  double tightness = 0.0;        // spot: cos^tightness
+  double fade_distance = 0.0;    // 0 = no distance attenuation
+  double fade_power = 0.0;
+  bool shadowless = false;
+  SourceLoc loc;
+};
+
+// ---- Shapes ---------------------------------------------------------------
+struct SphereDesc { Vec3 center{0.0}; double radius = 1.0; };
+struct PlaneDesc { Vec3 normal{0.0, 1.0, 0.0}; double distance = 0.0; };  // n.p = d, n unit
+struct BoxDesc { Vec3 corner1{-1.0}; Vec3 corner2{1.0}; };
+struct CylinderDesc { Vec3 base{0.0}; Vec3 cap{0.0, 1.0, 0.0}; double radius = 1.0; bool open = false; };
+struct ConeDesc {
+  Vec3 base{0.0}; double base_radius = 1.0;
+  Vec3 cap{0.0, 1.0, 0.0}; double cap_radius = 0.0;
+  bool open = false;
+};
+struct DiscDesc { Vec3 center{0.0}; Vec3 normal{0.0, 1.0, 0.0}; double radius = 1.0; double hole_radius = 0.0; };
+// POV-Ray torus: in the x-z plane around the y axis.
+struct TorusDesc { double major = 1.0; double minor = 0.25; };
+struct TriangleDesc { Vec3 p[3]; };
+struct SmoothTriangleDesc { Vec3 p[3]; Vec3 n[3]; };
+// A reference to SceneDesc::meshes; many objects may place one mesh (instancing).
+struct MeshRefDesc { int mesh = -1; };
+
+struct ObjectDesc;
+struct CsgDesc {
+  enum class Op { Union, Merge, Intersection, Difference };
+  Op op = Op::Union;
+  std::vector<ObjectDesc> children;
+};
+
+using ShapeDesc = std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc,
+                               TorusDesc, TriangleDesc, SmoothTriangleDesc, MeshRefDesc, CsgDesc>;
+
+struct ObjectFlags {
+  bool no_shadow = false;
+  bool no_reflection = false;
+  bool no_image = false;
+  bool double_illuminate = false;
+  bool hollow = false;
+};
+
+struct ObjectDesc {
+  std::string name;
+  ShapeDesc shape;
+  Transform transform;  // object space to parent (world for top-level objects)
+  int material = -1;    // index into SceneDesc::materials; -1 = inherit (top level: default)
+  bool inverse = false;
+  ObjectFlags flags;
+  SourceLoc loc;
+};
+
+// A triangle mesh with optional per-vertex normals and uvs, and optional
+// per-triangle material indices (into SceneDesc::materials).
+struct MeshDesc {
+  std::string name;
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;     // empty, or one per position
+  std::vector<Vec2> uvs;         // empty, or one per position
+  std::vector<uint32_t> indices;  // 3 per triangle
+  std::vector<int> triangle_materials;  // empty, or one per triangle
+  SourceLoc loc;
+};
+
+// ---- Global settings ------------------------------------------------------
+struct GlobalSettings {
+  ColorFT background{};  // POV-Ray default: black
+  int max_trace_level = 5;
+  double adc_bailout = 1.0 / 255.0;
+  Color ambient_light{1.0};
+  double assumed_gamma = 1.0;
+  SourceLoc loc;
+};
+
+struct SceneDesc {
+  CameraDesc camera;
+  std::vector<LightDesc> lights;
+  std::vector<MaterialDesc> materials;
+  std::vector<MeshDesc> meshes;
+  std::vector<ObjectDesc> objects;
+  MaterialDesc default_material;  // POV-Ray's #default texture
+  GlobalSettings globals;
+  std::string source;  // the file it came from, or a description
+
+  int add_material(MaterialDesc m) {
+    materials.push_back(std::move(m));
+    return static_cast<int>(materials.size()) - 1;
+  }
+};
+
+}  // namespace lucent
