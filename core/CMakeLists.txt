@@ -17,6 +17,7 @@ endfunction()
 lucent_layer(lucent_math DIRS base math DEPS glm::glm)
 lucent_layer(lucent_geometry DIRS geometry DEPS lucent_math)
 lucent_layer(lucent_image DIRS image DEPS lucent_math PRIVATE_DEPS OpenImageIO::OpenImageIO)
+lucent_layer(lucent_sampling DIRS sampling DEPS lucent_math)
 lucent_layer(lucent_accel DIRS accel DEPS lucent_geometry PRIVATE_DEPS embree)
 lucent_layer(lucent_render DIRS materials lights scene render
-             DEPS lucent_accel lucent_image TBB::tbb)
+             DEPS lucent_accel lucent_image lucent_sampling TBB::tbb)

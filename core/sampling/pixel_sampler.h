@@ -10,7 +10,7 @@
 #include <functional>
 
 #include "core/math/types.h"
-#include "core/render/film.h"
+#include "core/sampling/film.h"
 
 namespace lucent {
 

@@ -1,0 +1,46 @@
+// The renderer's entry point: build a Scene from a SceneDesc, render it in
+// tiles on all threads, and return the linear float film with statistics.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/sampling/film.h"
+#include "core/sampling/pixel_sampler.h"
+#include "core/scene/scene_desc.h"
+
+namespace lucent {
+
+struct RenderSettings {
+  int width = 320;
+  int height = 240;
+  AaSettings aa;
+  int max_depth = -1;  // -1: the scene's max_trace_level
+  int threads = 0;     // 0: all cores
+  uint64_t seed = 0;
+  // Called now and then from the calling thread with the fraction done (0..1).
+  std::function<void(double)> progress;
+};
+
+struct RenderStats {
+  double seconds = 0.0;         // wall time of the render (not the build)
+  double build_seconds = 0.0;   // scene build (acceleration structure)
+  uint64_t camera_rays = 0;
+  uint64_t reflected_rays = 0;
+  uint64_t refracted_rays = 0;
+  uint64_t shadow_rays = 0;
+  uint64_t adc_saved = 0;       // rays not traced because their weight fell below adc_bailout
+  uint64_t depth_limited = 0;   // rays not traced because max_trace_level was reached
+  uint64_t supersampled_pixels = 0;
+  int width = 0, height = 0, threads = 0;
+
+  uint64_t total_rays() const { return camera_rays + reflected_rays + refracted_rays + shadow_rays; }
+  double samples_per_pixel() const { return width && height ? double(camera_rays) / (double(width) * height) : 0.0; }
+  double mrays_per_second() const { return seconds > 0 ? total_rays() / seconds * 1e-6 : 0.0; }
+};
+
+// Renders `desc` (throws lucent::Error on a bad scene or settings).
+Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderStats* stats = nullptr);
+
+}  // namespace lucent
