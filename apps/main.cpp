@@ -1,0 +1,46 @@
+// `lucent`: the command line. Dispatches to the subcommands in apps/cmd_*.cpp
+// and turns any escaped error into a one-line message and a non-zero exit.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "apps/commands.h"
+
+namespace {
+
+void print_usage() {
+  std::fputs(
+      "usage: lucent <command> [options]\n"
+      "  render SCENE -o OUT.png [options]   render a scene (SCENE may be --demo or --builtin NAME)\n"
+      "  diff A B [--json] [--heatmap OUT.png] [--fail-psnr DB] [--fail-fraction F --fail-threshold T]\n"
+      "                                      compare two images\n"
+      "Run 'lucent <command> --help' for a command's options.\n",
+      stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace lucent::cli;
+  if (argc < 2) {
+    // No command: render the demo scene, and say so.
+    std::fputs("lucent: no scene given; rendering the built-in demo scene to demo.png\n", stderr);
+    return cmd_render({"--demo", "-o", "demo.png"});
+  }
+  std::string command = argv[1];
+  Args args(argv + 2, argv + argc);
+  try {
+    if (command == "render") return cmd_render(args);
+    if (command == "diff") return cmd_diff(args);
+    if (command == "--help" || command == "-h" || command == "help") {
+      print_usage();
+      return 0;
+    }
+    std::fprintf(stderr, "lucent: unknown command '%s'\n", command.c_str());
+    print_usage();
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lucent: %s\n", e.what());
+    return 1;
+  }
+}
