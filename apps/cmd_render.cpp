@@ -1,0 +1,229 @@
+// `lucent render`: parse the options, load or build the scene, render it,
+// write the image atomically, and print the statistics (also as JSON).
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "apps/commands.h"
+#include "apps/option_parser.h"
+#include "core/base/error.h"
+#include "core/image/image_io.h"
+#include "core/render/renderer.h"
+#include "reference/builtin_scenes.h"
+
+namespace lucent::cli {
+
+namespace {
+
+const char* kRenderUsage =
+    "usage: lucent render SCENE -o OUT.png [options]\n"
+    "  SCENE                 a scene file, --demo (the built-in default scene),\n"
+    "                        or --builtin NAME (see --list-builtins)\n"
+    "  -o, --output FILE     output image: .png (8/16-bit sRGB, as POV-Ray), .exr (linear)\n"
+    "  --width W --height H  image size (default 320x240)\n"
+    "  --aa none|adaptive|stratified   antialiasing (default none: one sample per pixel centre)\n"
+    "  --aa-threshold T      adaptive threshold, as POV-Ray +A<T> (default 0.3)\n"
+    "  --aa-depth D          adaptive depth, as POV-Ray +R<D> (default 3)\n"
+    "  --jitter              jitter adaptive samples (POV-Ray +J)\n"
+    "  --spp N               N stratified samples per pixel (implies --aa stratified)\n"
+    "  --max-depth N         override the scene's max_trace_level\n"
+    "  --threads N           worker threads (default: all cores)\n"
+    "  --seed S              sampling seed (stratified jitter)\n"
+    "  --bits 8|16           PNG bit depth (default 8)\n"
+    "  --stats-json FILE     write the statistics as JSON\n"
+    "  --quiet               no progress and no statistics on stdout\n"
+    "  --list-builtins       list the built-in scenes\n";
+
+struct RenderOptions {
+  std::string scene;    // file path
+  std::string builtin;  // or a built-in scene
+  std::string output;
+  std::string stats_json;
+  RenderSettings settings;
+  int bits = 8;
+  bool quiet = false;
+};
+
+// Progress on a terminal: a bar redrawn in place; otherwise a line every few seconds.
+class ProgressReporter {
+ public:
+  explicit ProgressReporter(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO)) {}
+  void operator()(double fraction) {
+    if (!enabled_) return;
+    auto now = std::chrono::steady_clock::now();
+    if (tty_) {
+      int filled = int(fraction * 40.0 + 0.5);
+      std::fprintf(stderr, "\r[%s%s] %5.1f%%", std::string(size_t(filled), '#').c_str(),
+                   std::string(size_t(40 - filled), ' ').c_str(), fraction * 100.0);
+      if (fraction >= 1.0) std::fputc('\n', stderr);
+    } else if (fraction >= 1.0 || now - last_ > std::chrono::seconds(5)) {
+      std::fprintf(stderr, "lucent: %.0f%% rendered\n", fraction * 100.0);
+      last_ = now;
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_, tty_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+void print_stats(const RenderStats& s, const std::string& output) {
+  std::printf("wrote %s\n", output.c_str());
+  std::printf("  image        %dx%d, %d threads\n", s.width, s.height, s.threads);
+  std::printf("  time         %.3f s render, %.3f s scene build\n", s.seconds, s.build_seconds);
+  std::printf("  rays         %llu total: %llu camera, %llu reflected, %llu refracted, %llu shadow\n",
+              (unsigned long long)s.total_rays(), (unsigned long long)s.camera_rays,
+              (unsigned long long)s.reflected_rays, (unsigned long long)s.refracted_rays,
+              (unsigned long long)s.shadow_rays);
+  std::printf("  saved        %llu by adc_bailout, %llu at max_trace_level\n",
+              (unsigned long long)s.adc_saved, (unsigned long long)s.depth_limited);
+  std::printf("  samples      %.3f per pixel, %llu pixels supersampled\n", s.samples_per_pixel(),
+              (unsigned long long)s.supersampled_pixels);
+  std::printf("  speed        %.2f Mrays/s\n", s.mrays_per_second());
+}
+
+nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o) {
+  return {{"scene", o.builtin.empty() ? o.scene : o.builtin},
+          {"output", o.output},
+          {"width", s.width},
+          {"height", s.height},
+          {"threads", s.threads},
+          {"seconds", s.seconds},
+          {"build_seconds", s.build_seconds},
+          {"rays", {{"total", s.total_rays()},
+                    {"camera", s.camera_rays},
+                    {"reflected", s.reflected_rays},
+                    {"refracted", s.refracted_rays},
+                    {"shadow", s.shadow_rays}}},
+          {"adc_saved", s.adc_saved},
+          {"depth_limited", s.depth_limited},
+          {"samples_per_pixel", s.samples_per_pixel()},
+          {"supersampled_pixels", s.supersampled_pixels},
+          {"mrays_per_second", s.mrays_per_second()}};
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) &&
+         std::filesystem::equivalent(a, b, ec);
+}
+
+RenderOptions parse(const Args& args, bool& list_only, bool& help) {
+  RenderOptions o;
+  AaSettings& aa = o.settings.aa;
+  OptionParser p("lucent render", args);
+  while (p.next()) {
+    const std::string& a = p.arg();
+    if (a == "--help" || a == "-h") help = true;
+    else if (a == "--list-builtins") list_only = true;
+    else if (a == "--demo") o.builtin = "demo";
+    else if (a == "--builtin") o.builtin = p.value();
+    else if (a == "-o" || a == "--output") o.output = p.value();
+    else if (a == "--width") o.settings.width = p.int_value(1, 65536);
+    else if (a == "--height") o.settings.height = p.int_value(1, 65536);
+    else if (a == "--aa") {
+      std::string m = p.value();
+      if (m == "none") aa.mode = AaSettings::Mode::None;
+      else if (m == "adaptive") aa.mode = AaSettings::Mode::Adaptive;
+      else if (m == "stratified") aa.mode = AaSettings::Mode::Stratified;
+      else p.fail("--aa takes none, adaptive or stratified, not '" + m + "'");
+    } else if (a == "--aa-threshold") aa.threshold = p.double_value(0.0, 3.0);
+    else if (a == "--aa-depth") aa.depth = p.int_value(1, 9);
+    else if (a == "--jitter") aa.jitter = true;
+    else if (a == "--spp") {
+      aa.spp = p.int_value(1, 65536);
+      aa.mode = AaSettings::Mode::Stratified;
+    } else if (a == "--max-depth") o.settings.max_depth = p.int_value(1, 256);
+    else if (a == "--threads") o.settings.threads = p.int_value(0, 1024);
+    else if (a == "--seed") o.settings.seed = aa.seed = uint64_t(p.int_value(0, 2147483647));
+    else if (a == "--bits") {
+      o.bits = p.int_value(8, 16);
+      if (o.bits != 8 && o.bits != 16) p.fail("--bits takes 8 or 16");
+    } else if (a == "--stats-json") o.stats_json = p.value();
+    else if (a == "--quiet" || a == "-q") o.quiet = true;
+    else if (!a.empty() && a[0] == '-') p.fail("unknown option '" + a + "'");
+    else if (o.scene.empty()) o.scene = a;
+    else p.fail("more than one scene given ('" + o.scene + "' and '" + a + "')");
+  }
+  return o;
+}
+
+}  // namespace
+
+int cmd_render(const Args& args) {
+  bool list_only = false, help = false;
+  RenderOptions o;
+  try {
+    o = parse(args, list_only, help);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  if (help) {
+    std::fputs(kRenderUsage, stdout);
+    return 0;
+  }
+  if (list_only) {
+    for (const BuiltinScene& s : builtin_scenes()) std::printf("%-24s %s\n", s.name.c_str(), s.description.c_str());
+    return 0;
+  }
+  if (o.output.empty()) {
+    std::fprintf(stderr, "lucent render: no output file given (-o OUT.png)\n");
+    return 2;
+  }
+  if (!o.scene.empty() && !o.builtin.empty()) {
+    std::fprintf(stderr, "lucent render: give a scene file or --demo/--builtin, not both\n");
+    return 2;
+  }
+  if (o.scene.empty() && o.builtin.empty()) {
+    std::fprintf(stderr, "lucent render: no scene given; rendering the built-in demo scene\n");
+    o.builtin = "demo";
+  }
+  try {
+    SceneDesc desc;
+    if (!o.builtin.empty()) {
+      const BuiltinScene* s = find_builtin_scene(o.builtin);
+      if (!s) throw Error("unknown built-in scene '" + o.builtin + "' (see --list-builtins)");
+      desc = s->build();
+    } else {
+      std::ifstream in(o.scene);
+      if (!in) throw Error("cannot open scene '" + o.scene + "'");
+      if (same_file(o.scene, o.output)) throw Error("refusing to write the output over the scene file");
+      throw Error("cannot load '" + o.scene + "': no importer for this file type yet "
+                  "(the POV-Ray SDL and glTF importers are still to come); use --demo or --builtin NAME");
+    }
+    ProgressReporter progress(!o.quiet);
+    o.settings.progress = [&progress](double f) { progress(f); };
+    RenderStats stats;
+    Film film = render_scene(desc, o.settings, &stats);
+    Image image = Image::from_interleaved(film.width(), film.height(), 4,
+                                          reinterpret_cast<const float*>(film.pixels().data()));
+    ImageWriteOptions wo;
+    wo.bits = o.bits;
+    write_image(o.output, image, wo);
+    if (!o.quiet) print_stats(stats, o.output);
+    if (!o.stats_json.empty()) {
+      std::string tmp = o.stats_json + ".tmp";
+      {
+        std::ofstream js(tmp);
+        if (!js) throw Error("cannot write statistics to '" + o.stats_json + "'");
+        js << stats_json(stats, o).dump(2) << "\n";
+        if (!js) throw Error("cannot write statistics to '" + o.stats_json + "'");
+      }
+      std::filesystem::rename(tmp, o.stats_json);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lucent render: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace lucent::cli

@@ -1,0 +1,77 @@
+// Accelerator: nearest-hit queries over the scene's geometry, on Embree.
+// Bounded analytic solids (shapes and CSG trees) are Embree user geometry,
+// intersected in double precision from the double ray; triangle meshes are
+// native Embree triangles, placed by instances, so one mesh placed many times
+// is stored once; unbounded solids (planes, inverses) are tested apart, as
+// POV-Ray does with infinite objects. Only this folder includes Embree.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/geometry/solid.h"
+#include "core/math/ray.h"
+#include "core/math/types.h"
+
+namespace lucent {
+
+enum class RayKind : uint8_t { Camera = 0, Reflected = 1, Refracted = 2, Shadow = 3 };
+
+// Bit (1 << RayKind) set: the object is invisible to rays of that kind
+// (no_image, no_reflection, no_shadow).
+using RayKindMask = uint8_t;
+inline constexpr RayKindMask ray_kind_bit(RayKind k) { return RayKindMask(1u << unsigned(k)); }
+
+struct AccelSolid {
+  const Solid* solid = nullptr;
+  int object = -1;
+  RayKindMask invisible_to = 0;
+};
+
+// Triangle data stays owned by the caller and must outlive the accelerator.
+struct AccelMesh {
+  const std::vector<Vec3>* positions = nullptr;
+  const std::vector<uint32_t>* indices = nullptr;
+};
+
+struct AccelMeshInstance {
+  int mesh = -1;
+  Mat4 to_world{1.0};
+  int object = -1;
+  RayKindMask invisible_to = 0;
+};
+
+// The cheap first phase of a hit: which object, where along the ray, and the
+// little each kind of geometry needs to compute full surface data later.
+struct AccelHit {
+  double t = kInfinity;
+  int object = -1;
+  SurfaceHit solid_hit{};  // analytic solids
+  int instance = -1;       // meshes: index into the instance list
+  uint32_t triangle = 0;
+  double u = 0.0, v = 0.0;  // barycentrics of vertices 1 and 2
+
+  bool is_mesh() const { return instance >= 0; }
+};
+
+class Accelerator {
+ public:
+  Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> meshes,
+              std::vector<AccelMeshInstance> instances);
+  ~Accelerator();
+  Accelerator(const Accelerator&) = delete;
+  Accelerator& operator=(const Accelerator&) = delete;
+
+  // Nearest hit with 0 < t < tmax for a ray of the given kind. Thread-safe.
+  bool intersect(const Ray& ray, double tmax, RayKind kind, AccelHit& hit) const;
+
+  size_t bounded_solid_count() const;
+  size_t unbounded_solid_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lucent

@@ -1,0 +1,268 @@
+// The Accelerator on Embree 3: user geometry for bounded analytic solids,
+// instanced triangle meshes, and a linear list for unbounded solids.
+#include <embree3/rtcore.h>
+
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/accel/accelerator.h"
+#include "core/base/error.h"
+
+namespace lucent {
+
+namespace {
+
+// Our per-query state travels with Embree's context: callbacks cast back to it.
+struct QueryContext {
+  RTCIntersectContext rtc;
+  const Ray* ray;
+  RayKind kind;
+  double tmax;
+  AccelHit* best;
+  const struct AccelState* state;
+};
+
+struct AccelState {
+  std::vector<AccelSolid> bounded;
+  std::vector<AccelSolid> unbounded;
+  std::vector<AccelMeshInstance> instances;
+  std::vector<int> instance_of_geom_id;  // top-level geomID -> instance index (or -1)
+  unsigned solid_geom_id = RTC_INVALID_GEOMETRY_ID;
+};
+
+thread_local SurfaceHits t_scratch_hits;
+
+// The nearest visible crossing of one solid with t in (0, tmax), if any.
+bool nearest_solid_hit(const AccelSolid& s, const Ray& ray, double tmax, RayKind kind,
+                       SurfaceHit& out) {
+  if (s.invisible_to & ray_kind_bit(kind)) return false;
+  SurfaceHits& hits = t_scratch_hits;
+  hits.clear();
+  s.solid->intersect_all(ray, 0.0, tmax, hits);
+  if (hits.empty()) return false;
+  out = hits.front();
+  return true;
+}
+
+void solid_bounds(const RTCBoundsFunctionArguments* args) {
+  auto* state = static_cast<const AccelState*>(args->geometryUserPtr);
+  Bounds b = state->bounded[args->primID].solid->bounds();
+  // Pad by a relative margin so the float box always contains the double solid.
+  Vec3 pad = (glm::abs(b.lo) + glm::abs(b.hi)) * 1e-6 + 1e-30;
+  RTCBounds* o = args->bounds_o;
+  o->lower_x = std::nextafter(float(b.lo.x - pad.x), -FLT_MAX);
+  o->lower_y = std::nextafter(float(b.lo.y - pad.y), -FLT_MAX);
+  o->lower_z = std::nextafter(float(b.lo.z - pad.z), -FLT_MAX);
+  o->upper_x = std::nextafter(float(b.hi.x + pad.x), FLT_MAX);
+  o->upper_y = std::nextafter(float(b.hi.y + pad.y), FLT_MAX);
+  o->upper_z = std::nextafter(float(b.hi.z + pad.z), FLT_MAX);
+}
+
+void solid_intersect(const RTCIntersectFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
+  auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
+  const AccelSolid& s = ctx->state->bounded[args->primID];
+  double tmax = std::min(ctx->best->t, std::min(ctx->tmax, double(rayhit->ray.tfar)));
+  SurfaceHit hit;
+  if (!nearest_solid_hit(s, *ctx->ray, tmax, ctx->kind, hit)) return;
+  ctx->best->t = hit.t;
+  ctx->best->object = s.object;
+  ctx->best->solid_hit = hit;
+  ctx->best->instance = -1;
+  // Round up so Embree keeps offering candidates that might still be closer in double.
+  rayhit->ray.tfar = std::nextafter(float(hit.t), FLT_MAX);
+  rayhit->hit.geomID = args->geomID;
+  rayhit->hit.primID = args->primID;
+  rayhit->hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+}
+
+void solid_occluded(const RTCOccludedFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
+  auto* ray = reinterpret_cast<RTCRay*>(args->ray);
+  SurfaceHit hit;
+  if (nearest_solid_hit(ctx->state->bounded[args->primID], *ctx->ray,
+                        std::min(ctx->tmax, double(ray->tfar)), ctx->kind, hit))
+    ray->tfar = -FLT_MAX;
+}
+
+// Rejects triangle hits on instances that are invisible to this kind of ray.
+void mesh_visibility_filter(const RTCFilterFunctionNArguments* args) {
+  if (!args->valid[0]) return;
+  auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
+  unsigned inst_geom = RTCHitN_instID(args->hit, args->N, 0, 0);
+  const auto& map = ctx->state->instance_of_geom_id;
+  if (inst_geom >= map.size() || map[inst_geom] < 0) return;
+  const AccelMeshInstance& inst = ctx->state->instances[map[inst_geom]];
+  if (inst.invisible_to & ray_kind_bit(ctx->kind)) args->valid[0] = 0;
+}
+
+void embree_error(void*, RTCError code, const char* message) {
+  std::fprintf(stderr, "lucent: embree error %d: %s\n", int(code), message ? message : "");
+}
+
+}  // namespace
+
+struct Accelerator::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<RTCScene> mesh_scenes;
+  AccelState state;
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    for (RTCScene s : mesh_scenes) rtcReleaseScene(s);
+    if (device) rtcReleaseDevice(device);
+  }
+
+  void check(const char* what) {
+    RTCError e = rtcGetDeviceError(device);
+    if (e != RTC_ERROR_NONE) throw Error(std::string("embree failed to ") + what + " (error " +
+                                         std::to_string(int(e)) + ")");
+  }
+};
+
+Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> meshes,
+                         std::vector<AccelMeshInstance> instances)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.device = rtcNewDevice(nullptr);
+  if (!m.device) throw Error("cannot create the Embree device");
+  rtcSetDeviceErrorFunction(m.device, embree_error, nullptr);
+  m.scene = rtcNewScene(m.device);
+  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
+
+  for (const AccelSolid& s : solids) {
+    if (s.solid->bounds().finite()) m.state.bounded.push_back(s);
+    else m.state.unbounded.push_back(s);
+  }
+  m.state.instances = std::move(instances);
+
+  if (!m.state.bounded.empty()) {
+    RTCGeometry g = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(g, unsigned(m.state.bounded.size()));
+    rtcSetGeometryUserData(g, &m.state);
+    rtcSetGeometryBoundsFunction(g, solid_bounds, nullptr);
+    rtcSetGeometryIntersectFunction(g, solid_intersect);
+    rtcSetGeometryOccludedFunction(g, solid_occluded);
+    rtcCommitGeometry(g);
+    m.state.solid_geom_id = rtcAttachGeometry(m.scene, g);
+    rtcReleaseGeometry(g);
+  }
+
+  // One Embree scene per mesh; a mesh whose instances may be invisible to some
+  // rays gets the visibility filter.
+  std::vector<bool> needs_filter(meshes.size(), false);
+  for (const AccelMeshInstance& inst : m.state.instances)
+    if (inst.invisible_to) needs_filter.at(size_t(inst.mesh)) = true;
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    const auto& pos = *meshes[i].positions;
+    const auto& idx = *meshes[i].indices;
+    RTCScene ms = rtcNewScene(m.device);
+    RTCGeometry g = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float), pos.size()));
+    for (size_t k = 0; k < pos.size(); ++k) {
+      v[3 * k + 0] = float(pos[k].x);
+      v[3 * k + 1] = float(pos[k].y);
+      v[3 * k + 2] = float(pos[k].z);
+    }
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), idx.size() / 3));
+    for (size_t k = 0; k < idx.size(); ++k) t[k] = idx[k];
+    if (needs_filter[i]) {
+      rtcSetGeometryIntersectFilterFunction(g, mesh_visibility_filter);
+      rtcSetGeometryOccludedFilterFunction(g, mesh_visibility_filter);
+    }
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(ms, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(ms);
+    m.mesh_scenes.push_back(ms);
+  }
+  for (size_t i = 0; i < m.state.instances.size(); ++i) {
+    const AccelMeshInstance& inst = m.state.instances[i];
+    RTCGeometry g = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(g, m.mesh_scenes.at(size_t(inst.mesh)));
+    float xf[16];
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) xf[c * 4 + r] = float(inst.to_world[c][r]);
+    rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xf);
+    rtcCommitGeometry(g);
+    unsigned id = rtcAttachGeometry(m.scene, g);
+    rtcReleaseGeometry(g);
+    if (m.state.instance_of_geom_id.size() <= id) m.state.instance_of_geom_id.resize(id + 1, -1);
+    m.state.instance_of_geom_id[id] = int(i);
+  }
+  rtcCommitScene(m.scene);
+  m.check("build the scene");
+}
+
+Accelerator::~Accelerator() = default;
+
+size_t Accelerator::bounded_solid_count() const { return impl_->state.bounded.size(); }
+size_t Accelerator::unbounded_solid_count() const { return impl_->state.unbounded.size(); }
+
+bool Accelerator::intersect(const Ray& ray, double tmax, RayKind kind, AccelHit& hit) const {
+  const Impl& m = *impl_;
+  hit = AccelHit{};
+  QueryContext ctx;
+  rtcInitIntersectContext(&ctx.rtc);
+  ctx.ray = &ray;
+  ctx.kind = kind;
+  ctx.tmax = tmax;
+  ctx.best = &hit;
+  ctx.state = &m.state;
+
+  RTCRayHit rh;
+  rh.ray.org_x = float(ray.origin.x);
+  rh.ray.org_y = float(ray.origin.y);
+  rh.ray.org_z = float(ray.origin.z);
+  rh.ray.dir_x = float(ray.direction.x);
+  rh.ray.dir_y = float(ray.direction.y);
+  rh.ray.dir_z = float(ray.direction.z);
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = tmax < double(FLT_MAX) ? std::nextafter(float(tmax), FLT_MAX) : FLT_MAX;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.flags = 0;
+  rh.ray.time = 0.0f;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(m.scene, &ctx.rtc, &rh);
+
+  bool found = false;
+  if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+    if (rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
+      int inst = m.state.instance_of_geom_id[rh.hit.instID[0]];
+      hit.t = double(rh.ray.tfar);
+      hit.object = m.state.instances[size_t(inst)].object;
+      hit.instance = inst;
+      hit.triangle = rh.hit.primID;
+      hit.u = rh.hit.u;
+      hit.v = rh.hit.v;
+      found = hit.t < tmax;
+    } else {
+      found = true;  // the solid callback filled `hit`
+    }
+  }
+  if (!found) hit = AccelHit{};
+  // Unbounded solids, as POV-Ray tests its infinite objects after the tree.
+  double limit = found ? hit.t : tmax;
+  for (const AccelSolid& s : m.state.unbounded) {
+    SurfaceHit sh;
+    if (nearest_solid_hit(s, ray, limit, kind, sh)) {
+      hit = AccelHit{};
+      hit.t = sh.t;
+      hit.object = s.object;
+      hit.solid_hit = sh;
+      limit = sh.t;
+      found = true;
+    }
+  }
+  return found;
+}
+
+}  // namespace lucent

@@ -1,0 +1,116 @@
+// render_scene: builds the Scene, then renders POV-Ray-style blocks in
+// parallel with TBB. Each block's pixels depend only on the block, so the
+// image is identical for any thread count; counters are summed per block.
+#include "core/render/renderer.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+
+#include "core/base/error.h"
+#include "core/render/camera.h"
+#include "core/render/whitted.h"
+#include "core/scene/scene.h"
+
+namespace lucent {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void check_settings(const RenderSettings& s) {
+  constexpr int kMaxSide = 65536;
+  if (s.width < 1 || s.height < 1 || s.width > kMaxSide || s.height > kMaxSide)
+    throw Error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                " is out of range (1 to " + std::to_string(kMaxSide) + " per side)");
+  if (s.aa.depth < 1 || s.aa.depth > 9) throw Error("antialias depth must be 1 to 9");
+  if (s.aa.spp < 1 || s.aa.spp > 65536) throw Error("samples per pixel must be 1 to 65536");
+  if (s.aa.block_size < 1) throw Error("block size must be positive");
+  if (!(s.aa.threshold >= 0.0)) throw Error("antialias threshold must be non-negative");
+  if (s.max_depth > 256) throw Error("max depth must be at most 256");
+  if (s.threads < 0) throw Error("thread count must be non-negative");
+}
+
+}  // namespace
+
+Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderStats* stats_out) {
+  check_settings(settings);
+  auto t_build = Clock::now();
+  std::unique_ptr<Scene> scene = Scene::build(desc);
+  double build_seconds = seconds_since(t_build);
+
+  const int w = settings.width, h = settings.height, bs = settings.aa.block_size;
+  Film film(w, h);
+  Camera camera(scene->camera(), w, h);
+  WhittedIntegrator integrator(*scene, settings.max_depth);
+
+  const int blocks_x = (w + bs - 1) / bs, blocks_y = (h + bs - 1) / bs;
+  const int block_count = blocks_x * blocks_y;
+  std::atomic<int> blocks_done{0};
+  std::mutex merge_mutex;
+  RayCounters totals;
+  SamplerCounts sample_totals;
+  std::mutex progress_mutex;
+  auto last_progress = Clock::now();
+
+  int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  auto t_render = Clock::now();
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, block_count, 1), [&](const tbb::blocked_range<int>& r) {
+      for (int b = r.begin(); b < r.end(); ++b) {
+        BlockRect rect{(b % blocks_x) * bs, (b / blocks_x) * bs, 0, 0};
+        rect.x1 = std::min(w, rect.x0 + bs);
+        rect.y1 = std::min(h, rect.y0 + bs);
+        RayCounters counters;
+        SamplerCounts samples;
+        TraceSampleFn trace = [&](double fx, double fy) {
+          return integrator.trace_camera(camera.ray(fx, fy), counters);
+        };
+        render_block(settings.aa, rect, trace, film, samples);
+        {
+          std::lock_guard<std::mutex> lock(merge_mutex);
+          totals += counters;
+          sample_totals.camera_samples += samples.camera_samples;
+          sample_totals.supersampled_pixels += samples.supersampled_pixels;
+        }
+        int done = ++blocks_done;
+        if (settings.progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          if (done == block_count || seconds_since(last_progress) > 0.1) {
+            last_progress = Clock::now();
+            settings.progress(double(done) / block_count);
+          }
+        }
+      }
+    });
+  });
+
+  if (stats_out) {
+    RenderStats& st = *stats_out;
+    st = RenderStats{};
+    st.seconds = seconds_since(t_render);
+    st.build_seconds = build_seconds;
+    st.camera_rays = totals.camera;
+    st.reflected_rays = totals.reflected;
+    st.refracted_rays = totals.refracted;
+    st.shadow_rays = totals.shadow;
+    st.adc_saved = totals.adc_saved;
+    st.depth_limited = totals.depth_limited;
+    st.supersampled_pixels = sample_totals.supersampled_pixels;
+    st.width = w;
+    st.height = h;
+    st.threads = threads;
+  }
+  return film;
+}
+
+}  // namespace lucent

@@ -1,0 +1,58 @@
+// WhittedIntegrator: recursive ray tracing with POV-Ray 3.7's lighting model
+// (ambient, emission, diffuse with brilliance, phong, specular, metallic;
+// reflection with falloff/fresnel/exponent/metallic; refraction with the
+// interior stack, total internal reflection and fade absorption; shadow rays
+// filtered through transparent objects), and POV-Ray's ray-weight bookkeeping
+// for adc_bailout and max_trace_level. It sees only the Scene's queries.
+#pragma once
+
+#include "core/render/interior_stack.h"
+#include "core/render/ray_counters.h"
+#include "core/sampling/pixel_sampler.h"
+#include "core/scene/scene.h"
+
+namespace lucent {
+
+class WhittedIntegrator {
+ public:
+  // max_depth <= 0 uses the scene's max_trace_level.
+  WhittedIntegrator(const Scene& scene, int max_depth);
+
+  // Radiance (linear rgb) and transmit (see-through to the background) along
+  // a camera ray.
+  SampleColor trace_camera(const Ray& ray, RayCounters& counters) const;
+
+  // The interiors that contain the camera (computed once at construction).
+  const InteriorStack& camera_interiors() const { return camera_interiors_; }
+
+ private:
+  struct Path {
+    double weight;
+    int level;  // rays traced so far on this path (POV-Ray's trace level)
+    InteriorStack interiors;
+  };
+
+  SampleColor trace(const Ray& ray, RayKind kind, const Path& path, bool continued,
+                    RayCounters& c) const;
+  SampleColor shade(const Ray& ray, const AccelHit& hit, const Path& path, RayCounters& c) const;
+  Color direct_light(const SurfacePoint& sp, const Vec3& n, const Ray& ray,
+                     const ColorFT& pigment, double opacity,
+                     const InteriorStack& interiors, RayCounters& c) const;
+  Color shadow_filter(const Vec3& origin, const LightSample& ls, const InteriorStack& interiors,
+                      RayCounters& c) const;
+  // Returns true on total internal reflection; `out` receives the colour.
+  bool refract(const Ray& ray, const AccelHit& hit, const SurfacePoint& sp, const Vec3& n,
+               const Path& path, double weight, SampleColor& out, RayCounters& c) const;
+  SampleColor reflect(const Ray& ray, const SurfacePoint& sp, const Vec3& n, const Path& path,
+                      double weight, RayCounters& c) const;
+  Vec3 spawn_origin(const SurfacePoint& sp, const Vec3& side, const Ray& parent) const;
+
+  const Scene& scene_;
+  int max_level_;
+  double adc_bailout_;
+  Color ambient_light_;
+  SampleColor background_;
+  InteriorStack camera_interiors_;
+};
+
+}  // namespace lucent

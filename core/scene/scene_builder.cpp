@@ -1,0 +1,193 @@
+// SceneBuilder: SceneDesc -> Scene. Validates the description (reporting the
+// source location of anything malformed), resolves material inheritance
+// through CSG trees, composes transforms into each leaf, builds the shapes and
+// hands everything to the accelerator.
+#include <cmath>
+#include <variant>
+
+#include "core/base/error.h"
+#include "core/geometry/box.h"
+#include "core/geometry/cone.h"
+#include "core/geometry/cylinder.h"
+#include "core/geometry/disc.h"
+#include "core/geometry/plane.h"
+#include "core/geometry/smooth_triangle.h"
+#include "core/geometry/sphere.h"
+#include "core/geometry/torus.h"
+#include "core/geometry/triangle.h"
+#include "core/scene/scene.h"
+
+namespace lucent {
+
+class SceneBuilder {
+ public:
+  explicit SceneBuilder(const SceneDesc& d) : desc_(d), scene_(new Scene()) {}
+
+  std::unique_ptr<Scene> build() {
+    Scene& s = *scene_;
+    s.camera_ = desc_.camera;
+    check_camera();
+    s.globals_ = desc_.globals;
+    if (s.globals_.max_trace_level < 1) s.globals_.max_trace_level = 1;
+    for (const LightDesc& l : desc_.lights) s.lights_.emplace_back(l);
+    for (const MaterialDesc& m : desc_.materials) s.materials_.emplace_back(m);
+    s.materials_.emplace_back(desc_.default_material);
+    default_material_ = int(s.materials_.size()) - 1;
+    for (const MeshDesc& m : desc_.meshes) check_mesh(m, desc_.materials.size());
+    s.meshes_ = desc_.meshes;
+
+    std::vector<AccelSolid> solids;
+    for (size_t i = 0; i < desc_.objects.size(); ++i) {
+      const ObjectDesc& o = desc_.objects[i];
+      int object = int(i);
+      int material = resolve_material(o.material, default_material_, o.loc);
+      s.objects_.push_back({o.name, material, o.flags, o.loc});
+      if (const auto* ref = std::get_if<MeshRefDesc>(&o.shape)) {
+        if (ref->mesh < 0 || size_t(ref->mesh) >= s.meshes_.size())
+          throw Error(o.loc, "object refers to mesh " + std::to_string(ref->mesh) +
+                                 ", but the scene has " + std::to_string(s.meshes_.size()));
+        s.instances_.push_back({ref->mesh, object, material, o.transform});
+        s.solids_.push_back(nullptr);
+        continue;
+      }
+      s.solids_.push_back(build_solid(o, Transform(), material, object));
+      solids.push_back({s.solids_.back().get(), object, hidden_mask(o.flags)});
+    }
+
+    std::vector<AccelMesh> meshes;
+    for (const MeshDesc& m : s.meshes_) meshes.push_back({&m.positions, &m.indices});
+    std::vector<AccelMeshInstance> instances;
+    for (const Scene::Instance& inst : s.instances_) {
+      const ObjectDesc& o = desc_.objects[size_t(inst.object)];
+      instances.push_back({inst.mesh, inst.to_world.matrix(), inst.object, hidden_mask(o.flags)});
+    }
+    s.accel_ = std::make_unique<Accelerator>(std::move(solids), std::move(meshes), std::move(instances));
+    return std::move(scene_);
+  }
+
+ private:
+  // POV-Ray's no_image / no_reflection / no_shadow as the ray kinds an object hides from.
+  static RayKindMask hidden_mask(const ObjectFlags& f) {
+    RayKindMask m = 0;
+    if (f.no_image) m |= ray_kind_bit(RayKind::Camera);
+    if (f.no_reflection) m |= ray_kind_bit(RayKind::Reflected);
+    if (f.no_shadow) m |= ray_kind_bit(RayKind::Shadow);
+    return m;
+  }
+
+  int resolve_material(int m, int inherited, const SourceLoc& loc) const {
+    if (m < 0) return inherited;
+    if (size_t(m) >= desc_.materials.size())
+      throw Error(loc, "material index " + std::to_string(m) + " out of range (scene has " +
+                           std::to_string(desc_.materials.size()) + ")");
+    return m;
+  }
+
+  void check_camera() const {
+    const CameraDesc& c = desc_.camera;
+    if (!is_finite(c.location) || !is_finite(c.direction) || !is_finite(c.right) || !is_finite(c.up))
+      throw Error(c.loc, "camera vectors must be finite");
+    if (glm::length(c.direction) == 0.0 || glm::length(c.right) == 0.0 || glm::length(c.up) == 0.0)
+      throw Error(c.loc, "camera direction, right and up must be non-zero");
+  }
+
+  static void check_mesh(const MeshDesc& m, size_t material_count) {
+    for (int tm : m.triangle_materials)
+      if (tm >= int(material_count))
+        throw Error(m.loc, "mesh triangle material " + std::to_string(tm) + " out of range");
+    if (m.indices.size() % 3 != 0) throw Error(m.loc, "mesh index count is not a multiple of 3");
+    for (uint32_t i : m.indices)
+      if (i >= m.positions.size())
+        throw Error(m.loc, "mesh index " + std::to_string(i) + " out of range (" +
+                               std::to_string(m.positions.size()) + " vertices)");
+    if (!m.normals.empty() && m.normals.size() != m.positions.size())
+      throw Error(m.loc, "mesh has " + std::to_string(m.normals.size()) + " normals for " +
+                             std::to_string(m.positions.size()) + " vertices");
+    if (!m.uvs.empty() && m.uvs.size() != m.positions.size())
+      throw Error(m.loc, "mesh uv count does not match its vertex count");
+    if (!m.triangle_materials.empty() && m.triangle_materials.size() != m.indices.size() / 3)
+      throw Error(m.loc, "mesh per-triangle material count does not match its triangle count");
+    for (const Vec3& p : m.positions)
+      if (!is_finite(p)) throw Error(m.loc, "mesh vertex is not finite");
+  }
+
+  std::unique_ptr<Shape> make_shape(const ShapeDesc& shape, const SourceLoc& loc) const {
+    auto positive = [&](double v, const char* what) {
+      if (!(v > 0.0) || !std::isfinite(v)) throw Error(loc, std::string(what) + " must be positive");
+    };
+    if (const auto* s = std::get_if<SphereDesc>(&shape)) {
+      positive(s->radius, "sphere radius");
+      return std::make_unique<Sphere>(s->center, s->radius);
+    }
+    if (const auto* s = std::get_if<PlaneDesc>(&shape)) {
+      if (glm::length(s->normal) == 0.0) throw Error(loc, "plane normal must be non-zero");
+      return std::make_unique<Plane>(s->normal, s->distance);
+    }
+    if (const auto* s = std::get_if<BoxDesc>(&shape)) return std::make_unique<Box>(s->corner1, s->corner2);
+    if (const auto* s = std::get_if<CylinderDesc>(&shape)) {
+      positive(s->radius, "cylinder radius");
+      if (s->base == s->cap) throw Error(loc, "cylinder base and cap points coincide");
+      return std::make_unique<Cylinder>(s->base, s->cap, s->radius, s->open);
+    }
+    if (const auto* s = std::get_if<ConeDesc>(&shape)) {
+      if (s->base == s->cap) throw Error(loc, "cone base and cap points coincide");
+      if (s->base_radius < 0.0 || s->cap_radius < 0.0 || (s->base_radius == 0.0 && s->cap_radius == 0.0))
+        throw Error(loc, "cone radii must be non-negative and not both zero");
+      return std::make_unique<Cone>(s->base, s->base_radius, s->cap, s->cap_radius, s->open);
+    }
+    if (const auto* s = std::get_if<DiscDesc>(&shape)) {
+      positive(s->radius, "disc radius");
+      if (glm::length(s->normal) == 0.0) throw Error(loc, "disc normal must be non-zero");
+      return std::make_unique<Disc>(s->center, s->normal, s->radius, s->hole_radius);
+    }
+    if (const auto* s = std::get_if<TorusDesc>(&shape)) {
+      positive(s->major, "torus major radius");
+      positive(s->minor, "torus minor radius");
+      return std::make_unique<Torus>(s->major, s->minor);
+    }
+    if (const auto* s = std::get_if<TriangleDesc>(&shape))
+      return std::make_unique<Triangle>(s->p[0], s->p[1], s->p[2]);
+    if (const auto* s = std::get_if<SmoothTriangleDesc>(&shape))
+      return std::make_unique<SmoothTriangle>(s->p[0], s->p[1], s->p[2], s->n[0], s->n[1], s->n[2]);
+    throw Error(loc, "internal: unhandled shape kind");
+  }
+
+  std::unique_ptr<Solid> build_solid(const ObjectDesc& o, const Transform& parent_to_world,
+                                     int inherited_material, int object) const {
+    Transform to_world = o.transform.then(parent_to_world);
+    int material = resolve_material(o.material, inherited_material, o.loc);
+    std::unique_ptr<Solid> solid;
+    if (const auto* csg = std::get_if<CsgDesc>(&o.shape)) {
+      if (csg->children.empty()) throw Error(o.loc, "CSG object without children");
+      std::vector<std::unique_ptr<Solid>> children;
+      for (const ObjectDesc& c : csg->children) {
+        if (std::holds_alternative<MeshRefDesc>(c.shape))
+          throw Error(c.loc, "meshes inside CSG are not supported");
+        children.push_back(build_solid(c, to_world, material, object));
+      }
+      solid = std::make_unique<SolidCsg>(csg_op(csg->op), std::move(children));
+    } else {
+      solid = std::make_unique<SolidLeaf>(make_shape(o.shape, o.loc), to_world, material, object);
+    }
+    if (o.inverse) solid->set_inverted(true);
+    return solid;
+  }
+
+  static SolidCsg::Op csg_op(CsgDesc::Op op) {
+    switch (op) {
+      case CsgDesc::Op::Union: return SolidCsg::Op::Union;
+      case CsgDesc::Op::Merge: return SolidCsg::Op::Merge;
+      case CsgDesc::Op::Intersection: return SolidCsg::Op::Intersection;
+      case CsgDesc::Op::Difference: return SolidCsg::Op::Difference;
+    }
+    return SolidCsg::Op::Union;
+  }
+
+  const SceneDesc& desc_;
+  std::unique_ptr<Scene> scene_;
+  int default_material_ = 0;
+};
+
+std::unique_ptr<Scene> Scene::build(const SceneDesc& desc) { return SceneBuilder(desc).build(); }
+
+}  // namespace lucent
