@@ -13,7 +13,9 @@ namespace {
 // POV-Ray's general-purpose small number for these tests.
 constexpr double kCameraEpsilon = 1.0e-10;
 
-double length_of(const Vec3& v) { return std::sqrt(glm::dot(v, v)); }
+double length_of(const Vec3& v) {
+  return std::sqrt(glm::dot(v, v));
+}
 
 Vec3 normalized(const Vec3& v) {
   double len = length_of(v);
