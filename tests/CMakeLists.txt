@@ -20,4 +20,32 @@ lucent_test_folder(geometry lucent_geometry)
 lucent_test_folder(image lucent_image)
 lucent_test_folder(sampling lucent_sampling)
 lucent_test_folder(render lucent_render)
-lucent_test_folder(reference lucent_render lucent_reference_scenes)
+
+# Reference images: POV-Ray renders reference/scenes/*.pov first (the
+# povray_refs fixture), then tests/reference/ renders each C++ twin and
+# compares. Without povray the fixture is left out and those tests skip.
+find_program(POVRAY_EXECUTABLE povray)
+set(povray_fixture)
+if(POVRAY_EXECUTABLE)
+  add_test(NAME reference_povray_renders
+           COMMAND ${CMAKE_COMMAND} -E env POVRAY=${POVRAY_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR}/reference/render_povray.sh
+                   ${CMAKE_BINARY_DIR}/reference/povray)
+  set_tests_properties(reference_povray_renders PROPERTIES
+                       FIXTURES_SETUP povray_refs LABELS reference TIMEOUT 600)
+  set(povray_fixture FIXTURES_REQUIRED povray_refs)
+else()
+  message(STATUS "povray not found: the reference image tests will skip")
+endif()
+file(GLOB reference_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/test_*.cpp)
+foreach(src ${reference_tests})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE lucent_render lucent_reference_scenes
+                        GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS reference ${povray_fixture})
+endforeach()
