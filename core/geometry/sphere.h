@@ -1,0 +1,49 @@
+// Sphere: POV-Ray's `sphere { center, radius }` as an analytic shape, plus the
+// numerically stable quadratic root finder that the other quadrics (cylinder,
+// cone) share with it.
+#pragma once
+
+#include "core/geometry/shape.h"
+
+namespace lucent {
+
+// Real roots of a t^2 + 2 h t + c = 0 (note the halved linear coefficient h),
+// written in increasing order to roots[]; returns how many (0, 1 or 2).
+// `disc` is the reduced discriminant h^2 - a c, which the caller computes in
+// the most accurate form it has (for a sphere, from the ray's closest approach).
+// |disc| <= tol counts as zero: the ray is tangent and gives one double root.
+// The two distinct roots come from q = -(h + sign(h) sqrt(disc)) as q / a and
+// c / q, so neither suffers cancellation. a may be zero (a linear equation) or
+// negative (a cone); roots that come out non-finite are dropped.
+int stable_quadratic_roots(double a, double h, double c, double disc, double tol, double roots[2]);
+
+// The discriminant h^2 - a c with one rounding error in total (Kahan's method
+// with fused multiply-adds), for callers that have no better geometric form.
+double accurate_discriminant(double a, double h, double c);
+
+// A sphere. Face ids: 0 is the only face.
+// inside(): strictly inside, |p - center| < radius (POV-Ray's Inside_Sphere).
+// uv(): POV-Ray's uv_mapping for spheres: u is the longitude measured from +x
+// towards +z, in [0, 1); v = 0.5 + asin(y) / pi, from 0 at the south pole to 1
+// at the north pole (y up). Both are 0 at the centre itself.
+class Sphere final : public Shape {
+ public:
+  // Throws Error when the radius is negative or not finite. A zero radius is
+  // accepted and is never hit.
+  Sphere(const Vec3& center, double radius);
+
+  void intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossings& out) const override;
+  bool inside(const Vec3& p) const override;
+  Vec3 normal(const Vec3& p, const LocalCrossing& c) const override;
+  Bounds bounds() const override;
+  Vec2 uv(const Vec3& p, const LocalCrossing& c) const override;
+
+  const Vec3& center() const { return center_; }
+  double radius() const { return radius_; }
+
+ private:
+  Vec3 center_;
+  double radius_;
+};
+
+}  // namespace lucent
