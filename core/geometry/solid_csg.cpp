@@ -1,0 +1,124 @@
+// SolidCsg: POV-Ray's union, merge, intersection and difference over Solid
+// children, crossing filters and membership; see solid.h for the semantics.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+
+#include "core/base/error.h"
+#include "core/geometry/solid.h"
+
+namespace lucent {
+
+namespace {
+
+// Bounds widened by a relative hair, so that culling never drops a crossing
+// that lies on the bounds themselves (a box's face, a flat triangle's plane)
+// through rounding in the slab test. Infinite and empty bounds are unchanged.
+Bounds padded(const Bounds& b) {
+  if (b.empty() || !b.finite()) return b;
+  Vec3 size = b.hi - b.lo;
+  Vec3 mag = glm::max(glm::abs(b.lo), glm::abs(b.hi));
+  double pad = 1e-9 * std::max(max_component(size), max_component(mag)) + 1e-300;
+  return {b.lo - Vec3(pad), b.hi + Vec3(pad)};
+}
+
+}  // namespace
+
+SolidCsg::SolidCsg(Op op, std::vector<std::unique_ptr<Solid>> children)
+    : op_(op), children_(std::move(children)) {
+  if (children_.empty()) throw Error("CSG needs at least one child");
+  for (const auto& c : children_) {
+    if (!c) throw Error("CSG child is null");
+  }
+  // POV-Ray parses difference { A B C } as intersection { A inverse B inverse C }.
+  if (op_ == Op::Difference) {
+    for (size_t i = 1; i < children_.size(); ++i) {
+      children_[i]->set_inverted(!children_[i]->inverted());
+    }
+  }
+  child_bounds_.reserve(children_.size());
+  for (const auto& c : children_) child_bounds_.push_back(padded(c->bounds()));
+
+  if (op_ == Op::Union || op_ == Op::Merge) {
+    for (const auto& c : children_) bounds_.extend(c->bounds());
+  } else {
+    // Intersection: the common part. Difference: the first child's, as the
+    // subtracted children are inverted (infinite); one the caller had already
+    // inverted is now plain and limits the result too.
+    bounds_ = Bounds::infinite();
+    for (const auto& c : children_) bounds_ = bounds_.intersected(c->bounds());
+    if (bounds_.empty()) bounds_ = Bounds{};
+  }
+}
+
+Bounds SolidCsg::bounds() const {
+  return inverted_ ? Bounds::infinite() : bounds_;
+}
+
+bool SolidCsg::inside(const Vec3& p) const {
+  bool in;
+  if (op_ == Op::Union || op_ == Op::Merge) {
+    in = std::any_of(children_.begin(), children_.end(),
+                     [&](const std::unique_ptr<Solid>& c) { return c->inside(p); });
+  } else {
+    in = std::all_of(children_.begin(), children_.end(),
+                     [&](const std::unique_ptr<Solid>& c) { return c->inside(p); });
+  }
+  return in != inverted_;
+}
+
+// Which crossings survive. An inverted node behaves as POV-Ray's morphed one:
+// an inverted union or merge is an intersection of inverted children (a
+// crossing survives outside every other child), an inverted intersection is a
+// merge of inverted children (a crossing survives inside every other child).
+SolidCsg::Filter SolidCsg::filter() const {
+  switch (op_) {
+    case Op::Union:
+      return inverted_ ? Filter::OutsideOthers : Filter::KeepAll;
+    case Op::Merge:
+      return Filter::OutsideOthers;
+    case Op::Intersection:
+    case Op::Difference:
+      break;
+  }
+  return Filter::InsideOthers;
+}
+
+bool SolidCsg::keep(size_t child, const Vec3& p, Filter f) const {
+  for (size_t j = 0; j < children_.size(); ++j) {
+    if (j == child) continue;
+    // No shortcut through the child's bounds: they bound its surface, not
+    // always its inside (a disc's inside is a whole half-space).
+    bool in = children_[j]->inside(p);
+    if (f == Filter::OutsideOthers && in) return false;
+    if (f == Filter::InsideOthers && !in) return false;
+  }
+  return true;
+}
+
+void SolidCsg::intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHits& out) const {
+  const Filter f = filter();
+  // Each child appends to `out`; its new crossings are filtered in place, so
+  // nothing beyond `out` itself is needed, whatever the nesting depth.
+  const size_t start = out.size();
+  for (size_t i = 0; i < children_.size(); ++i) {
+    // A child's crossings lie within its bounds (as POV-Ray's Ray_In_Bound).
+    if (!ray_meets_bounds(child_bounds_[i], ray, tmin, tmax)) continue;
+    const size_t first = out.size();
+    children_[i]->intersect_all(ray, tmin, tmax, out);
+    if (f == Filter::KeepAll || children_.size() == 1) continue;
+    size_t write = first;
+    for (size_t r = first; r < out.size(); ++r) {
+      if (keep(i, ray.at(out[r].t), f)) out[write++] = out[r];
+    }
+    out.erase(out.begin() + static_cast<std::ptrdiff_t>(write), out.end());
+  }
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(start), out.end(),
+            [](const SurfaceHit& a, const SurfaceHit& b) { return a.t < b.t; });
+  if (inverted_) {
+    for (size_t r = start; r < out.size(); ++r) out[r].flip = !out[r].flip;
+  }
+}
+
+}  // namespace lucent
