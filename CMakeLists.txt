@@ -24,6 +24,22 @@ add_compile_options(-Wall -Wextra)
 find_package(embree 3.13 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenImageIO REQUIRED)
+# Debian's OpenImageIO 2.4 config names /usr/include/opencv4 even when OpenCV is
+# not installed, and CMake rejects imported targets with missing include dirs:
+# keep only the folders that exist.
+foreach(prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(oiio_dirs OpenImageIO::OpenImageIO ${prop})
+  if(oiio_dirs)
+    set(oiio_kept)
+    foreach(d ${oiio_dirs})
+      if(EXISTS "${d}")
+        list(APPEND oiio_kept "${d}")
+      endif()
+    endforeach()
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${prop} "${oiio_kept}")
+  endif()
+endforeach()
+find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(glm QUIET)
 

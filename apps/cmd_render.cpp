@@ -84,8 +84,12 @@ void print_stats(const RenderStats& s, const std::string& output) {
               (unsigned long long)s.shadow_rays);
   std::printf("  saved        %llu by adc_bailout, %llu at max_trace_level\n",
               (unsigned long long)s.adc_saved, (unsigned long long)s.depth_limited);
-  std::printf("  samples      %.3f per pixel, %llu pixels supersampled\n", s.samples_per_pixel(),
-              (unsigned long long)s.supersampled_pixels);
+  std::printf("  samples      %.3f camera rays per pixel, %llu pixels supersampled\n",
+              s.samples_per_pixel(), (unsigned long long)s.supersampled_pixels);
+  if (s.aa_samples)
+    std::printf("  as POV-Ray   Pixels %llu, Samples %llu, Smpls/Pxl %.2f\n",
+                (unsigned long long)(s.camera_rays - s.aa_samples), (unsigned long long)s.aa_samples,
+                s.pov_samples_per_pixel());
   std::printf("  speed        %.2f Mrays/s\n", s.mrays_per_second());
 }
 
@@ -106,6 +110,8 @@ nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o) {
           {"depth_limited", s.depth_limited},
           {"samples_per_pixel", s.samples_per_pixel()},
           {"supersampled_pixels", s.supersampled_pixels},
+          {"pov_pixels", s.camera_rays - s.aa_samples},
+          {"pov_samples", s.aa_samples},
           {"mrays_per_second", s.mrays_per_second()}};
 }
 

@@ -16,8 +16,8 @@ struct SourceLoc {
   std::string str() const {
     if (!known()) return "<builtin>";
     std::string s = file.empty() ? std::string("<input>") : file;
-    if (line > 0) s += ":" + std::to_string(line);
-    if (column > 0) s += ":" + std::to_string(column);
+    if (line > 0) s.append(":").append(std::to_string(line));
+    if (column > 0) s.append(":").append(std::to_string(column));
     return s;
   }
 };

@@ -4,6 +4,7 @@
 #include "core/render/renderer.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -52,8 +53,8 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderS
   Camera camera(scene->camera(), w, h);
   WhittedIntegrator integrator(*scene, settings.max_depth);
 
-  const int blocks_x = (w + bs - 1) / bs, blocks_y = (h + bs - 1) / bs;
-  const int block_count = blocks_x * blocks_y;
+  const std::vector<BlockRect> blocks = make_blocks(w, h, bs);
+  const int block_count = int(blocks.size());
   std::atomic<int> blocks_done{0};
   std::mutex merge_mutex;
   RayCounters totals;
@@ -62,14 +63,14 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderS
   auto last_progress = Clock::now();
 
   int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
+  // Allow more workers than cores when asked (the determinism tests do).
+  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
   tbb::task_arena arena(threads);
   auto t_render = Clock::now();
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, block_count, 1), [&](const tbb::blocked_range<int>& r) {
       for (int b = r.begin(); b < r.end(); ++b) {
-        BlockRect rect{(b % blocks_x) * bs, (b / blocks_x) * bs, 0, 0};
-        rect.x1 = std::min(w, rect.x0 + bs);
-        rect.y1 = std::min(h, rect.y0 + bs);
+        const BlockRect& rect = blocks[size_t(b)];
         RayCounters counters;
         SamplerCounts samples;
         TraceSampleFn trace = [&](double fx, double fy) {
@@ -79,8 +80,7 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderS
         {
           std::lock_guard<std::mutex> lock(merge_mutex);
           totals += counters;
-          sample_totals.camera_samples += samples.camera_samples;
-          sample_totals.supersampled_pixels += samples.supersampled_pixels;
+          sample_totals += samples;
         }
         int done = ++blocks_done;
         if (settings.progress) {
@@ -106,6 +106,7 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderS
     st.adc_saved = totals.adc_saved;
     st.depth_limited = totals.depth_limited;
     st.supersampled_pixels = sample_totals.supersampled_pixels;
+    st.aa_samples = sample_totals.aa_samples;
     st.width = w;
     st.height = h;
     st.threads = threads;

@@ -19,7 +19,7 @@ struct RenderSettings {
   int max_depth = -1;  // -1: the scene's max_trace_level
   int threads = 0;     // 0: all cores
   uint64_t seed = 0;
-  // Called now and then from the calling thread with the fraction done (0..1).
+  // Called now and then, from one worker at a time, with the fraction done (0..1).
   std::function<void(double)> progress;
 };
 
@@ -33,10 +33,17 @@ struct RenderStats {
   uint64_t adc_saved = 0;       // rays not traced because their weight fell below adc_bailout
   uint64_t depth_limited = 0;   // rays not traced because max_trace_level was reached
   uint64_t supersampled_pixels = 0;
+  // Adaptive AA only: POV-Ray's "Samples" (grid samples). POV-Ray's "Pixels"
+  // is camera_rays - aa_samples and its "Smpls/Pxl" their ratio.
+  uint64_t aa_samples = 0;
   int width = 0, height = 0, threads = 0;
 
   uint64_t total_rays() const { return camera_rays + reflected_rays + refracted_rays + shadow_rays; }
   double samples_per_pixel() const { return width && height ? double(camera_rays) / (double(width) * height) : 0.0; }
+  double pov_samples_per_pixel() const {
+    uint64_t pixels = camera_rays - aa_samples;
+    return pixels ? double(aa_samples) / double(pixels) : 0.0;
+  }
   double mrays_per_second() const { return seconds > 0 ? total_rays() / seconds * 1e-6 : 0.0; }
 };
 

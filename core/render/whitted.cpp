@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/math/ray_offset.h"
+#include "core/render/optics.h"
 
 namespace lucent {
 
@@ -217,6 +218,10 @@ Color WhittedIntegrator::shadow_filter(const Vec3& origin, const LightSample& ls
                                        const InteriorStack& interiors, RayCounters& c) const {
   Color color = ls.color;
   Ray r{origin, ls.direction};
+  // The shadow ray starts in the lit point's interiors and toggles each
+  // interior it crosses; fade applies over the stretch inside one (POV-Ray's
+  // ComputeShadowTexture and ComputeShadowMedia).
+  InteriorStack inside = interiors;
   double remaining = ls.distance * (1.0 - 1e-9);
   for (int crossings = 0; crossings < 256; ++crossings) {
     ++c.shadow;
@@ -228,11 +233,10 @@ Color WhittedIntegrator::shadow_filter(const Vec3& origin, const LightSample& ls
     ColorFT cp = m.pigment.eval(sp.point);
     if (std::fabs(cp.filter) + std::fabs(cp.transmit) < adc_bailout_) return Color(0.0);
     color *= filter_color(cp);
-    // POV-Ray attenuates by an interior's fade only when the lit point's own
-    // ray was inside it (the shadow ray inherits that ray's interiors).
     InteriorRef self{hit.object, &m};
-    if (interiors.contains(self)) color *= fade(m.interior, hit.t);
+    if (inside.contains(self) && m.interior.fade_power > 0.0) color *= fade(m.interior, hit.t);
     if (near_black(color)) return Color(0.0);
+    if (inside.empty() || !inside.remove(self)) inside.push(self);
     Vec3 through = glm::dot(sp.geometric_normal, r.direction) > 0.0 ? sp.geometric_normal
                                                                      : -sp.geometric_normal;
     r.origin = spawn_origin(sp, through, r);
@@ -254,14 +258,11 @@ bool WhittedIntegrator::refract(const Ray& ray, const AccelHit& hit, const Surfa
     out = trace(nray, RayKind::Refracted, next, true, c);
     return false;
   }
-  double cos_i = -glm::dot(ray.direction, n);
-  double k = 1.0 + eta * eta * (cos_i * cos_i - 1.0);
-  if (k < 0.0) {
+  if (!refract_direction(ray.direction, n, eta, nray.direction)) {
     // Total internal reflection: the reflected ray carries the transmitted weight.
     out = reflect(ray, sp, n, path, weight, c);
     return true;
   }
-  nray.direction = glm::normalize(eta * ray.direction + (eta * cos_i - std::sqrt(k)) * n);
   ++c.refracted;
   out = trace(nray, RayKind::Refracted, next, false, c);
   return false;
@@ -269,7 +270,7 @@ bool WhittedIntegrator::refract(const Ray& ray, const AccelHit& hit, const Surfa
 
 SampleColor WhittedIntegrator::reflect(const Ray& ray, const SurfacePoint& sp, const Vec3& n,
                                        const Path& path, double weight, RayCounters& c) const {
-  Vec3 r = glm::normalize(ray.direction - 2.0 * glm::dot(ray.direction, n) * n);
+  Vec3 r = reflect_direction(ray.direction, n);
   ++c.reflected;
   Path next{weight, path.level, path.interiors};
   return trace({spawn_origin(sp, n, ray), r}, RayKind::Reflected, next, false, c);

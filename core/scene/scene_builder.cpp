@@ -148,7 +148,7 @@ class SceneBuilder {
     if (const auto* s = std::get_if<TriangleDesc>(&shape))
       return std::make_unique<Triangle>(s->p[0], s->p[1], s->p[2]);
     if (const auto* s = std::get_if<SmoothTriangleDesc>(&shape))
-      return std::make_unique<SmoothTriangle>(s->p[0], s->p[1], s->p[2], s->n[0], s->n[1], s->n[2]);
+      return std::make_unique<SmoothTriangle>(s->p[0], s->n[0], s->p[1], s->n[1], s->p[2], s->n[2]);
     throw Error(loc, "internal: unhandled shape kind");
   }
 

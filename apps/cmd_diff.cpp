@@ -1,0 +1,251 @@
+// `lucent diff A B`: compares two images and reports error statistics (text or
+// JSON), optionally writes an error heatmap, and fails (exit 1) on thresholds.
+// Exit codes: 0 ok, 1 a --fail-* test failed, 2 bad arguments or files.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "core/image/image_io.h"
+#include "core/image/image_metrics.h"
+
+namespace lucent::cli {
+
+namespace {
+
+const char* kDiffUsage =
+    "usage: lucent diff A B [options]\n"
+    "Compares images A and B (R, G, B on 0..1 values; any format OpenImageIO reads).\n"
+    "  --json                 print the results as one JSON object\n"
+    "  --heatmap OUT          write a heatmap of the per-pixel largest error\n"
+    "  --heatmap-scale S      error (in 1/255 units) shown as white; default 16\n"
+    "  --fail-psnr DB         exit 1 if PSNR < DB (identical images pass)\n"
+    "  --fail-fraction F      exit 1 if more than fraction F of the R, G, B values\n"
+    "                         differ by more than the threshold\n"
+    "  --fail-threshold T     that threshold in 1/255 units; default 1\n"
+    "  --help                 show this help\n"
+    "Exit status: 0 ok, 1 a --fail-* test failed, 2 bad arguments or unreadable files.\n";
+
+struct DiffArgs {
+  std::string a, b;
+  bool json = false;
+  std::string heatmap;
+  double heatmap_scale = 16.0;
+  std::optional<double> fail_psnr;
+  std::optional<double> fail_fraction;
+  std::optional<double> fail_threshold;
+};
+
+// A bad command line or file: reported on one line, exit status 2.
+struct UsageError {
+  std::string message;
+};
+
+double parse_number(const std::string& option, const std::string& text) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw UsageError{option + " needs a number, not '" + text + "'"};
+  return v;
+}
+
+DiffArgs parse_args(const Args& args, bool& help) {
+  DiffArgs d;
+  std::vector<std::string> positional;
+  for (size_t i = 0; i < args.size(); ++i) {
+    std::string opt = args[i], value;
+    bool has_inline = false;
+    if (opt.rfind("--", 0) == 0 && opt.find('=') != std::string::npos) {
+      value = opt.substr(opt.find('=') + 1);
+      opt = opt.substr(0, opt.find('='));
+      has_inline = true;
+    }
+    auto next = [&]() -> std::string {
+      if (has_inline) return value;
+      if (i + 1 >= args.size()) throw UsageError{opt + " needs a value"};
+      return args[++i];
+    };
+    if (opt == "--help" || opt == "-h") {
+      help = true;
+      return d;
+    } else if (opt == "--json") {
+      d.json = true;
+    } else if (opt == "--heatmap") {
+      d.heatmap = next();
+      if (d.heatmap.empty()) throw UsageError{"--heatmap needs a file name"};
+    } else if (opt == "--heatmap-scale") {
+      d.heatmap_scale = parse_number(opt, next());
+      if (d.heatmap_scale <= 0.0) throw UsageError{"--heatmap-scale must be positive"};
+    } else if (opt == "--fail-psnr") {
+      d.fail_psnr = parse_number(opt, next());
+    } else if (opt == "--fail-fraction") {
+      d.fail_fraction = parse_number(opt, next());
+      if (*d.fail_fraction < 0.0 || *d.fail_fraction > 1.0)
+        throw UsageError{"--fail-fraction must be between 0 and 1"};
+    } else if (opt == "--fail-threshold") {
+      d.fail_threshold = parse_number(opt, next());
+      if (*d.fail_threshold < 0.0) throw UsageError{"--fail-threshold must not be negative"};
+    } else if (opt.size() > 1 && opt[0] == '-') {
+      throw UsageError{"unknown option '" + opt + "'"};
+    } else {
+      positional.push_back(args[i]);
+    }
+  }
+  if (positional.size() != 2)
+    throw UsageError{"expected two images (A B), got " + std::to_string(positional.size())};
+  if (d.fail_threshold && !d.fail_fraction)
+    throw UsageError{"--fail-threshold only applies with --fail-fraction"};
+  d.a = positional[0];
+  d.b = positional[1];
+  return d;
+}
+
+// True when `out` names the same file as `input` (after resolving links).
+bool same_file(const std::string& out, const std::string& input) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(out, ec) && fs::equivalent(out, input, ec)) return true;
+  fs::path o = fs::weakly_canonical(out, ec);
+  if (ec) return false;
+  fs::path i = fs::weakly_canonical(input, ec);
+  return !ec && o == i;
+}
+
+void print_text(const DiffArgs& d, const ImageDiff& r) {
+  auto ch = [](const std::array<double, 3>& v) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(R %.6f  G %.6f  B %.6f)", v[0], v[1], v[2]);
+    return std::string(buf);
+  };
+  std::printf("A: %s\nB: %s\nsize: %dx%d\n", d.a.c_str(), d.b.c_str(), r.width, r.height);
+  std::printf("RMSE:            %.8f\n", r.rmse);
+  if (r.psnr)
+    std::printf("PSNR:            %.4f dB\n", *r.psnr);
+  else
+    std::printf("PSNR:            inf (identical)\n");
+  std::printf("mean abs error:  %.8f\n", r.mean_abs);
+  if (r.max_x >= 0)
+    std::printf("max abs error:   %.8f (%.2f/255) at x=%d y=%d\n", r.max_abs, r.max_abs * 255.0,
+                r.max_x, r.max_y);
+  else
+    std::printf("max abs error:   0\n");
+  double total = double(r.width) * double(r.height);
+  std::printf("differing px:    %lld of %.0f (%.4f%%)\n", (long long)r.differing_pixels, total,
+              100.0 * double(r.differing_pixels) / total);
+  std::printf("over 1/255:      %.6f %s\n", r.frac_over_1, ch(r.frac_over_1_channels).c_str());
+  std::printf("over 2/255:      %.6f %s\n", r.frac_over_2, ch(r.frac_over_2_channels).c_str());
+  std::printf("SSIM:            %.6f %s\n", r.ssim, ch(r.ssim_channels).c_str());
+}
+
+nlohmann::json to_json(const DiffArgs& d, const ImageDiff& r) {
+  nlohmann::json j;
+  j["rmse"] = r.rmse;
+  j["psnr"] = r.psnr ? nlohmann::json(*r.psnr) : nlohmann::json(nullptr);
+  j["mean_abs"] = r.mean_abs;
+  j["max_abs"] = r.max_abs;
+  j["frac_over_1"] = r.frac_over_1;
+  j["frac_over_2"] = r.frac_over_2;
+  j["ssim"] = r.ssim;
+  j["max_x"] = r.max_x >= 0 ? nlohmann::json(r.max_x) : nlohmann::json(nullptr);
+  j["max_y"] = r.max_y >= 0 ? nlohmann::json(r.max_y) : nlohmann::json(nullptr);
+  j["differing_pixels"] = r.differing_pixels;
+  j["width"] = r.width;
+  j["height"] = r.height;
+  j["frac_over_1_channels"] = r.frac_over_1_channels;
+  j["frac_over_2_channels"] = r.frac_over_2_channels;
+  j["ssim_channels"] = r.ssim_channels;
+  j["a"] = d.a;
+  j["b"] = d.b;
+  return j;
+}
+
+int run_diff(const DiffArgs& d) {
+  Image a, b;
+  ImageDiff r;
+  try {
+    a = read_image(d.a);
+    b = read_image(d.b);
+    r = compare_images(a, b);
+  } catch (const Error& e) {
+    throw UsageError{e.what()};
+  }
+
+  std::vector<std::string> failures;
+  if (d.fail_psnr && r.psnr && *r.psnr < *d.fail_psnr) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "PSNR %.4f dB is below %g dB", *r.psnr, *d.fail_psnr);
+    failures.push_back(buf);
+  }
+  std::optional<double> frac;
+  double threshold = d.fail_threshold.value_or(1.0);
+  if (d.fail_fraction) {
+    frac = fraction_over(a, b, threshold);
+    if (*frac > *d.fail_fraction) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "fraction %.6f of values over %g/255 exceeds %g", *frac,
+                    threshold, *d.fail_fraction);
+      failures.push_back(buf);
+    }
+  }
+
+  if (!d.heatmap.empty()) {
+    if (same_file(d.heatmap, d.a) || same_file(d.heatmap, d.b))
+      throw UsageError{"refusing to write the heatmap over an input: " + d.heatmap};
+    try {
+      write_image(d.heatmap, diff_heatmap(a, b, d.heatmap_scale / 255.0));
+    } catch (const Error& e) {
+      throw UsageError{e.what()};
+    }
+  }
+
+  if (d.json) {
+    nlohmann::json j = to_json(d, r);
+    if (frac) {
+      j["fail_threshold"] = threshold;
+      j["frac_over_threshold"] = *frac;
+    }
+    if (!d.heatmap.empty()) j["heatmap"] = d.heatmap;
+    j["failures"] = failures;
+    j["pass"] = failures.empty();
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    print_text(d, r);
+    if (frac) std::printf("over %g/255 (--fail-threshold): %.6f\n", threshold, *frac);
+    if (!d.heatmap.empty())
+      std::printf("heatmap:         %s (white = %g/255)\n", d.heatmap.c_str(), d.heatmap_scale);
+    for (const std::string& f : failures) std::printf("FAIL: %s\n", f.c_str());
+  }
+  std::fflush(stdout);
+  return failures.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+int cmd_diff(const Args& args) {
+  try {
+    bool help = false;
+    DiffArgs d = parse_args(args, help);
+    if (help) {
+      std::fputs(kDiffUsage, stdout);
+      return 0;
+    }
+    return run_diff(d);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "lucent diff: %s\n", e.message.c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lucent diff: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace lucent::cli
