@@ -1,0 +1,119 @@
+// Drives the built `lucent render`: the demo scene, statistics JSON, output
+// formats, and the promises about bad input (one-line error, non-zero exit,
+// nothing the user owns overwritten). Skipped when the binary is not built.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/image/image_io.h"
+#include "tests/image/image_test_util.h"
+
+namespace lucent {
+namespace {
+
+namespace fs = test::fs;
+const std::string kLucent = LUCENT_BINARY_DIR "/bin/lucent";
+
+struct CliRun {
+  int status;
+  std::string out, err;
+};
+
+class RenderCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(kLucent)) GTEST_SKIP() << kLucent << " is not built";
+  }
+  CliRun run(const std::string& args) const {
+    std::string cmd = "cd " + test::shell_quote(dir_.path().string()) + " && " +
+                      test::shell_quote(kLucent) + " " + args + " > out.txt 2> err.txt";
+    return {test::run_shell(cmd), test::read_bytes(dir_.file("out.txt")),
+            test::read_bytes(dir_.file("err.txt"))};
+  }
+  static int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
+
+  test::ScratchDir dir_{"rendercli"};
+};
+
+TEST_F(RenderCli, DemoSceneWithStatistics) {
+  CliRun r = run("render --demo -o demo.png --width 64 --height 48 --stats-json stats.json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  Image img = read_image(dir_.file("demo.png"));
+  EXPECT_EQ(img.width, 64);
+  EXPECT_EQ(img.height, 48);
+  EXPECT_NE(r.out.find("Mrays/s"), std::string::npos);
+  EXPECT_NE(r.out.find("shadow"), std::string::npos);
+  nlohmann::json js = nlohmann::json::parse(test::read_bytes(dir_.file("stats.json")));
+  EXPECT_EQ(js["rays"]["camera"].get<int>(), 64 * 48);
+  EXPECT_GT(js["rays"]["shadow"].get<int>(), 0);
+  EXPECT_GT(js["mrays_per_second"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(js["samples_per_pixel"].get<double>(), 1.0);
+}
+
+TEST_F(RenderCli, NoSceneRendersTheDemoAndSaysSo) {
+  CliRun r = run("render -o d.png --width 16 --height 12 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("demo"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_.file("d.png")));
+  EXPECT_TRUE(r.out.empty());  // --quiet
+}
+
+TEST_F(RenderCli, ExrIsLinearAndSpp) {
+  CliRun r = run("render --demo -o d.exr --width 16 --height 12 --spp 4 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  Image img = read_image(dir_.file("d.exr"));
+  EXPECT_EQ(img.width, 16);
+  float maxv = 0.0f;
+  for (float v : img.pixels) maxv = std::max(maxv, v);
+  EXPECT_GT(maxv, 0.0f);
+}
+
+TEST_F(RenderCli, BadArgumentsGiveOneLineErrors) {
+  for (const char* args : {"render --demo -o x.png --width 0", "render --demo -o x.png --width abc",
+                           "render --demo -o x.png --aa sometimes", "render --demo -o x.png --bogus",
+                           "render --demo", "render --demo -o x.png --spp", "frobnicate"}) {
+    CliRun r = run(args);
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_FALSE(fs::exists(dir_.file("x.png"))) << args;
+    if (std::string(args) != "frobnicate") {
+      EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    }
+  }
+}
+
+TEST_F(RenderCli, MissingSceneFileIsAnError) {
+  CliRun r = run("render no_such_scene.pov -o x.png");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no_such_scene.pov"), std::string::npos);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+}
+
+TEST_F(RenderCli, UnwritableOutputKeepsNothingHalfWritten) {
+  CliRun r = run("render --demo -o no_such_dir/x.png --width 8 --height 8 --quiet");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no_such_dir/x.png"), std::string::npos);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  // An existing good image survives a failed render (bad option after it).
+  ASSERT_EQ(run("render --demo -o keep.png --width 8 --height 8 --quiet").status, 0);
+  std::string before = test::read_bytes(dir_.file("keep.png"));
+  EXPECT_NE(run("render --builtin no_such_scene -o keep.png --quiet").status, 0);
+  EXPECT_EQ(test::read_bytes(dir_.file("keep.png")), before);
+  EXPECT_EQ(dir_.entries(), (std::vector<std::string>{"err.txt", "keep.png", "out.txt"}));
+}
+
+TEST_F(RenderCli, NeverWritesOverTheSceneFile) {
+  test::write_bytes(dir_.file("scene.pov"), "sphere { 0, 1 }\n");
+  CliRun r = run("render scene.pov -o scene.pov");
+  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(test::read_bytes(dir_.file("scene.pov")), "sphere { 0, 1 }\n");
+}
+
+TEST_F(RenderCli, ListsBuiltinScenes) {
+  CliRun r = run("render --list-builtins");
+  ASSERT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("demo"), std::string::npos);
+  EXPECT_NE(r.out.find("checker_mirror_d3"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lucent
