@@ -153,8 +153,9 @@ SampleColor WhittedIntegrator::shade(const Ray& ray, const AccelHit& hit, const 
   // traced the reflected ray).
   if (!tir && (reflec.r != 0.0 || reflec.g != 0.0 || reflec.b != 0.0)) {
     Color r = Color(reflect(ray, sp, n, path, reflect_weight, c));
+    // POV-Ray raises the reflected colour to 1/exponent (it stores the inverse).
     if (f.reflection_exponent != 1.0)
-      r = glm::pow(glm::max(r, Color(0.0)), Color(f.reflection_exponent));
+      r = glm::pow(glm::max(r, Color(0.0)), Color(1.0 / f.reflection_exponent));
     result += reflec * r;
   }
   return SampleColor(result, transmit);

@@ -67,7 +67,7 @@ struct FinishDesc {
   Color reflection_min{0.0};
   Color reflection_max{0.0};
   double reflection_falloff = 1.0;
-  double reflection_exponent = 1.0;
+  double reflection_exponent = 1.0;  // as written: the reflected colour is raised to 1/exponent
   double reflection_metallic = 0.0;
   bool reflection_fresnel = false;
   bool conserve_energy = false;

@@ -22,6 +22,7 @@ SceneDesc make_checker_mirror_d6_scene();
 SceneDesc make_glass_tir_scene();
 SceneDesc make_csg_difference_merge_scene();
 SceneDesc make_spot_fade_lights_scene();
+SceneDesc make_object_flags_scene();
 SceneDesc make_shapes_rotated_scene();
 SceneDesc make_triangle_mesh_scene();
 

@@ -111,6 +111,15 @@ class Finish {
     f_.diffuse = d;
     return *this;
   }
+  Finish& emission(double e) {
+    f_.emission = Color(e);
+    return *this;
+  }
+  // `reflection { ... metallic M }`.
+  Finish& reflection_metallic(double m) {
+    f_.reflection_metallic = m;
+    return *this;
+  }
   Finish& brilliance(double b) {
     f_.brilliance = b;
     return *this;
