@@ -1,5 +1,6 @@
 // Reference image tests: renders the C++ twin of every reference .pov scene
-// with one centre sample per pixel (POV-Ray -A), writes it beside POV-Ray's own
+// with one centre sample per pixel (POV-Ray -A) and with adaptive
+// antialiasing (+A0.3 +AM1 +R3 -J), writes it beside POV-Ray's own
 // render (made by reference/render_povray.sh, the `reference_povray_renders`
 // CTest fixture), with an error heatmap, and requires PSNR >= 40 dB against it.
 // Without POV-Ray's images the tests skip, saying why.
@@ -59,52 +60,66 @@ std::string format_diff(const ImageDiff& d) {
   return buf;
 }
 
-class ReferenceImage : public ::testing::TestWithParam<std::string> {};
+class ReferenceImage : public ::testing::TestWithParam<std::string> {
+ protected:
+  // Renders the twin with `aa` and compares it with POV-Ray's `<name><suffix>.png`.
+  void compare_with_povray(const AaSettings& aa, const std::string& suffix) {
+    const std::string& name = GetParam();
+    const BuiltinScene* scene = find_builtin_scene(name);
+    ASSERT_NE(scene, nullptr) << name;
+    const fs::path dir = povray_dir();
+    const fs::path pov_png = dir / (name + suffix + ".png");
+    if (!fs::exists(pov_png))
+      GTEST_SKIP() << "no POV-Ray reference " << pov_png.string()
+                   << " (run reference/render_povray.sh, or ctest, whose "
+                      "reference_povray_renders fixture makes it; it needs povray)";
+    SceneDesc desc = scene->build();
+    RenderSettings settings;
+    settings.width = kWidth;
+    settings.height = kHeight;
+    settings.aa = aa;
+    RenderStats stats;
+    Film film = render_scene(desc, settings, &stats);
+    ASSERT_EQ(film.width(), kWidth);
+    ASSERT_EQ(film.height(), kHeight);
+    // Write ours as POV-Ray writes its PNGs, and compare what the files hold.
+    const fs::path ours_png = dir / (name + suffix + "_lucent.png");
+    write_image(ours_png.string(), film_to_image(film));
+    Image ours = read_image(ours_png.string());
+    Image theirs = read_image(pov_png.string());
+    ASSERT_TRUE(ours.same_size(theirs))
+        << "POV-Ray image is " << theirs.size_str() << ", ours " << ours.size_str();
+    const fs::path heat_png = dir / (name + suffix + "_diff.png");
+    write_image(heat_png.string(), diff_heatmap(theirs, ours, kHeatmapScale));
+    ImageDiff diff = compare_images(theirs, ours);
+    std::printf("[ reference ] %-26s %s; render %.3f s, %.2f M rays\n", (name + suffix).c_str(),
+                format_diff(diff).c_str(), stats.seconds, stats.total_rays() * 1e-6);
+    RecordProperty("psnr", diff.psnr ? std::to_string(*diff.psnr) : "inf");
+    RecordProperty("render_seconds", std::to_string(stats.seconds));
+    if (diff.identical()) return;
+    EXPECT_GE(*diff.psnr, kMinPsnr) << name << suffix << ": " << format_diff(diff)
+                                    << "\n  POV-Ray: " << pov_png.string()
+                                    << "\n  Lucent:  " << ours_png.string()
+                                    << "\n  heatmap: " << heat_png.string();
+  }
+};
 
+// POV-Ray -A: one sample at each pixel centre.
 TEST_P(ReferenceImage, MatchesPovRayWithoutAntialiasing) {
-  const std::string& name = GetParam();
-  const BuiltinScene* scene = find_builtin_scene(name);
-  ASSERT_NE(scene, nullptr) << name;
+  AaSettings aa;
+  aa.mode = AaSettings::Mode::None;
+  compare_with_povray(aa, "");
+}
 
-  const fs::path dir = povray_dir();
-  const fs::path pov_png = dir / (name + ".png");
-  if (!fs::exists(pov_png))
-    GTEST_SKIP() << "no POV-Ray reference " << pov_png.string()
-                 << " (run reference/render_povray.sh, or ctest, whose "
-                    "reference_povray_renders fixture makes it; it needs povray)";
-
-  SceneDesc desc = scene->build();
-  RenderSettings settings;
-  settings.width = kWidth;
-  settings.height = kHeight;
-  settings.aa.mode = AaSettings::Mode::None;
-  RenderStats stats;
-  Film film = render_scene(desc, settings, &stats);
-  ASSERT_EQ(film.width(), kWidth);
-  ASSERT_EQ(film.height(), kHeight);
-
-  // Write ours as POV-Ray writes its PNGs, and compare what the files hold.
-  const fs::path ours_png = dir / (name + "_lucent.png");
-  write_image(ours_png.string(), film_to_image(film));
-  Image ours = read_image(ours_png.string());
-  Image theirs = read_image(pov_png.string());
-  ASSERT_TRUE(ours.same_size(theirs))
-      << "POV-Ray image is " << theirs.size_str() << ", ours " << ours.size_str();
-
-  const fs::path heat_png = dir / (name + "_diff.png");
-  write_image(heat_png.string(), diff_heatmap(theirs, ours, kHeatmapScale));
-
-  ImageDiff diff = compare_images(theirs, ours);
-  std::printf("[ reference ] %-22s %s; render %.3f s, %.2f M rays\n", name.c_str(),
-              format_diff(diff).c_str(), stats.seconds, stats.total_rays() * 1e-6);
-  RecordProperty("psnr", diff.psnr ? std::to_string(*diff.psnr) : "inf");
-  RecordProperty("render_seconds", std::to_string(stats.seconds));
-
-  if (diff.identical()) return;
-  EXPECT_GE(*diff.psnr, kMinPsnr) << name << ": " << format_diff(diff)
-                                  << "\n  POV-Ray: " << pov_png.string()
-                                  << "\n  Lucent:  " << ours_png.string()
-                                  << "\n  heatmap: " << heat_png.string();
+// POV-Ray +A0.3 +AM1 +R3 -J: adaptive supersampling method 1, which makes the
+// same sample decisions in both renderers.
+TEST_P(ReferenceImage, MatchesPovRayWithAdaptiveAntialiasing) {
+  AaSettings aa;
+  aa.mode = AaSettings::Mode::Adaptive;
+  aa.threshold = 0.3;
+  aa.depth = 3;
+  aa.jitter = false;
+  compare_with_povray(aa, "_aa");
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceImage, ::testing::ValuesIn(reference_names()),
