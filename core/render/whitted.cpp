@@ -70,13 +70,14 @@ SampleColor WhittedIntegrator::trace(const Ray& ray, RayKind kind, const Path& p
   return shade(ray, hit, next, c);
 }
 
-Vec3 WhittedIntegrator::spawn_origin(const SurfacePoint& sp, const Vec3& side,
+Vec3 WhittedIntegrator::spawn_origin(const SurfacePoint& sp, const Vec3& direction,
                                      const Ray& parent) const {
-  if (sp.on_mesh) {
-    Vec3 ng = glm::dot(sp.geometric_normal, side) >= 0.0 ? sp.geometric_normal : -sp.geometric_normal;
-    return offset_ray_origin_float(sp.point, ng);
-  }
-  return offset_ray_origin_double(sp.point, side, parent.origin);
+  // Offset to the side of the *geometric* surface the new ray leaves by: with
+  // interpolated normals the shading normal can lie on the other side.
+  Vec3 g = glm::dot(sp.geometric_normal, direction) >= 0.0 ? sp.geometric_normal
+                                                            : -sp.geometric_normal;
+  if (sp.on_mesh) return offset_ray_origin_float(sp.point, g);
+  return offset_ray_origin_double(sp.point, g, parent.origin);
 }
 
 SampleColor WhittedIntegrator::shade(const Ray& ray, const AccelHit& hit, const Path& path,
@@ -169,7 +170,6 @@ Color WhittedIntegrator::direct_light(const SurfacePoint& sp, const Vec3& n, con
   bool double_illuminate = scene_.objects()[size_t(sp.object)].flags.double_illuminate;
   const Vec3& d = ray.direction;
   Color total(0.0);
-  Vec3 front = spawn_origin(sp, n, ray);
   for (const Light& light : scene_.lights()) {
     LightSample ls = light.sample(sp.point);
     if (near_black(ls.color)) continue;
@@ -181,9 +181,7 @@ Color WhittedIntegrator::direct_light(const SurfacePoint& sp, const Vec3& n, con
     }
     Color cl = ls.color;
     if (!light.shadowless()) {
-      // Lights behind the surface (double_illuminate, diffuse_back) are seen from its back.
-      Vec3 origin = cos_light >= 0.0 ? front : spawn_origin(sp, -n, ray);
-      cl = shadow_filter(origin, ls, interiors, c);
+      cl = shadow_filter(spawn_origin(sp, ls.direction, ray), ls, interiors, c);
       if (near_black(cl)) continue;
     }
     double diffuse = backside ? f.diffuse_back : f.diffuse;
@@ -238,9 +236,7 @@ Color WhittedIntegrator::shadow_filter(const Vec3& origin, const LightSample& ls
     if (inside.contains(self) && m.interior.fade_power > 0.0) color *= fade(m.interior, hit.t);
     if (near_black(color)) return Color(0.0);
     if (inside.empty() || !inside.remove(self)) inside.push(self);
-    Vec3 through = glm::dot(sp.geometric_normal, r.direction) > 0.0 ? sp.geometric_normal
-                                                                     : -sp.geometric_normal;
-    r.origin = spawn_origin(sp, through, r);
+    r.origin = spawn_origin(sp, r.direction, r);
     remaining -= hit.t;
     if (remaining <= 0.0) return color;
   }
@@ -252,8 +248,9 @@ bool WhittedIntegrator::refract(const Ray& ray, const AccelHit& hit, const Surfa
                                 SampleColor& out, RayCounters& c) const {
   Path next{weight, path.level, path.interiors};
   double eta = next.interiors.cross(InteriorRef{hit.object, sp.material});
-  Ray nray{spawn_origin(sp, -n, ray), ray.direction};
+  Ray nray{{}, ray.direction};
   if (std::fabs(eta - 1.0) < kEpsilon) {
+    nray.origin = spawn_origin(sp, nray.direction, ray);
     // Same index on both sides: the ray continues without using a trace level.
     ++c.refracted;
     out = trace(nray, RayKind::Refracted, next, true, c);
@@ -264,6 +261,7 @@ bool WhittedIntegrator::refract(const Ray& ray, const AccelHit& hit, const Surfa
     out = reflect(ray, sp, n, path, weight, c);
     return true;
   }
+  nray.origin = spawn_origin(sp, nray.direction, ray);
   ++c.refracted;
   out = trace(nray, RayKind::Refracted, next, false, c);
   return false;
@@ -274,7 +272,7 @@ SampleColor WhittedIntegrator::reflect(const Ray& ray, const SurfacePoint& sp, c
   Vec3 r = reflect_direction(ray.direction, n);
   ++c.reflected;
   Path next{weight, path.level, path.interiors};
-  return trace({spawn_origin(sp, n, ray), r}, RayKind::Reflected, next, false, c);
+  return trace({spawn_origin(sp, r, ray), r}, RayKind::Reflected, next, false, c);
 }
 
 }  // namespace lucent

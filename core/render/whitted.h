@@ -45,7 +45,8 @@ class WhittedIntegrator {
                const Path& path, double weight, SampleColor& out, RayCounters& c) const;
   SampleColor reflect(const Ray& ray, const SurfacePoint& sp, const Vec3& n, const Path& path,
                       double weight, RayCounters& c) const;
-  Vec3 spawn_origin(const SurfacePoint& sp, const Vec3& side, const Ray& parent) const;
+  // The origin of a ray leaving `sp` along `direction`, off the surface.
+  Vec3 spawn_origin(const SurfacePoint& sp, const Vec3& direction, const Ray& parent) const;
 
   const Scene& scene_;
   int max_level_;
