@@ -1,9 +1,10 @@
-# Lucent: the two README commands (make demo, make test) and their helpers.
+# Lucent: the README commands (make demo, make test, make report) and their helpers.
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
+REPORT_ARGS ?=
 
-.PHONY: deps configure build demo test reference clean
+.PHONY: deps configure build demo test reference report clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -21,6 +22,10 @@ demo: build
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+report: build
+	@python3 reference/make_report.py --lucent $(BUILD)/bin/lucent \
+	  --out $(BUILD)/reference/report $(REPORT_ARGS)
 
 clean:
 	rm -rf $(BUILD) out

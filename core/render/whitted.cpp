@@ -190,7 +190,8 @@ Color WhittedIntegrator::direct_light(const SurfacePoint& sp, const Vec3& n, con
                                              : std::fabs(cos_light);
       total += intensity * diffuse * opacity * cp.rgb * cl;
     }
-    if (backside) continue;
+    // No highlights from behind, nor from shadowless lights (POV-Ray's fill lights).
+    if (backside || light.shadowless()) continue;
     // Metallic highlights take the pigment's colour, fading to white at grazing light.
     Color highlight = cl;
     if (f.metallic > 0.0 && m.has_highlights)
