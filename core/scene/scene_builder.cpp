@@ -29,7 +29,11 @@ class SceneBuilder {
     check_camera();
     s.globals_ = desc_.globals;
     if (s.globals_.max_trace_level < 1) s.globals_.max_trace_level = 1;
-    for (const LightDesc& l : desc_.lights) s.lights_.emplace_back(l);
+    for (const LightDesc& l : desc_.lights) {
+      if (!is_finite(l.position) || !is_finite(l.color) || !is_finite(l.point_at))
+        throw Error(l.loc, "light_source position, colour and point_at must be finite");
+      s.lights_.emplace_back(l);
+    }
     for (const MaterialDesc& m : desc_.materials) s.materials_.emplace_back(m);
     s.materials_.emplace_back(desc_.default_material);
     default_material_ = int(s.materials_.size()) - 1;
@@ -154,6 +158,10 @@ class SceneBuilder {
 
   std::unique_ptr<Solid> build_solid(const ObjectDesc& o, const Transform& parent_to_world,
                                      int inherited_material, int object) const {
+    for (int c = 0; c < 4; ++c)
+      if (!std::isfinite(o.transform.matrix()[c].x) || !std::isfinite(o.transform.matrix()[c].y) ||
+          !std::isfinite(o.transform.matrix()[c].z) || !std::isfinite(o.transform.matrix()[c].w))
+        throw Error(o.loc, "object transform is not finite");
     Transform to_world = o.transform.then(parent_to_world);
     int material = resolve_material(o.material, inherited_material, o.loc);
     std::unique_ptr<Solid> solid;
@@ -167,7 +175,17 @@ class SceneBuilder {
       }
       solid = std::make_unique<SolidCsg>(csg_op(csg->op), std::move(children));
     } else {
-      solid = std::make_unique<SolidLeaf>(make_shape(o.shape, o.loc), to_world, material, object);
+      std::unique_ptr<Shape> shape;
+      try {
+        shape = make_shape(o.shape, o.loc);
+      } catch (const Error& e) {
+        if (e.loc().known()) throw;
+        throw Error(o.loc, e.what());  // a shape constructor's complaint, located
+      }
+      Bounds b = shape->bounds();
+      if (glm::any(glm::isnan(b.lo)) || glm::any(glm::isnan(b.hi)))
+        throw Error(o.loc, "shape parameters are not finite");
+      solid = std::make_unique<SolidLeaf>(std::move(shape), to_world, material, object);
     }
     if (o.inverse) solid->set_inverted(true);
     return solid;
