@@ -66,6 +66,10 @@ class Accelerator {
   // Nearest hit with 0 < t < tmax for a ray of the given kind. Thread-safe.
   bool intersect(const Ray& ray, double tmax, RayKind kind, AccelHit& hit) const;
 
+  // Any hit with 0 < t < tmax for a ray of the given kind (cheaper: no
+  // nearest-hit search). Thread-safe.
+  bool occluded(const Ray& ray, double tmax, RayKind kind) const;
+
   size_t bounded_solid_count() const;
   size_t unbounded_solid_count() const;
 

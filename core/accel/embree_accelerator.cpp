@@ -206,29 +206,56 @@ Accelerator::~Accelerator() = default;
 size_t Accelerator::bounded_solid_count() const { return impl_->state.bounded.size(); }
 size_t Accelerator::unbounded_solid_count() const { return impl_->state.unbounded.size(); }
 
-bool Accelerator::intersect(const Ray& ray, double tmax, RayKind kind, AccelHit& hit) const {
-  const Impl& m = *impl_;
-  hit = AccelHit{};
-  QueryContext ctx;
+namespace {
+
+void init_context(QueryContext& ctx, const Ray& ray, double tmax, RayKind kind, AccelHit* best,
+                  const AccelState* state) {
   rtcInitIntersectContext(&ctx.rtc);
   ctx.ray = &ray;
   ctx.kind = kind;
   ctx.tmax = tmax;
-  ctx.best = &hit;
-  ctx.state = &m.state;
+  ctx.best = best;
+  ctx.state = state;
+}
 
+void init_ray(RTCRay& r, const Ray& ray, double tmax) {
+  r.org_x = float(ray.origin.x);
+  r.org_y = float(ray.origin.y);
+  r.org_z = float(ray.origin.z);
+  r.dir_x = float(ray.direction.x);
+  r.dir_y = float(ray.direction.y);
+  r.dir_z = float(ray.direction.z);
+  r.tnear = 0.0f;
+  r.tfar = tmax < double(FLT_MAX) ? std::nextafter(float(tmax), FLT_MAX) : FLT_MAX;
+  r.mask = 0xFFFFFFFFu;
+  r.flags = 0;
+  r.time = 0.0f;
+}
+
+}  // namespace
+
+bool Accelerator::occluded(const Ray& ray, double tmax, RayKind kind) const {
+  const Impl& m = *impl_;
+  AccelHit unused;
+  QueryContext ctx;
+  init_context(ctx, ray, tmax, kind, &unused, &m.state);
+  RTCRay r;
+  init_ray(r, ray, tmax);
+  rtcOccluded1(m.scene, &ctx.rtc, &r);
+  if (r.tfar < 0.0f) return true;  // Embree found a blocker
+  SurfaceHit sh;
+  for (const AccelSolid& s : m.state.unbounded)
+    if (nearest_solid_hit(s, ray, tmax, kind, sh)) return true;
+  return false;
+}
+
+bool Accelerator::intersect(const Ray& ray, double tmax, RayKind kind, AccelHit& hit) const {
+  const Impl& m = *impl_;
+  hit = AccelHit{};
+  QueryContext ctx;
+  init_context(ctx, ray, tmax, kind, &hit, &m.state);
   RTCRayHit rh;
-  rh.ray.org_x = float(ray.origin.x);
-  rh.ray.org_y = float(ray.origin.y);
-  rh.ray.org_z = float(ray.origin.z);
-  rh.ray.dir_x = float(ray.direction.x);
-  rh.ray.dir_y = float(ray.direction.y);
-  rh.ray.dir_z = float(ray.direction.z);
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = tmax < double(FLT_MAX) ? std::nextafter(float(tmax), FLT_MAX) : FLT_MAX;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.flags = 0;
-  rh.ray.time = 0.0f;
+  init_ray(rh.ray, ray, tmax);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(m.scene, &ctx.rtc, &rh);

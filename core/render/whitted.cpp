@@ -218,11 +218,15 @@ Color WhittedIntegrator::shadow_filter(const Vec3& origin, const LightSample& ls
                                        const InteriorStack& interiors, RayCounters& c) const {
   Color color = ls.color;
   Ray r{origin, ls.direction};
+  double remaining = ls.distance * (1.0 - 1e-9);
+  if (scene_.all_opaque()) {  // nothing to filter through: any blocker will do
+    ++c.shadow;
+    return scene_.occluded(r, remaining, RayKind::Shadow) ? Color(0.0) : color;
+  }
   // The shadow ray starts in the lit point's interiors and toggles each
   // interior it crosses; fade applies over the stretch inside one (POV-Ray's
   // ComputeShadowTexture and ComputeShadowMedia).
   InteriorStack inside = interiors;
-  double remaining = ls.distance * (1.0 - 1e-9);
   for (int crossings = 0; crossings < 256; ++crossings) {
     ++c.shadow;
     AccelHit hit;

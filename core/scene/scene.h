@@ -42,7 +42,12 @@ class Scene {
   bool intersect(const Ray& ray, double tmax, RayKind kind, AccelHit& hit) const {
     return accel_->intersect(ray, tmax, kind, hit);
   }
+  bool occluded(const Ray& ray, double tmax, RayKind kind) const {
+    return accel_->occluded(ray, tmax, kind);
+  }
   SurfacePoint surface(const Ray& ray, const AccelHit& hit) const;
+  // True when no material can let light through (shadow rays need no filtering).
+  bool all_opaque() const { return all_opaque_; }
   // True when p is inside the solid of object `object` (false for meshes).
   bool inside_object(int object, const Vec3& p) const;
 
@@ -75,6 +80,7 @@ class Scene {
   std::vector<SceneObject> objects_;
   std::vector<std::unique_ptr<Solid>> solids_;  // per object; null for meshes
   std::unique_ptr<Accelerator> accel_;
+  bool all_opaque_ = true;
 };
 
 }  // namespace lucent
