@@ -11,21 +11,13 @@
 #include "core/geometry/cone.h"
 #include "core/geometry/cylinder.h"
 
+#include "tests/geometry/shape_test_util.h"
+
 namespace lucent {
 namespace {
 
-LocalCrossings crossings(const Shape& s, const Vec3& o, const Vec3& d, double tmin = -kInfinity,
-                         double tmax = kInfinity) {
-  LocalCrossings out;
-  s.intersect_all(Ray{o, d}, tmin, tmax, out);
-  return out;
-}
-
-void expect_vec_near(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
+using test::crossings;
+using test::expect_vec_near;
 
 // ---- cylinder ----
 
