@@ -20,6 +20,9 @@ struct Material {
   double specular_exponent;  // POV-Ray stores 1/roughness
   bool has_highlights;
   bool lit;  // needs light sources at all
+  // Needs surface uv coordinates (uv-mapped patterns and image maps, still to
+  // come); surface() skips computing them otherwise.
+  bool uses_uv = false;
 };
 
 }  // namespace lucent

@@ -14,8 +14,8 @@ SurfacePoint Scene::surface(const Ray& ray, const AccelHit& hit) const {
     sp.point = ray.at(hit.t);
     sp.normal = sh.leaf->world_normal(sp.point, sh);
     sp.geometric_normal = sp.normal;
-    sp.uv = sh.leaf->uv(sp.point, sh);
     sp.material = &materials_[size_t(sh.leaf->material())];
+    if (sp.material->uses_uv) sp.uv = sh.leaf->uv(sp.point, sh);
     return sp;
   }
   const Instance& inst = instances_[size_t(hit.instance)];

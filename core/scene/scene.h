@@ -19,7 +19,7 @@ struct SurfacePoint {
   Vec3 point{0.0};
   Vec3 normal{0.0};            // unit shading normal, outward of the solid
   Vec3 geometric_normal{0.0};  // unit geometric normal, outward (spawned rays offset along it)
-  Vec2 uv{0.0};
+  Vec2 uv{0.0};  // analytic shapes: only when the material uses uv
   const Material* material = nullptr;
   int object = -1;
   bool on_mesh = false;  // float triangle hit (offset in float ULPs) or analytic (double)
