@@ -18,7 +18,7 @@ build: configure
 
 demo: build
 	@mkdir -p out
-	@$(BUILD)/bin/lucent render --demo -o out/demo.png
+	@$(BUILD)/bin/lucent render --demo -o out/demo.png --width 640 --height 480 --aa adaptive
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
