@@ -2,6 +2,7 @@
 // and turns any escaped error into a one-line message and a non-zero exit.
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <string>
 
 #include "apps/commands.h"
@@ -23,9 +24,12 @@ void print_usage() {
 int main(int argc, char** argv) {
   using namespace lucent::cli;
   if (argc < 2) {
-    // No command: render the demo scene, and say so.
-    std::fputs("lucent: no scene given; rendering the built-in demo scene to demo.png\n", stderr);
-    return cmd_render({"--demo", "-o", "demo.png"});
+    // No command: render the demo scene, and say so, into a file name that is
+    // not taken yet (never over a file the user already has).
+    std::string out = "demo.png";
+    for (int i = 1; std::filesystem::exists(out) && i < 1000; ++i) out = "demo-" + std::to_string(i) + ".png";
+    std::fprintf(stderr, "lucent: no scene given; rendering the built-in demo scene to %s\n", out.c_str());
+    return cmd_render({"--demo", "-o", out});
   }
   std::string command = argv[1];
   Args args(argv + 2, argv + argc);

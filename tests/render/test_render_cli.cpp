@@ -58,6 +58,15 @@ TEST_F(RenderCli, NoSceneRendersTheDemoAndSaysSo) {
   EXPECT_TRUE(r.out.empty());  // --quiet
 }
 
+TEST_F(RenderCli, NoArgumentsRenderTheDemoWithoutOverwriting) {
+  test::write_bytes(dir_.file("demo.png"), "mine");
+  CliRun r = run("");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("demo-1.png"), std::string::npos) << r.err;
+  EXPECT_EQ(test::read_bytes(dir_.file("demo.png")), "mine");
+  EXPECT_EQ(read_image(dir_.file("demo-1.png")).width, 320);
+}
+
 TEST_F(RenderCli, ExrIsLinearAndSpp) {
   CliRun r = run("render --demo -o d.exr --width 16 --height 12 --spp 4 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
