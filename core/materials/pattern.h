@@ -1,11 +1,14 @@
 // Pattern: a scalar function of a point in pattern space, the base of every
-// POV-Ray pattern. Block patterns (checker, and later hexagon, brick) return
-// the index of the map entry to use; continuous patterns (gradient, bozo, …)
-// return a value in [0, 1] that a colour or pigment map interpolates.
+// POV-Ray pattern, and PatternEvaluator, which adds what POV-Ray does around
+// it before a map lookup: the classic-turbulence warp, frequency and phase,
+// and the wave type. Block patterns (checker, hexagon, brick) return the
+// index of the map entry to use; continuous ones return a value that a colour
+// or pigment map blends through.
 #pragma once
 
 #include <memory>
 
+#include "core/materials/noise.h"
 #include "core/math/types.h"
 #include "core/scene/material_desc.h"
 
@@ -14,20 +17,53 @@ namespace lucent {
 class Pattern {
  public:
   virtual ~Pattern() = default;
+  // The raw pattern value at p (POV-Ray's per-pattern functions), p being
+  // the point after the pattern's transform and warps.
   virtual double value(const Vec3& p) const = 0;
-  // True when value() is a block index rather than a position in a map.
-  virtual bool is_block() const { return false; }
 };
 
-// POV-Ray's checker: unit cubes alternating between entries 0 and 1. A tiny
-// bias (POV-Ray's EPSILON, 1e-10) keeps points on integer planes stable.
-class CheckerPattern final : public Pattern {
+// The raw pattern for a kind; nullptr for Solid. The factories are split by
+// family (patterns_block.cpp, patterns_shape.cpp, patterns_noise.cpp); each
+// returns nullptr for kinds it does not own.
+std::unique_ptr<Pattern> make_pattern(PatternKind kind, const PatternParams& params);
+std::unique_ptr<Pattern> make_block_pattern(PatternKind kind, const PatternParams& params);
+std::unique_ptr<Pattern> make_shape_pattern(PatternKind kind, const PatternParams& params);
+std::unique_ptr<Pattern> make_noise_pattern(PatternKind kind, const PatternParams& params);
+
+// True for the patterns whose value is a map entry index.
+bool is_block_pattern(PatternKind kind);
+
+// POV-Ray's periodic helpers: cycloidal(v) is sin(2 pi v) computed on the
+// fractional part of v (odd-symmetric for v < 0); triangle_wave(v) rises
+// 0 -> 1 over the first half of each unit and falls back over the second.
+double cycloidal(double v);
+double triangle_wave(double v);
+
+// A pattern with its modifiers, evaluated as POV-Ray's Compute_Pigment does.
+class PatternEvaluator {
  public:
-  double value(const Vec3& p) const override;
-  bool is_block() const override { return true; }
-};
+  PatternEvaluator(PatternKind kind, const PatternParams& params);
 
-// The pattern object for a PatternKind; nullptr for Solid.
-std::unique_ptr<Pattern> make_pattern(PatternKind kind);
+  // The point the pattern (and a pigment map's entries) see: p displaced by
+  // the classic turbulence, except for marble and wood, which use it inside
+  // the pattern.
+  Vec3 warp(const Vec3& p) const;
+  // The value handed to the map lookup for a warped point: the raw value,
+  // then fmod(v * frequency + phase, 1.00001) when frequency is not 0,
+  // negative values wrapped into [0, 1), then the wave type.
+  double value(const Vec3& warped) const;
+  bool is_block() const { return block_; }
+
+ private:
+  std::unique_ptr<Pattern> pattern_;
+  bool block_ = false;
+  bool displaces_ = false;  // whether warp() moves the point
+  Vec3 turbulence_{0.0};
+  OctaveParams octaves_;
+  double frequency_ = 1.0;
+  double phase_ = 0.0;
+  WaveType wave_ = WaveType::Ramp;
+  double exponent_ = 1.0;
+};
 
 }  // namespace lucent

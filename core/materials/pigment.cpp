@@ -1,4 +1,11 @@
 // Pigment evaluation; see pigment.h.
+//
+// The map lookup follows POV-Ray's Search_Blend_Map: a value at or above the
+// last entry takes the last entry; otherwise the first entry whose value is
+// not below it is the upper one and the entry before it the lower one (a
+// value below the first entry, or equal to an entry, takes that entry alone),
+// and the colour is lower + (value - lower) / (upper - lower) * (upper -
+// lower). Block patterns index their entries directly.
 #include "core/materials/pigment.h"
 
 #include <algorithm>
@@ -10,8 +17,8 @@ namespace lucent {
 namespace {
 
 ColorFT lerp(const ColorFT& a, const ColorFT& b, double f) {
-  return {a.rgb + (b.rgb - a.rgb) * f, a.filter + (b.filter - a.filter) * f,
-          a.transmit + (b.transmit - a.transmit) * f};
+  return {a.rgb + f * (b.rgb - a.rgb), a.filter + f * (b.filter - a.filter),
+          a.transmit + f * (b.transmit - a.transmit)};
 }
 
 }  // namespace
@@ -20,14 +27,15 @@ Pigment::Pigment(const PigmentDesc& desc)
     : solid_(desc.pattern == PatternKind::Solid),
       identity_(desc.transform.is_identity()),
       color_(desc.color),
-      pattern_(make_pattern(desc.pattern)),
       transform_(desc.transform) {
   if (solid_) {
     opaque_ = color_.filter == 0.0 && color_.transmit == 0.0;
     return;
   }
-  if (desc.map.empty()) throw Error(desc.loc, "pattern pigment without a colour or pigment map");
-  for (const PigmentMapEntry& e : desc.map) {
+  pattern_ = std::make_unique<PatternEvaluator>(desc.pattern, desc.params);
+  const std::vector<PigmentMapEntry> map =
+      desc.map.empty() ? default_pigment_map(desc.pattern) : desc.map;
+  for (const PigmentMapEntry& e : map) {
     if (!e.pigment) throw Error(desc.loc, "pigment map entry without a pigment");
     values_.push_back(e.value);
     entries_.emplace_back(*e.pigment);
@@ -37,21 +45,31 @@ Pigment::Pigment(const PigmentDesc& desc)
     throw Error(desc.loc, "pigment map values must be in increasing order");
 }
 
+std::optional<double> Pigment::pattern_value(const Vec3& world_point) const {
+  if (solid_) return std::nullopt;
+  Vec3 p = identity_ ? world_point : transform_.inverse_point(world_point);
+  return pattern_->value(pattern_->warp(p));
+}
+
 ColorFT Pigment::eval_local(const Vec3& p) const {
   if (solid_) return color_;
-  double v = pattern_->value(p);
+  const Vec3 tp = pattern_->warp(p);
+  const double v = pattern_->value(tp);
+  const size_t last = entries_.size() - 1;
   if (pattern_->is_block()) {
-    size_t i = std::min(entries_.size() - 1, size_t(std::max(0.0, v)));
-    return entries_[i].eval(p);
+    size_t i = std::min(last, size_t(std::max(0.0, v)));
+    return entries_[i].eval(tp);
   }
-  // Continuous: clamp outside the map, blend linearly between its entries.
-  if (v <= values_.front()) return entries_.front().eval(p);
-  if (v >= values_.back()) return entries_.back().eval(p);
-  size_t hi = size_t(std::upper_bound(values_.begin(), values_.end(), v) - values_.begin());
-  size_t lo = hi - 1;
-  double span = values_[hi] - values_[lo];
-  double f = span > 0.0 ? (v - values_[lo]) / span : 0.0;
-  return lerp(entries_[lo].eval(p), entries_[hi].eval(p), f);
+  size_t cur = last, prev = last;
+  if (v < values_[last]) {
+    cur = prev = 0;
+    while (v > values_[cur]) prev = cur++;
+    if (v == values_[cur]) prev = cur;
+  }
+  ColorFT c = entries_[cur].eval(tp);
+  if (prev == cur) return c;
+  double f = (v - values_[prev]) / (values_[cur] - values_[prev]);
+  return lerp(entries_[prev].eval(tp), c, f);
 }
 
 }  // namespace lucent

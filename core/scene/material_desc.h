@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/base/source_loc.h"
@@ -19,10 +20,71 @@ struct ColorFT {
   double transmit = 0.0;
 };
 
-// The patterns a pigment can use. Solid has no pattern; block patterns
-// (Checker) select one map entry by index, continuous ones (to come) map a
-// value in [0, 1] through the entries.
-enum class PatternKind { Solid, Checker };
+// The patterns a pigment can use (POV-Ray 3.7's names). Solid has no
+// pattern. Block patterns (Checker, Hexagon, Brick) give a whole entry index
+// (0/1, 0/1/2, mortar 0 / brick 1); the others give a value that a colour or
+// pigment map blends through.
+enum class PatternKind {
+  Solid,
+  Checker,
+  Hexagon,
+  Brick,
+  Gradient,
+  Radial,
+  Onion,
+  Leopard,
+  Boxed,
+  Spherical,
+  Cylindrical,
+  Bozo,
+  Spotted,
+  Bumps,
+  Dents,
+  Marble,
+  Wood,
+  Agate,
+  Granite,
+  Wrinkles,
+  Ripples,
+  Waves,
+};
+
+// POV-Ray's wave types: how a pattern's value (after frequency and phase)
+// is reshaped before the map lookup.
+enum class WaveType { Ramp, Sine, Triangle, Scallop, Cubic, Poly };
+
+// The pattern modifiers of POV-Ray's TPATTERN, with its defaults.
+struct PatternParams {
+  // Classic turbulence (`turbulence <v>`, `octaves`, `omega`, `lambda`).
+  // Marble and wood fold it into the pattern; agate uses octaves/omega/lambda
+  // for its own turbulence; every other pattern has its point displaced by
+  // the vector turbulence scaled by `turbulence` (zero: no displacement).
+  Vec3 turbulence{0.0};
+  int octaves = 6;  // POV-Ray clamps it to 1..10
+  double omega = 0.5;
+  double lambda = 2.0;
+  // The value goes through fmod(v * frequency + phase, 1.00001) unless
+  // frequency is 0 (block patterns never do this); a negative value is then
+  // wrapped into [0, 1).
+  double frequency = 1.0;
+  double phase = 0.0;
+  // WaveType::Ramp except marble and wood, whose default is Triangle: leave
+  // it unset to get the pattern's own default.
+  std::optional<WaveType> wave;
+  double poly_exponent = 1.0;  // `poly_wave E`
+  // `noise_generator`: 1 original, 2 range-corrected (POV-Ray 3.7 default).
+  int noise_generator = 2;
+  // `gradient <v>`, as written: the pattern normalises it (POV-Ray's parser
+  // does), so <0, 2, 0> is the same as y.
+  Vec3 gradient{1.0, 0.0, 0.0};
+  // `brick_size` and `mortar`.
+  Vec3 brick_size{8.0, 3.0, 4.5};
+  double mortar = 0.5;
+  double agate_turb = 1.0;  // `agate_turb`
+  // Waves and ripples: the scene's `global_settings { number_of_waves N }`
+  // (POV-Ray's default 10), copied here by whoever builds the pigment.
+  int number_of_waves = 10;
+};
 
 struct PigmentDesc;
 
@@ -34,7 +96,10 @@ struct PigmentMapEntry {
 struct PigmentDesc {
   PatternKind pattern = PatternKind::Solid;
   ColorFT color{};                     // for Solid
-  std::vector<PigmentMapEntry> map;    // for patterns; Checker defaults to blue/green
+  PatternParams params;                // modifiers of the pattern
+  // For patterns; empty means POV-Ray's default map for the pattern (checker
+  // blue/green, bozo's bands, wood's browns, grey ramp for most, ...).
+  std::vector<PigmentMapEntry> map;
   Transform transform;                 // pattern space to world space
   SourceLoc loc;
 
