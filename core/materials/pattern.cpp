@@ -35,8 +35,7 @@ double triangle_wave(double v) {
 }
 
 bool is_block_pattern(PatternKind kind) {
-  return kind == PatternKind::Checker || kind == PatternKind::Hexagon ||
-         kind == PatternKind::Brick;
+  return kind == PatternKind::Checker || kind == PatternKind::Hexagon || kind == PatternKind::Brick;
 }
 
 std::unique_ptr<Pattern> make_pattern(PatternKind kind, const PatternParams& params) {
@@ -70,12 +69,23 @@ double PatternEvaluator::value(const Vec3& warped) const {
   if (frequency_ != 0.0) v = std::fmod(v * frequency_ + phase_, 1.00001);
   if (v < 0.0) v -= std::floor(v);
   switch (wave_) {
-    case WaveType::Ramp: break;
-    case WaveType::Sine: v = (1.0 + cycloidal(v)) * 0.5; break;
-    case WaveType::Triangle: v = triangle_wave(v); break;
-    case WaveType::Scallop: v = std::fabs(cycloidal(v * 0.5)); break;
-    case WaveType::Cubic: v = v * v * (-2.0 * v + 3.0); break;
-    case WaveType::Poly: v = std::pow(v, exponent_); break;
+    case WaveType::Ramp:
+      break;
+    case WaveType::Sine:
+      v = (1.0 + cycloidal(v)) * 0.5;
+      break;
+    case WaveType::Triangle:
+      v = triangle_wave(v);
+      break;
+    case WaveType::Scallop:
+      v = std::fabs(cycloidal(v * 0.5));
+      break;
+    case WaveType::Cubic:
+      v = v * v * (-2.0 * v + 3.0);
+      break;
+    case WaveType::Poly:
+      v = std::pow(v, exponent_);
+      break;
   }
   return v;
 }

@@ -92,10 +92,14 @@ class BrickPattern final : public Pattern {
 
 std::unique_ptr<Pattern> make_block_pattern(PatternKind kind, const PatternParams& params) {
   switch (kind) {
-    case PatternKind::Checker: return std::make_unique<CheckerPattern>();
-    case PatternKind::Hexagon: return std::make_unique<HexagonPattern>();
-    case PatternKind::Brick: return std::make_unique<BrickPattern>(params);
-    default: return nullptr;
+    case PatternKind::Checker:
+      return std::make_unique<CheckerPattern>();
+    case PatternKind::Hexagon:
+      return std::make_unique<HexagonPattern>();
+    case PatternKind::Brick:
+      return std::make_unique<BrickPattern>(params);
+    default:
+      return nullptr;
   }
 }
 

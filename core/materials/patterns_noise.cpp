@@ -32,7 +32,9 @@ namespace lucent {
 
 namespace {
 
-double length(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+double length(const Vec3& v) {
+  return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+}
 
 class NoisePattern final : public Pattern {
  public:
@@ -90,7 +92,8 @@ class GranitePattern final : public Pattern {
 class MarblePattern final : public Pattern {
  public:
   explicit MarblePattern(const PatternParams& q)
-      : amount_(q.turbulence.x), octaves_{std::clamp(q.octaves, 1, 10), q.omega, q.lambda},
+      : amount_(q.turbulence.x),
+        octaves_{std::clamp(q.octaves, 1, 10), q.omega, q.lambda},
         generator_(q.noise_generator) {}
   double value(const Vec3& p) const override {
     double t = amount_ != 0.0 ? amount_ * turbulence(p, octaves_, generator_) : 0.0;
@@ -125,7 +128,8 @@ class WoodPattern final : public Pattern {
 class AgatePattern final : public Pattern {
  public:
   explicit AgatePattern(const PatternParams& q)
-      : scale_(q.agate_turb), octaves_{std::clamp(q.octaves, 1, 10), q.omega, q.lambda},
+      : scale_(q.agate_turb),
+        octaves_{std::clamp(q.octaves, 1, 10), q.omega, q.lambda},
         generator_(q.noise_generator) {}
   double value(const Vec3& p) const override {
     double t = scale_ * turbulence(p, octaves_, generator_);
@@ -161,7 +165,9 @@ struct WaveSources {
 class WavesPattern final : public Pattern {
  public:
   WavesPattern(const PatternParams& q, bool ripples)
-      : sources_(std::max(1, q.number_of_waves)), frequency_(q.frequency), phase_(q.phase),
+      : sources_(std::max(1, q.number_of_waves)),
+        frequency_(q.frequency),
+        phase_(q.phase),
         ripples_(ripples) {}
   double value(const Vec3& p) const override {
     double sum = 0.0;
@@ -192,16 +198,26 @@ std::unique_ptr<Pattern> make_noise_pattern(PatternKind kind, const PatternParam
   switch (kind) {
     case PatternKind::Bozo:
     case PatternKind::Spotted:
-    case PatternKind::Bumps: return std::make_unique<NoisePattern>(g, false);
-    case PatternKind::Dents: return std::make_unique<NoisePattern>(g, true);
-    case PatternKind::Wrinkles: return std::make_unique<WrinklesPattern>(g);
-    case PatternKind::Granite: return std::make_unique<GranitePattern>(g);
-    case PatternKind::Marble: return std::make_unique<MarblePattern>(q);
-    case PatternKind::Wood: return std::make_unique<WoodPattern>(q);
-    case PatternKind::Agate: return std::make_unique<AgatePattern>(q);
-    case PatternKind::Ripples: return std::make_unique<WavesPattern>(q, true);
-    case PatternKind::Waves: return std::make_unique<WavesPattern>(q, false);
-    default: return nullptr;
+    case PatternKind::Bumps:
+      return std::make_unique<NoisePattern>(g, false);
+    case PatternKind::Dents:
+      return std::make_unique<NoisePattern>(g, true);
+    case PatternKind::Wrinkles:
+      return std::make_unique<WrinklesPattern>(g);
+    case PatternKind::Granite:
+      return std::make_unique<GranitePattern>(g);
+    case PatternKind::Marble:
+      return std::make_unique<MarblePattern>(q);
+    case PatternKind::Wood:
+      return std::make_unique<WoodPattern>(q);
+    case PatternKind::Agate:
+      return std::make_unique<AgatePattern>(q);
+    case PatternKind::Ripples:
+      return std::make_unique<WavesPattern>(q, true);
+    case PatternKind::Waves:
+      return std::make_unique<WavesPattern>(q, false);
+    default:
+      return nullptr;
   }
 }
 

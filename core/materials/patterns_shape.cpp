@@ -87,14 +87,22 @@ class CylindricalPattern final : public Pattern {
 
 std::unique_ptr<Pattern> make_shape_pattern(PatternKind kind, const PatternParams& params) {
   switch (kind) {
-    case PatternKind::Gradient: return std::make_unique<GradientPattern>(params.gradient);
-    case PatternKind::Radial: return std::make_unique<RadialPattern>();
-    case PatternKind::Onion: return std::make_unique<OnionPattern>();
-    case PatternKind::Leopard: return std::make_unique<LeopardPattern>();
-    case PatternKind::Boxed: return std::make_unique<BoxedPattern>();
-    case PatternKind::Spherical: return std::make_unique<SphericalPattern>();
-    case PatternKind::Cylindrical: return std::make_unique<CylindricalPattern>();
-    default: return nullptr;
+    case PatternKind::Gradient:
+      return std::make_unique<GradientPattern>(params.gradient);
+    case PatternKind::Radial:
+      return std::make_unique<RadialPattern>();
+    case PatternKind::Onion:
+      return std::make_unique<OnionPattern>();
+    case PatternKind::Leopard:
+      return std::make_unique<LeopardPattern>();
+    case PatternKind::Boxed:
+      return std::make_unique<BoxedPattern>();
+    case PatternKind::Spherical:
+      return std::make_unique<SphericalPattern>();
+    case PatternKind::Cylindrical:
+      return std::make_unique<CylindricalPattern>();
+    default:
+      return nullptr;
   }
 }
 

@@ -30,13 +30,17 @@ std::vector<PigmentMapEntry> to_map(std::initializer_list<Entry> entries) {
 std::vector<PigmentMapEntry> default_pigment_map(PatternKind kind) {
   const Color red(1, 0, 0), green(0, 1, 0), blue(0, 0, 1), white(1), black(0);
   switch (kind) {
-    case PatternKind::Solid: return {};
-    case PatternKind::Checker: return to_map({{0.0, blue}, {1.0, green}});
-    case PatternKind::Hexagon: return to_map({{0.0, blue}, {1.0, green}, {2.0, red}});
-    case PatternKind::Brick: return to_map({{0.0, Color(0.5)}, {1.0, {0.6, 0.15, 0.15}}});
+    case PatternKind::Solid:
+      return {};
+    case PatternKind::Checker:
+      return to_map({{0.0, blue}, {1.0, green}});
+    case PatternKind::Hexagon:
+      return to_map({{0.0, blue}, {1.0, green}, {2.0, red}});
+    case PatternKind::Brick:
+      return to_map({{0.0, Color(0.5)}, {1.0, {0.6, 0.15, 0.15}}});
     case PatternKind::Bozo:
-      return to_map({{0.4, white}, {0.4, green}, {0.6, green}, {0.6, blue}, {0.8, blue},
-                     {0.8, red}});
+      return to_map(
+          {{0.4, white}, {0.4, green}, {0.6, green}, {0.6, blue}, {0.8, blue}, {0.8, red}});
     case PatternKind::Wood:
       return to_map({{0.6, {0.666, 0.312, 0.2}}, {0.6, {0.4, 0.1333, 0.066}}});
     case PatternKind::Marble:
@@ -50,7 +54,8 @@ std::vector<PigmentMapEntry> default_pigment_map(PatternKind kind) {
                      {1.0, {0.6, 0.3, 0.0}}});
     case PatternKind::Radial:
       return to_map({{0.0, {0, 1, 1}}, {0.333, {1, 1, 0}}, {0.666, {1, 0, 1}}, {1.0, {0, 1, 1}}});
-    default: return to_map({{0.0, black}, {1.0, white}});
+    default:
+      return to_map({{0.0, black}, {1.0, white}});
   }
 }
 

@@ -95,12 +95,12 @@ struct PigmentMapEntry {
 
 struct PigmentDesc {
   PatternKind pattern = PatternKind::Solid;
-  ColorFT color{};                     // for Solid
-  PatternParams params;                // modifiers of the pattern
+  ColorFT color{};       // for Solid
+  PatternParams params;  // modifiers of the pattern
   // For patterns; empty means POV-Ray's default map for the pattern (checker
   // blue/green, bozo's bands, wood's browns, grey ramp for most, ...).
   std::vector<PigmentMapEntry> map;
-  Transform transform;                 // pattern space to world space
+  Transform transform;  // pattern space to world space
   SourceLoc loc;
 
   static PigmentDesc solid(const Color& rgb, double filter = 0.0, double transmit = 0.0) {
@@ -138,7 +138,9 @@ struct FinishDesc {
   bool conserve_energy = false;
   SourceLoc loc;
 
-  bool reflects() const { return max_component(reflection_max) > 0.0 || max_component(reflection_min) > 0.0; }
+  bool reflects() const {
+    return max_component(reflection_max) > 0.0 || max_component(reflection_min) > 0.0;
+  }
 };
 
 struct InteriorDesc {

@@ -34,7 +34,9 @@ struct View {
   double cx, cy, w, h;  // camera location (x, y) and right/up lengths
 };
 
-bool have_povray() { return std::system("povray --version >/dev/null 2>&1") == 0; }
+bool have_povray() {
+  return std::system("povray --version >/dev/null 2>&1") == 0;
+}
 
 // Reads a binary 16-bit PPM (P6, maxval 65535, comments allowed) as the red
 // channel in [0, 1]; empty on failure.
@@ -65,8 +67,8 @@ std::vector<double> read_ppm16_red(const fs::path& path) {
 }
 
 // POV-Ray's render of `pigment { <body> color_map { [0 rgb 0][1 rgb 1] } }`.
-std::vector<double> povray_values(const std::string& name, const std::string& body,
-                                  const View& v, const std::string& globals) {
+std::vector<double> povray_values(const std::string& name, const std::string& body, const View& v,
+                                  const std::string& globals) {
   fs::path dir = fs::path(LUCENT_BINARY_DIR) / "test_patterns_povray";
   fs::create_directories(dir);
   fs::path pov = dir / (name + ".pov"), ppm = dir / (name + ".ppm");
@@ -103,8 +105,8 @@ int code_mismatches = 0;  // pixels of the last case whose 16-bit codes differ
 // Compares one case; returns the maximum absolute difference.
 double max_difference(const Case& c) {
   std::string body = c.body;
-  bool block = body.rfind("hexagon", 0) == 0 || body.rfind("brick", 0) == 0 ||
-               body.rfind("checker", 0) == 0;
+  bool block =
+      body.rfind("hexagon", 0) == 0 || body.rfind("brick", 0) == 0 || body.rfind("checker", 0) == 0;
   if (!block) body += " color_map { [0 rgb 0] [1 rgb 1] }";
   std::vector<double> pov = povray_values(c.name, body, c.view, c.globals);
   EXPECT_EQ(pov.size(), size_t(kSize * kSize)) << c.name << ": POV-Ray render failed";
@@ -159,7 +161,7 @@ TEST(PatternsVsPovray, NoisePatterns) {
   check("bumps", "bumps", kind(PatternKind::Bumps));
   check("dents", "dents", kind(PatternKind::Dents));
   check("bozo_gen1", "bozo noise_generator 1",
-         kind(PatternKind::Bozo, [](PatternParams& q) { q.noise_generator = 1; }));
+        kind(PatternKind::Bozo, [](PatternParams& q) { q.noise_generator = 1; }));
   check("wrinkles", "wrinkles", kind(PatternKind::Wrinkles));
   check("granite", "granite", kind(PatternKind::Granite));
 }
@@ -168,37 +170,39 @@ TEST(PatternsVsPovray, TurbulentPatterns) {
   POVRAY_OR_SKIP();
   check("marble", "marble", kind(PatternKind::Marble));
   check("marble_turb", "marble turbulence 0.8",
-         kind(PatternKind::Marble, [](PatternParams& q) { q.turbulence = Vec3(0.8); }));
+        kind(PatternKind::Marble, [](PatternParams& q) { q.turbulence = Vec3(0.8); }));
   check("marble_octaves", "marble turbulence 1.3 octaves 3 omega 0.7 lambda 2.5",
-         kind(PatternKind::Marble, [](PatternParams& q) {
-           q.turbulence = Vec3(1.3);
-           q.octaves = 3;
-           q.omega = 0.7;
-           q.lambda = 2.5;
-         }));
+        kind(PatternKind::Marble, [](PatternParams& q) {
+          q.turbulence = Vec3(1.3);
+          q.octaves = 3;
+          q.omega = 0.7;
+          q.lambda = 2.5;
+        }));
   check("wood", "wood", kind(PatternKind::Wood));
-  check("wood_turb", "wood turbulence <0.1, 0.2, 0>",
-         kind(PatternKind::Wood, [](PatternParams& q) { q.turbulence = {0.1, 0.2, 0.0}; }));
+  check("wood_turb", "wood turbulence <0.1, 0.2, 0>", kind(PatternKind::Wood, [](PatternParams& q) {
+          q.turbulence = {0.1, 0.2, 0.0};
+        }));
   check("agate", "agate", kind(PatternKind::Agate));
   check("agate_turb", "agate agate_turb 0.6 turbulence 0.3",
-         kind(PatternKind::Agate, [](PatternParams& q) {
-           q.agate_turb = 0.6;
-           q.turbulence = Vec3(0.3);
-         }));
+        kind(PatternKind::Agate, [](PatternParams& q) {
+          q.agate_turb = 0.6;
+          q.turbulence = Vec3(0.3);
+        }));
   check("bozo_turb", "bozo turbulence 0.5",
-         kind(PatternKind::Bozo, [](PatternParams& q) { q.turbulence = Vec3(0.5); }));
+        kind(PatternKind::Bozo, [](PatternParams& q) { q.turbulence = Vec3(0.5); }));
   check("gradient_turb", "gradient x turbulence <0.4, 0.2, 0.1> octaves 4",
-         kind(PatternKind::Gradient, [](PatternParams& q) {
-           q.turbulence = {0.4, 0.2, 0.1};
-           q.octaves = 4;
-         }));
+        kind(PatternKind::Gradient, [](PatternParams& q) {
+          q.turbulence = {0.4, 0.2, 0.1};
+          q.octaves = 4;
+        }));
 }
 
 TEST(PatternsVsPovray, ShapePatterns) {
   POVRAY_OR_SKIP();
   check("gradient_x", "gradient x", kind(PatternKind::Gradient));
-  check("gradient_xy", "gradient <1, 2, 0>",
-         kind(PatternKind::Gradient, [](PatternParams& q) { q.gradient = {1, 2, 0}; }));
+  check("gradient_xy", "gradient <1, 2, 0>", kind(PatternKind::Gradient, [](PatternParams& q) {
+          q.gradient = {1, 2, 0};
+        }));
   check("radial", "radial", kind(PatternKind::Radial));
   check("onion", "onion", kind(PatternKind::Onion));
   check("leopard", "leopard", kind(PatternKind::Leopard), {0.5, 0.3, 12.0, 12.0});
@@ -208,12 +212,13 @@ TEST(PatternsVsPovray, ShapePatterns) {
   check("ripples", "ripples", kind(PatternKind::Ripples));
   check("waves", "waves", kind(PatternKind::Waves));
   check("waves_few", "waves frequency 2 phase 0.3",
-         kind(PatternKind::Waves, [](PatternParams& q) {
-           q.frequency = 2.0;
-           q.phase = 0.3;
-           q.number_of_waves = 3;
-         }),
-         {0.3, 0.2, 4.0, 4.0}, "number_of_waves 3");
+        kind(PatternKind::Waves,
+             [](PatternParams& q) {
+               q.frequency = 2.0;
+               q.phase = 0.3;
+               q.number_of_waves = 3;
+             }),
+        {0.3, 0.2, 4.0, 4.0}, "number_of_waves 3");
 }
 
 TEST(PatternsVsPovray, WavesAndFrequency) {
@@ -229,17 +234,16 @@ TEST(PatternsVsPovray, WavesAndFrequency) {
   };
   check("sine_wave", "gradient <1, 1, 0> sine_wave", wave(WaveType::Sine));
   check("triangle_wave", "gradient <1, 1, 0> triangle_wave frequency 1.5",
-         wave(WaveType::Triangle, 1.5));
+        wave(WaveType::Triangle, 1.5));
   check("scallop_wave", "gradient <1, 1, 0> scallop_wave phase 0.25",
-         wave(WaveType::Scallop, 1.0, 0.25));
-  check("cubic_wave", "gradient <1, 1, 0> cubic_wave frequency -2",
-         wave(WaveType::Cubic, -2.0));
+        wave(WaveType::Scallop, 1.0, 0.25));
+  check("cubic_wave", "gradient <1, 1, 0> cubic_wave frequency -2", wave(WaveType::Cubic, -2.0));
   check("poly_wave", "gradient <1, 1, 0> poly_wave 2.5", wave(WaveType::Poly));
   check("marble_ramp", "marble ramp_wave turbulence 0.5",
-         kind(PatternKind::Marble, [](PatternParams& q) {
-           q.wave = WaveType::Ramp;
-           q.turbulence = Vec3(0.5);
-         }));
+        kind(PatternKind::Marble, [](PatternParams& q) {
+          q.wave = WaveType::Ramp;
+          q.turbulence = Vec3(0.5);
+        }));
 }
 
 // Block patterns with entries 0, 0.5 and 1 grey.
@@ -256,16 +260,15 @@ TEST(PatternsVsPovray, BlockPatterns) {
   };
   check("checker", "checker rgb 0, rgb 0.5", blocks(PatternKind::Checker, 2));
   check("hexagon", "hexagon rgb 0, rgb 0.5, rgb 1", blocks(PatternKind::Hexagon, 3),
-         {0.3, -0.2, 7.0, 7.0});
-  check("brick", "brick rgb 0, rgb 0.5", blocks(PatternKind::Brick, 2),
-         {1.3, -2.0, 30.0, 30.0});
+        {0.3, -0.2, 7.0, 7.0});
+  check("brick", "brick rgb 0, rgb 0.5", blocks(PatternKind::Brick, 2), {1.3, -2.0, 30.0, 30.0});
   check("brick_sized", "brick rgb 0, rgb 0.5 brick_size <1, 0.5, 0.7> mortar 0.1",
-         blocks(PatternKind::Brick, 2,
-                [](PatternParams& q) {
-                  q.brick_size = {1.0, 0.5, 0.7};
-                  q.mortar = 0.1;
-                }),
-         {0.3, 0.2, 4.0, 4.0});
+        blocks(PatternKind::Brick, 2,
+               [](PatternParams& q) {
+                 q.brick_size = {1.0, 0.5, 0.7};
+                 q.mortar = 0.1;
+               }),
+        {0.3, 0.2, 4.0, 4.0});
 }
 
 }  // namespace
