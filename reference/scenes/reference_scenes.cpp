@@ -35,6 +35,9 @@ std::vector<BuiltinScene> reference_scene_list() {
       {"triangle_mesh",
        "octahedron mesh (smooth top, flat bottom) twice, triangle, smooth triangle",
        &make_triangle_mesh_scene},
+      {"patterns",
+       "marble, wood, granite, agate and bozo spheres on hexagons, sine-wave gradient box",
+       &make_patterns_scene},
   };
 }
 

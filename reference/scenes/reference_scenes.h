@@ -25,5 +25,6 @@ SceneDesc make_spot_fade_lights_scene();
 SceneDesc make_object_flags_scene();
 SceneDesc make_shapes_rotated_scene();
 SceneDesc make_triangle_mesh_scene();
+SceneDesc make_patterns_scene();
 
 }  // namespace lucent
