@@ -45,6 +45,7 @@ find_package(glm QUIET)
 
 add_subdirectory(core)
 add_subdirectory(reference)
+add_subdirectory(importers)
 add_subdirectory(apps)
 
 enable_testing()

@@ -20,6 +20,7 @@ lucent_test_folder(geometry lucent_geometry)
 lucent_test_folder(image lucent_image)
 lucent_test_folder(sampling lucent_sampling)
 lucent_test_folder(render lucent_render)
+lucent_test_folder(pov lucent_pov lucent_reference_scenes)
 
 # Reference images: POV-Ray renders reference/scenes/*.pov first (the
 # povray_refs fixture), then tests/reference/ renders each C++ twin and

@@ -1,0 +1,83 @@
+// The POV-Ray 3.7 SDL importer: reads a .pov file (and what it #includes)
+// into the neutral SceneDesc. This header is its only public face.
+//
+// Design
+// ------
+// 1. Lexer (pov_lexer): each file's text becomes a vector of tokens, each
+//    with its SourceLoc: numbers, strings (escapes decoded), identifiers
+//    (keywords are identifiers the parser knows), symbols, and `#name`
+//    directives. Line comments and nested block comments are dropped; an
+//    unterminated comment or string is an error at its start.
+// 2. Token stream (pov_tokens): a stack of sources. A source is a token range
+//    of one lexed file: a whole file for #include, a macro's body for a
+//    call. Because every range is kept, #while/#for loops jump back to their
+//    condition and #macro bodies replay by index. Directives are executed in
+//    the stream itself, so the scene parser never sees them; a false #if
+//    branch is skipped token by token, counting nested blocks.
+// 3. Symbols: one global scope and a stack of local scopes (one per macro
+//    call and per include file). #declare assigns to the innermost scope that
+//    already has the name, else the global one; #local to the innermost.
+// 4. Expressions (pov_expressions, pov_functions): values are floats,
+//    vectors of 2-5 terms, colours (5 terms: r g b filter transmit) and
+//    strings, with POV-Ray's promotion (a float fills every term; a shorter
+//    vector is padded with zeros), `?:`, `|`, `&`, comparisons, `.x .red .t`
+//    and the common built-ins. rand/seed follow POV-Ray's generator exactly
+//    (a 32-bit LCG: s = s * 1812433253 + 12345, value s / (2^32 - 1)).
+//    Declared objects, textures, pigments, finishes, interiors, cameras,
+//    lights, arrays and macros are values too.
+// 5. Scene parser (pov_scene, pov_objects, pov_materials): camera (through
+//    resolve_pov_camera), lights, global settings, background, shapes, CSG
+//    and materials, into a parse tree whose textures follow later transforms;
+//    the tree is flattened into SceneDesc at the end.
+//
+// Features that are parsed but not rendered yet (radiosity, photons, media,
+// normals, unsupported patterns and shapes, ...) give one warning per feature
+// and kind of statement; with PovOptions::strict they are errors instead.
+//
+// Limits, so that bad input cannot hang or crash the parser: 32 nested
+// include files, 200 nested macro calls, 1,000,000 iterations per loop,
+// 400 nested expressions or blocks, 50,000,000 tokens read in all.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/base/source_loc.h"
+#include "core/scene/scene_desc.h"
+
+namespace lucent {
+
+// A warning from the importer: where, and what.
+struct PovWarning {
+  SourceLoc loc;
+  std::string message;
+};
+
+struct PovOptions {
+  // Folders searched for #include after the scene's own folder and before
+  // POV-Ray's standard include folder.
+  std::vector<std::string> include_paths;
+  // The standard include folder; searched last.
+  std::string system_include_path = "/usr/share/povray-3.7/include";
+  // NAME=VALUE pairs declared before the scene is read (POV-Ray's Declare=).
+  // VALUE is a float, or a string when it is not a number.
+  std::vector<std::pair<std::string, std::string>> declares;
+  double clock = 0.0;
+  // Unsupported features become errors instead of warnings.
+  bool strict = false;
+  // Receives warnings and #debug/#warning text; null: printed to stderr.
+  std::function<void(const PovWarning&)> warning_sink;
+};
+
+// Parses the scene. Throws lucent::Error (message "file:line:column: text")
+// on any error in the input.
+SceneDesc load_pov_scene(const std::string& path, const PovOptions& opts);
+
+// The same for scene text held in memory; `name` is used in locations and
+// #include searches start in its folder.
+SceneDesc load_pov_string(const std::string& text, const std::string& name,
+                          const PovOptions& opts);
+
+}  // namespace lucent

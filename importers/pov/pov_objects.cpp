@@ -1,0 +1,408 @@
+// SDL objects: the finite and infinite primitives, triangle meshes (mesh and
+// mesh2), CSG, `object { Id }`, and the object modifiers (materials,
+// transforms that textures follow, flags). Unsupported shapes are parsed,
+// warned about once and left out.
+#include <cmath>
+
+#include "core/base/error.h"
+#include "importers/pov/pov_parser.h"
+
+namespace lucent::pov {
+
+namespace {
+
+const std::set<std::string>& unsupported_shapes() {
+  static const std::set<std::string> k = {
+      "bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal", "lathe",
+      "lemon", "ovus", "parametric", "poly", "polynomial", "polygon", "prism", "quadric",
+      "quartic", "sor", "sphere_sweep", "superellipsoid", "text", "light_group"};
+  return k;
+}
+
+const std::set<std::string>& supported_shapes() {
+  static const std::set<std::string> k = {
+      "sphere", "plane",   "box",   "cylinder",     "cone",  "disc",  "torus",
+      "triangle", "smooth_triangle", "mesh", "mesh2", "union", "merge", "intersection",
+      "difference", "object"};
+  return k;
+}
+
+Vec3 unit_or(const Vec3& v, const Vec3& fallback) {
+  double l = glm::length(v);
+  return l > 0.0 ? v / l : fallback;
+}
+
+}  // namespace
+
+bool Parser::is_object_start(const Token& t) const {
+  if (t.kind != TokenKind::Ident) return false;
+  return supported_shapes().count(t.text) || unsupported_shapes().count(t.text);
+}
+
+MaterialDesc& Parser::material_of(PovObject& o) {
+  if (!o.material) o.material = default_material_;
+  return *o.material;
+}
+
+void Parser::apply_transform(PovObject& o, const Transform& t) {
+  o.desc.transform = o.desc.transform.then(t);
+  std::function<void(PovObject&)> follow = [&](PovObject& n) {
+    if (n.material) n.material->pigment.transform = n.material->pigment.transform.then(t);
+    for (auto& m : n.triangle_materials)
+      if (m) m->pigment.transform = m->pigment.transform.then(t);
+    for (PovObject& c : n.children) follow(c);
+  };
+  follow(o);
+}
+
+PovObject Parser::parse_object(const Token& kw) {
+  NestingGuard guard(*this, kw.loc);
+  PovObject o;
+  o.desc.loc = kw.loc;
+  o.desc.name = kw.text;
+  const std::string& k = kw.text;
+  if (unsupported_shapes().count(k)) {
+    unsupported(kw.loc, "shape '" + k + "'");
+    skip_block_after(kw);
+    o.skipped = true;
+    return o;
+  }
+  expect_sym("{", ("after " + k).c_str());
+  if (k == "sphere") {
+    SphereDesc s;
+    s.center = parse_vector();
+    expect_sym(",", "after the sphere centre");
+    s.radius = parse_float();
+    o.desc.shape = s;
+  } else if (k == "plane") {
+    Token at = peek();
+    Vec3 n = parse_vector();
+    accept_sym(",");
+    double d = parse_float();
+    double len = glm::length(n);
+    if (len == 0.0) fail(at.loc, "plane normal is zero");
+    o.desc.shape = PlaneDesc{n / len, d / len};
+  } else if (k == "box") {
+    BoxDesc b;
+    b.corner1 = parse_vector();
+    expect_sym(",", "after the first box corner");
+    b.corner2 = parse_vector();
+    o.desc.shape = b;
+  } else if (k == "cylinder") {
+    CylinderDesc c;
+    c.base = parse_vector();
+    expect_sym(",", "after the cylinder base");
+    c.cap = parse_vector();
+    expect_sym(",", "after the cylinder cap");
+    c.radius = parse_float();
+    o.desc.shape = c;
+  } else if (k == "cone") {
+    ConeDesc c;
+    c.base = parse_vector();
+    expect_sym(",", "after the cone base");
+    c.base_radius = parse_float();
+    expect_sym(",", "after the cone base radius");
+    c.cap = parse_vector();
+    expect_sym(",", "after the cone cap");
+    c.cap_radius = parse_float();
+    o.desc.shape = c;
+  } else if (k == "disc") {
+    DiscDesc d;
+    d.center = parse_vector();
+    expect_sym(",", "after the disc centre");
+    Token at = peek();
+    d.normal = parse_vector();
+    if (glm::length(d.normal) == 0.0) fail(at.loc, "disc normal is zero");
+    d.normal = glm::normalize(d.normal);
+    expect_sym(",", "after the disc normal");
+    d.radius = parse_float();
+    if (accept_sym(",")) d.hole_radius = parse_float();
+    o.desc.shape = d;
+  } else if (k == "torus") {
+    TorusDesc t;
+    t.major = parse_float();
+    expect_sym(",", "after the torus major radius");
+    t.minor = parse_float();
+    o.desc.shape = t;
+  } else if (k == "triangle") {
+    TriangleDesc t;
+    for (int i = 0; i < 3; ++i) {
+      if (i) expect_sym(",", "between triangle corners");
+      t.p[i] = parse_vector();
+    }
+    o.desc.shape = t;
+  } else if (k == "smooth_triangle") {
+    SmoothTriangleDesc t;
+    for (int i = 0; i < 3; ++i) {
+      if (i) expect_sym(",", "between smooth_triangle corners");
+      t.p[i] = parse_vector();
+      expect_sym(",", "after a smooth_triangle corner");
+      t.n[i] = unit_or(parse_vector(), Vec3(0, 1, 0));
+    }
+    o.desc.shape = t;
+  } else if (k == "mesh") {
+    parse_mesh_body(o);
+  } else if (k == "mesh2") {
+    parse_mesh2_body(o);
+  } else if (k == "union" || k == "merge" || k == "intersection" || k == "difference") {
+    CsgDesc c;
+    c.op = k == "union"          ? CsgDesc::Op::Union
+           : k == "merge"        ? CsgDesc::Op::Merge
+           : k == "intersection" ? CsgDesc::Op::Intersection
+                                 : CsgDesc::Op::Difference;
+    o.desc.shape = c;
+  } else if (k == "object") {
+    Token id = next();
+    const Value* v = id.kind == TokenKind::Ident ? lookup(id.text) : nullptr;
+    if (v && v->kind == Value::Kind::Object) {
+      o = *v->object;
+    } else if (is_object_start(id)) {
+      o = parse_object(id);
+    } else {
+      fail(id.loc, "expected a declared object in object { }, found '" + id.text + "'");
+    }
+    o.desc.loc = kw.loc;
+  }
+  parse_object_body(o, kw);
+  return o;
+}
+
+void Parser::parse_object_body(PovObject& o, const Token& kw) {
+  bool csg = std::holds_alternative<CsgDesc>(o.desc.shape) && kw.text != "object";
+  for (;;) {
+    Token t = next();
+    if (t.sym("}")) return;
+    if (t.kind == TokenKind::End) fail(kw.loc, kw.text + " has no closing '}'");
+    if (csg && is_object_start(t)) {
+      PovObject child = parse_object(t);
+      if (!child.skipped) o.children.push_back(std::move(child));
+      continue;
+    }
+    if (csg && t.ident("light_source")) {
+      unsupported(t.loc, "light_source inside CSG");
+      skip_block_after(t);
+      continue;
+    }
+    if (!try_object_modifier(o, t))
+      fail(t.loc, "unexpected '" + t.text + "' in " + kw.text);
+  }
+}
+
+bool Parser::try_object_modifier(PovObject& o, const Token& t) {
+  Transform step;
+  if (try_transform(t, step)) {
+    apply_transform(o, step);
+    return true;
+  }
+  if (t.kind != TokenKind::Ident) return false;
+  const std::string& k = t.text;
+  if (k == "texture") {
+    std::optional<InteriorDesc> keep;
+    if (o.material) keep = o.material->interior;
+    MaterialDesc m = parse_texture(default_material_);
+    if (keep) m.interior = *keep;
+    if (peek().ident("texture")) unsupported(t.loc, "layered textures");
+    o.material = m;
+  } else if (k == "pigment") {
+    MaterialDesc& m = material_of(o);
+    m.pigment = parse_pigment(m.pigment);
+  } else if (k == "finish") {
+    MaterialDesc& m = material_of(o);
+    m.finish = parse_finish(m.finish);
+  } else if (k == "interior") {
+    MaterialDesc& m = material_of(o);
+    m.interior = parse_interior(m.interior);
+  } else if (k == "material") {
+    o.material = parse_material(material_of(o));
+  } else if (k == "normal" || k == "photons" || k == "radiosity" || k == "interior_texture") {
+    unsupported(t.loc, k);
+    skip_block_after(t);
+  } else if (k == "bounded_by" || k == "clipped_by") {
+    unsupported(t.loc, k);
+    Token n = next();
+    if (!n.sym("{")) fail(n.loc, "expected '{' after " + k);
+    skip_braced();
+  } else if (k == "inverse") {
+    o.desc.inverse = !o.desc.inverse;
+  } else if (k == "no_shadow") {
+    o.desc.flags.no_shadow = true;
+  } else if (k == "no_reflection") {
+    o.desc.flags.no_reflection = true;
+  } else if (k == "no_image") {
+    o.desc.flags.no_image = true;
+  } else if (k == "double_illuminate") {
+    o.desc.flags.double_illuminate = true;
+  } else if (k == "hollow") {
+    o.desc.flags.hollow = parse_bool_optional(true);
+  } else if (k == "no_radiosity" || k == "sturm") {
+    parse_bool_optional(true);
+  } else if (k == "split_union" || k == "cutaway_textures" || k == "hierarchy") {
+    parse_bool_optional(true);
+  } else if (k == "open") {
+    if (auto* c = std::get_if<CylinderDesc>(&o.desc.shape)) c->open = true;
+    else if (auto* c2 = std::get_if<ConeDesc>(&o.desc.shape)) c2->open = true;
+    else fail(t.loc, "'open' applies only to cylinders and cones");
+  } else if (k == "inside_vector") {
+    parse_vector();
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void Parser::parse_mesh_body(PovObject& o) {
+  auto mesh = std::make_shared<MeshDesc>();
+  mesh->loc = o.desc.loc;
+  bool smooth = false;
+  struct Tri {
+    Vec3 p[3], n[3];
+    bool smooth;
+  };
+  std::vector<Tri> tris;
+  for (;;) {
+    Token t = next();
+    if (t.ident("triangle") || t.ident("smooth_triangle")) {
+      Tri tri{};
+      tri.smooth = t.text == "smooth_triangle";
+      expect_sym("{", ("after " + t.text).c_str());
+      for (int i = 0; i < 3; ++i) {
+        if (i) expect_sym(",", "between corners");
+        tri.p[i] = parse_vector();
+        if (tri.smooth) {
+          expect_sym(",", "after a corner");
+          tri.n[i] = unit_or(parse_vector(), Vec3(0, 1, 0));
+        }
+      }
+      std::optional<MaterialDesc> mat;
+      for (;;) {
+        Token m = next();
+        if (m.sym("}")) break;
+        if (m.ident("texture")) mat = parse_texture(default_material_);
+        else fail(m.loc, "unexpected '" + m.text + "' in a mesh triangle");
+      }
+      smooth = smooth || tri.smooth;
+      tris.push_back(tri);
+      o.triangle_materials.push_back(mat);
+      continue;
+    }
+    unget(t);
+    break;
+  }
+  for (const Tri& tri : tris) {
+    uint32_t base = uint32_t(mesh->positions.size());
+    Vec3 face = unit_or(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]), Vec3(0, 1, 0));
+    for (int i = 0; i < 3; ++i) {
+      mesh->positions.push_back(tri.p[i]);
+      if (smooth) mesh->normals.push_back(tri.smooth ? tri.n[i] : face);
+    }
+    mesh->indices.insert(mesh->indices.end(), {base, base + 1, base + 2});
+  }
+  if (tris.empty()) fail(o.desc.loc, "mesh has no triangles");
+  o.mesh = mesh;
+  o.desc.shape = MeshRefDesc{};
+}
+
+void Parser::parse_mesh2_body(PovObject& o) {
+  std::vector<Vec3> verts, norms;
+  std::vector<Vec2> uvs;
+  std::vector<MaterialDesc> textures;
+  std::vector<std::array<int, 3>> faces, normal_faces;
+  std::vector<int> face_tex;
+  auto read_list = [&](const Token& kw, auto&& read_one) {
+    expect_sym("{", ("after " + kw.text).c_str());
+    double n = parse_float();
+    if (n < 0 || n > 5e7) fail(kw.loc, kw.text + ": bad count");
+    for (long i = 0; i < long(n); ++i) {
+      expect_sym(",", ("in " + kw.text).c_str());
+      read_one();
+    }
+    accept_sym(",");
+    expect_sym("}", ("after the " + std::to_string(long(n)) + " entries of " + kw.text).c_str());
+  };
+  auto read_face = [&](std::vector<std::array<int, 3>>& out) {
+    Token at = peek();
+    Vec3 f = parse_vector();
+    out.push_back({int(f.x), int(f.y), int(f.z)});
+    (void)at;
+  };
+  for (;;) {
+    Token t = next();
+    if (t.ident("vertex_vectors")) {
+      read_list(t, [&] { verts.push_back(parse_vector()); });
+    } else if (t.ident("normal_vectors")) {
+      read_list(t, [&] { norms.push_back(unit_or(parse_vector(), Vec3(0, 1, 0))); });
+    } else if (t.ident("uv_vectors")) {
+      read_list(t, [&] {
+        Vec3 v = parse_vector();
+        uvs.push_back(Vec2(v.x, v.y));
+      });
+    } else if (t.ident("texture_list")) {
+      read_list(t, [&] {
+        Token k = next();
+        if (!k.ident("texture")) fail(k.loc, "expected texture in texture_list");
+        textures.push_back(parse_texture(default_material_));
+      });
+    } else if (t.ident("face_indices")) {
+      read_list(t, [&] {
+        read_face(faces);
+        int tex = -1;
+        if (peek_raw().sym(",")) {
+          // An optional texture index (or three) follows the face.
+          Token comma = next();
+          Token n = peek_raw();
+          if (n.kind == TokenKind::Number || n.sym("(")) {
+            tex = int(parse_float());
+            for (int i = 0; i < 2 && peek_raw().sym(","); ++i) {
+              Token c2 = next();
+              if (peek_raw().sym("<")) {
+                unget(c2);
+                break;
+              }
+              parse_float();
+            }
+          } else {
+            unget(comma);
+          }
+        }
+        face_tex.push_back(tex);
+      });
+    } else if (t.ident("normal_indices")) {
+      read_list(t, [&] { read_face(normal_faces); });
+    } else if (t.ident("uv_indices")) {
+      std::vector<std::array<int, 3>> ignored;
+      read_list(t, [&] { read_face(ignored); });
+    } else {
+      unget(t);
+      break;
+    }
+  }
+  auto mesh = std::make_shared<MeshDesc>();
+  mesh->loc = o.desc.loc;
+  bool use_normals = !norms.empty();
+  bool use_uvs = !uvs.empty() && uvs.size() == verts.size();
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const auto& face = faces[f];
+    const auto& nf = normal_faces.empty() ? face : (f < normal_faces.size() ? normal_faces[f] : face);
+    uint32_t base = uint32_t(mesh->positions.size());
+    for (int i = 0; i < 3; ++i) {
+      if (face[size_t(i)] < 0 || size_t(face[size_t(i)]) >= verts.size())
+        fail(o.desc.loc, "mesh2 face " + std::to_string(f) + " has a vertex index out of range");
+      mesh->positions.push_back(verts[size_t(face[size_t(i)])]);
+      if (use_normals) {
+        if (nf[size_t(i)] < 0 || size_t(nf[size_t(i)]) >= norms.size())
+          fail(o.desc.loc, "mesh2 face " + std::to_string(f) + " has a normal index out of range");
+        mesh->normals.push_back(norms[size_t(nf[size_t(i)])]);
+      }
+      if (use_uvs) mesh->uvs.push_back(uvs[size_t(face[size_t(i)])]);
+    }
+    mesh->indices.insert(mesh->indices.end(), {base, base + 1, base + 2});
+    int tex = f < face_tex.size() ? face_tex[f] : -1;
+    if (tex >= 0 && size_t(tex) < textures.size()) o.triangle_materials.push_back(textures[size_t(tex)]);
+    else o.triangle_materials.push_back(std::nullopt);
+  }
+  if (faces.empty()) fail(o.desc.loc, "mesh2 has no face_indices");
+  o.mesh = mesh;
+  o.desc.shape = MeshRefDesc{};
+}
+
+}  // namespace lucent::pov

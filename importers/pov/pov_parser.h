@@ -1,0 +1,182 @@
+// The SDL parser's internal interface: one Parser owns the token stream (a
+// stack of sources with directives executed in it), the symbol scopes, the
+// expression evaluator and the scene statements. Its methods are split over
+// pov_tokens.cpp, pov_directives.cpp, pov_expressions.cpp,
+// pov_functions.cpp, pov_materials.cpp, pov_objects.cpp and pov_scene.cpp.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "importers/pov/pov_importer.h"
+#include "importers/pov/pov_lexer.h"
+#include "importers/pov/pov_value.h"
+
+namespace lucent::pov {
+
+inline constexpr int kMaxIncludeDepth = 32;
+inline constexpr int kMaxMacroDepth = 200;
+inline constexpr long kMaxLoopIterations = 1000000;
+inline constexpr int kMaxNesting = 400;
+inline constexpr uint64_t kMaxTokens = 50000000;
+
+class Parser {
+ public:
+  explicit Parser(const PovOptions& opts);
+  SceneDesc parse_file(const std::string& path);
+  SceneDesc parse_text(const std::string& text, const std::string& name);
+
+  // ---- token stream (pov_tokens.cpp) ----
+  Token next();  // the next token after directives and macro calls
+  Token peek();
+  Token peek_raw();  // the next token without running directives (operator lookahead)
+  void unget(const Token& t) { pushback_.push_back(t); }
+  bool accept_sym(const char* s);
+  bool accept_ident(const char* s);
+  Token expect_sym(const char* s, const char* what = nullptr);
+  [[noreturn]] void fail(const SourceLoc& loc, const std::string& msg) const;
+  void warn(const SourceLoc& loc, const std::string& msg);
+  // An unsupported feature: one warning per feature (an error when strict).
+  void unsupported(const SourceLoc& loc, const std::string& feature);
+  // Consumes tokens through the `}` matching an already consumed `{`.
+  void skip_braced();
+  // Consumes `{ ... }` (the opening brace is next).
+  void skip_block_after(const Token& keyword);
+
+  // ---- symbols ----
+  const Value* lookup(const std::string& name) const;
+  void declare(const std::string& name, const Value& v, bool local, const SourceLoc& loc);
+  void undeclare(const std::string& name);
+  bool is_keyword(const std::string& s) const;
+
+  // ---- expressions (pov_expressions.cpp, pov_functions.cpp) ----
+  Value parse_expression();
+  double parse_float();
+  Vec3 parse_vector();
+  ColorFT parse_color();  // a colour: `rgb <..>`, `color red 1`, an identifier, a vector
+  Value parse_rvalue();   // anything #declare accepts
+  bool parse_bool_optional(bool dflt);  // an optional float after a flag keyword
+
+  // ---- scene (pov_scene.cpp, pov_objects.cpp, pov_materials.cpp) ----
+  bool is_object_start(const Token& t) const;
+  PovObject parse_object(const Token& keyword);
+  bool try_transform(const Token& t, Transform& out);
+  MaterialDesc parse_texture(const MaterialDesc& base);
+  PigmentDesc parse_pigment(const PigmentDesc& base);
+  FinishDesc parse_finish(const FinishDesc& base);
+  InteriorDesc parse_interior(const InteriorDesc& base);
+  MaterialDesc parse_material(const MaterialDesc& base);
+  PovCameraParams parse_camera(const PovCameraParams& base);
+  LightDesc parse_light(const SourceLoc& loc, const LightDesc* base);
+  const MaterialDesc& default_material() const { return default_material_; }
+  double assumed_gamma() const { return scene_.globals.assumed_gamma; }
+
+ private:
+  struct Source {
+    std::shared_ptr<const TokenList> tokens;
+    size_t pos = 0, end = 0;
+    bool macro = false;
+    bool pops_scope = false;
+    std::string file;  // for #include searches
+  };
+  struct Control {
+    enum class Kind { If, While, For, Switch };
+    Kind kind = Kind::If;
+    size_t source = 0;  // index into sources_
+    size_t loop_pos = 0;  // While: the #while token; For: the first body token
+    std::string var;
+    double end = 0.0, step = 1.0, switch_value = 0.0;
+    long iterations = 0;
+    SourceLoc loc;
+  };
+
+  Token raw_next();  // the next token of the innermost source, popping finished ones
+  void push_file(const std::string& path, const SourceLoc& from);
+  void push_text(const std::string& text, const std::string& name);
+  std::string resolve_include(const std::string& name, const SourceLoc& loc) const;
+  void pop_source();
+  void rewind_pushback();  // tokens read ahead go back to their source
+  Token skip_inactive(const SourceLoc& from, bool stop_at_else, bool stop_at_case);
+  void call_macro(const MacroDef& m, const SourceLoc& loc);
+
+  // ---- directives (pov_directives.cpp) ----
+  void directive(const Token& t);
+  void directive_declare(const Token& t, bool local);
+  void directive_if(const Token& t, bool defined_test, bool negate);
+  void directive_else(const Token& t);
+  void directive_end(const Token& t);
+  void directive_while(const Token& t);
+  void directive_for(const Token& t);
+  void directive_switch(const Token& t);
+  void directive_break(const Token& t);
+  void directive_macro(const Token& t);
+  void directive_default(const Token& t);
+  bool defined_test();
+  std::string message_text();
+
+  // ---- expressions ----
+  Value parse_conditional(bool in_vector);
+  Value parse_or(bool in_vector);
+  Value parse_and(bool in_vector);
+  Value parse_relation(bool in_vector);
+  Value parse_sum(bool in_vector);
+  Value parse_product(bool in_vector);
+  Value parse_unary(bool in_vector);
+  Value parse_postfix(Value v);
+  Value parse_primary();
+  Value parse_color_body(const Token& first);
+  Value parse_identifier_value(const Token& t);
+  Value parse_array_decl(const SourceLoc& loc);
+  bool try_function(const Token& t, Value& out);
+  Value numeric(const Value& v, const SourceLoc& loc) const;
+  Value to_string_value(const Value& v, const SourceLoc& loc) const;
+  double next_rand(int stream, const SourceLoc& loc);
+
+  // ---- scene ----
+  void parse_statement(const Token& t);
+  void parse_global_settings();
+  void parse_background();
+  void parse_object_body(PovObject& o, const Token& keyword);
+  bool try_object_modifier(PovObject& o, const Token& t);
+  void parse_mesh_body(PovObject& o);
+  void parse_mesh2_body(PovObject& o);
+  void apply_transform(PovObject& o, const Transform& t);
+  MaterialDesc& material_of(PovObject& o);
+  ObjectDesc flatten(const PovObject& o, std::map<const MeshDesc*, int>& meshes);
+  SceneDesc finish_scene();
+
+  PovOptions opts_;
+  std::vector<Source> sources_;
+  std::vector<Token> pushback_;
+  std::vector<Control> controls_;
+  std::vector<std::map<std::string, Value>> scopes_;
+  std::map<std::pair<const TokenList*, size_t>, long> loop_counts_;
+  std::set<std::string> warned_;
+  std::vector<uint32_t> rand_streams_;
+  int macro_depth_ = 0;
+  int nesting_ = 0;
+  uint64_t tokens_read_ = 0;
+  Token last_;  // the last token read (for end-of-input errors)
+
+  SceneDesc scene_;
+  std::vector<PovObject> objects_;
+  MaterialDesc default_material_;
+  bool camera_seen_ = false;
+  bool gamma_seen_ = false;
+  double version_ = 3.7;
+
+  friend struct NestingGuard;
+};
+
+// Counts nesting of expressions and blocks; throws past kMaxNesting.
+struct NestingGuard {
+  NestingGuard(Parser& p, const SourceLoc& loc);
+  ~NestingGuard() { --p_.nesting_; }
+  Parser& p_;
+};
+
+}  // namespace lucent::pov

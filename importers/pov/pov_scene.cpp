@@ -1,0 +1,355 @@
+// The SDL scene statements (camera, light_source, global_settings,
+// background, objects), the right-hand sides of #declare, the flattening of
+// the parse tree into SceneDesc, and the importer's entry points.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/base/error.h"
+#include "importers/pov/pov_parser.h"
+
+namespace lucent::pov {
+
+Value Parser::parse_rvalue() {
+  Token t = peek();
+  Value v;
+  if (t.kind != TokenKind::Ident) return parse_expression();
+  const std::string& k = t.text;
+  if (is_object_start(t)) {
+    next();
+    v.kind = Value::Kind::Object;
+    v.object = std::make_shared<PovObject>(parse_object(t));
+  } else if (k == "texture") {
+    next();
+    v.kind = Value::Kind::Texture;
+    v.texture = std::make_shared<MaterialDesc>(parse_texture(default_material_));
+  } else if (k == "material") {
+    next();
+    v.kind = Value::Kind::Texture;
+    v.texture = std::make_shared<MaterialDesc>(parse_material(default_material_));
+  } else if (k == "pigment") {
+    next();
+    v.kind = Value::Kind::Pigment;
+    v.pigment = std::make_shared<PigmentDesc>(parse_pigment(default_material_.pigment));
+  } else if (k == "finish") {
+    next();
+    v.kind = Value::Kind::Finish;
+    v.finish = std::make_shared<FinishDesc>(parse_finish(default_material_.finish));
+  } else if (k == "interior") {
+    next();
+    v.kind = Value::Kind::Interior;
+    v.interior = std::make_shared<InteriorDesc>(parse_interior(InteriorDesc{}));
+  } else if (k == "camera") {
+    next();
+    v.kind = Value::Kind::Camera;
+    v.camera = std::make_shared<PovCameraParams>(parse_camera(PovCameraParams{}));
+  } else if (k == "light_source") {
+    next();
+    v.kind = Value::Kind::Light;
+    v.light = std::make_shared<LightDesc>(parse_light(t.loc, nullptr));
+  } else if (k == "transform") {
+    next();
+    Transform tr;
+    try_transform(t, tr);
+    v.kind = Value::Kind::Transform;
+    v.transform = std::make_shared<Transform>(tr);
+  } else if (k == "array") {
+    next();
+    v = parse_array_decl(t.loc);
+  } else if (k == "function") {
+    next();
+    unsupported(t.loc, "user-defined functions");
+    if (accept_sym("(")) {
+      int depth = 1;
+      while (depth > 0) {
+        Token a = next();
+        if (a.kind == TokenKind::End) fail(t.loc, "function parameters not closed");
+        if (a.sym("(")) ++depth;
+        if (a.sym(")")) --depth;
+      }
+    }
+    Token open = next();
+    if (open.kind == TokenKind::Ident) {  // function { pattern ... } forms keep a braced body
+      open = next();
+    }
+    if (!open.sym("{")) fail(open.loc, "expected '{' after function");
+    skip_braced();
+    v.kind = Value::Kind::Function;
+  } else if (k == "normal" || k == "color_map" || k == "colour_map" || k == "pigment_map" ||
+             k == "normal_map" || k == "slope_map" || k == "texture_map" || k == "density_map" ||
+             k == "density" || k == "media" || k == "spline" || k == "fog" || k == "rainbow" ||
+             k == "sky_sphere" || k == "photons" || k == "radiosity" || k == "material_map") {
+    next();
+    unsupported(t.loc, "declared " + k);
+    skip_block_after(t);
+    v = Value::number(0.0);
+  } else {
+    return parse_expression();
+  }
+  return v;
+}
+
+PovCameraParams Parser::parse_camera(const PovCameraParams& base) {
+  Token open = expect_sym("{", "after camera");
+  PovCameraParams c = base;
+  c.loc = open.loc;
+  Token first = peek();
+  if (first.kind == TokenKind::Ident && lookup(first.text) &&
+      lookup(first.text)->kind == Value::Kind::Camera) {
+    next();
+    c = *lookup(first.text)->camera;
+  }
+  for (;;) {
+    Token t = next();
+    if (t.sym("}")) return c;
+    Transform step;
+    if (try_transform(t, step)) {
+      c.transform = c.transform.then(step);
+      continue;
+    }
+    const std::string& k = t.text;
+    if (k == "perspective") c.orthographic = false;
+    else if (k == "orthographic") c.orthographic = true;
+    else if (k == "location") c.location = parse_vector();
+    else if (k == "right") c.right = parse_vector();
+    else if (k == "up") c.up = parse_vector();
+    else if (k == "direction") c.direction = parse_vector();
+    else if (k == "sky") c.sky = parse_vector();
+    else if (k == "look_at") c.look_at = parse_vector();
+    else if (k == "angle") c.angle = parse_float();
+    else if (k == "fisheye" || k == "ultra_wide_angle" || k == "omnimax" || k == "panoramic" ||
+             k == "spherical" || k == "cylinder") {
+      unsupported(t.loc, "camera type " + k);
+      if (k == "cylinder") parse_float();
+    } else if (k == "focal_point" || k == "aperture" || k == "blur_samples" || k == "confidence" ||
+               k == "variance") {
+      unsupported(t.loc, "focal blur");
+      Value v = parse_expression();
+      if (k == "blur_samples" && accept_sym(",")) parse_expression();
+    } else if (k == "normal") {
+      unsupported(t.loc, "camera normal");
+      skip_block_after(t);
+    } else {
+      fail(t.loc, "unexpected '" + k + "' in camera");
+    }
+  }
+}
+
+LightDesc Parser::parse_light(const SourceLoc& loc, const LightDesc* base) {
+  expect_sym("{", "after light_source");
+  LightDesc l = base ? *base : LightDesc{};
+  l.loc = loc;
+  Token first = peek();
+  if (first.kind == TokenKind::Ident && lookup(first.text) &&
+      lookup(first.text)->kind == Value::Kind::Light) {
+    next();
+    l = *lookup(first.text)->light;
+  } else {
+    l.position = parse_vector();
+    accept_sym(",");
+    l.color = parse_color().rgb;
+  }
+  for (;;) {
+    Token t = next();
+    if (t.sym("}")) return l;
+    Transform step;
+    if (try_transform(t, step)) {
+      l.position = step.point(l.position);
+      l.point_at = step.point(l.point_at);
+      continue;
+    }
+    const std::string& k = t.text;
+    if (k == "color" || k == "colour" || k == "rgb") {
+      unget(t);
+      l.color = parse_color().rgb;
+    } else if (k == "spotlight") {
+      l.kind = LightDesc::Kind::Spot;
+    } else if (k == "parallel") {
+      l.kind = LightDesc::Kind::Parallel;
+    } else if (k == "point_at") {
+      l.point_at = parse_vector();
+    } else if (k == "radius") {
+      l.radius = parse_float();
+    } else if (k == "falloff") {
+      l.falloff = parse_float();
+    } else if (k == "tightness") {
+      l.tightness = parse_float();
+    } else if (k == "shadowless") {
+      l.shadowless = true;
+    } else if (k == "fade_distance") {
+      l.fade_distance = parse_float();
+    } else if (k == "fade_power") {
+      l.fade_power = parse_float();
+    } else if (k == "area_light") {
+      unsupported(t.loc, "area_light");
+      parse_vector();
+      expect_sym(",");
+      parse_vector();
+      expect_sym(",");
+      parse_float();
+      expect_sym(",");
+      parse_float();
+    } else if (k == "adaptive" || k == "area_illumination" || k == "media_interaction" ||
+               k == "media_attenuation") {
+      parse_bool_optional(true);
+    } else if (k == "jitter" || k == "circular" || k == "orient") {
+    } else if (k == "cylinder") {
+      unsupported(t.loc, "cylindrical lights");
+    } else if (k == "looks_like" || k == "projected_through" || k == "photons") {
+      unsupported(t.loc, "light_source " + k);
+      skip_block_after(t);
+    } else {
+      fail(t.loc, "unexpected '" + k + "' in light_source");
+    }
+  }
+}
+
+void Parser::parse_global_settings() {
+  Token open = expect_sym("{", "after global_settings");
+  scene_.globals.loc = open.loc;
+  for (;;) {
+    Token t = next();
+    if (t.sym("}")) return;
+    const std::string& k = t.text;
+    if (k == "assumed_gamma") {
+      scene_.globals.assumed_gamma = parse_float();
+      gamma_seen_ = true;
+      if (std::fabs(scene_.globals.assumed_gamma - 1.0) > 1e-9)
+        unsupported(t.loc, "assumed_gamma other than 1.0");
+    } else if (k == "max_trace_level") {
+      scene_.globals.max_trace_level = int(parse_float());
+    } else if (k == "adc_bailout") {
+      scene_.globals.adc_bailout = parse_float();
+    } else if (k == "ambient_light") {
+      scene_.globals.ambient_light = parse_color().rgb;
+    } else if (k == "radiosity" || k == "photons" || k == "subsurface") {
+      unsupported(t.loc, k);
+      skip_block_after(t);
+    } else if (k == "charset") {
+      next();
+    } else if (k == "number_of_waves" || k == "noise_generator" || k == "max_intersections" ||
+               k == "mm_per_unit" || k == "hf_gray_16" || k == "irid_wavelength") {
+      if (k == "irid_wavelength") parse_color();
+      else if (k == "hf_gray_16") parse_bool_optional(true);
+      else parse_float();
+    } else {
+      fail(t.loc, "unexpected '" + k + "' in global_settings");
+    }
+  }
+}
+
+void Parser::parse_background() {
+  expect_sym("{", "after background");
+  scene_.globals.background = parse_color();
+  expect_sym("}", "after the background colour");
+}
+
+void Parser::parse_statement(const Token& t) {
+  if (t.sym(";")) return;
+  if (t.ident("camera")) {
+    PovCameraParams p = parse_camera(PovCameraParams{});
+    p.loc = t.loc;
+    scene_.camera = resolve_pov_camera(p);
+    scene_.camera.loc = t.loc;
+    camera_seen_ = true;
+  } else if (t.ident("light_source")) {
+    scene_.lights.push_back(parse_light(t.loc, nullptr));
+  } else if (t.ident("global_settings")) {
+    parse_global_settings();
+  } else if (t.ident("background")) {
+    parse_background();
+  } else if (is_object_start(t)) {
+    PovObject o = parse_object(t);
+    if (!o.skipped) objects_.push_back(std::move(o));
+  } else if (t.ident("sky_sphere") || t.ident("fog") || t.ident("rainbow") || t.ident("media") ||
+             t.ident("photons") || t.ident("radiosity")) {
+    unsupported(t.loc, t.text);
+    skip_block_after(t);
+  } else if (t.kind == TokenKind::Ident && lookup(t.text)) {
+    fail(t.loc, "'" + t.text + "' (a " + kind_name(lookup(t.text)->kind) +
+                    ") cannot stand alone here; place objects with object { " + t.text + " }");
+  } else if (t.kind == TokenKind::Ident && !is_keyword(t.text)) {
+    fail(t.loc, "undeclared identifier '" + t.text + "'");
+  } else {
+    fail(t.loc, "expected an object, camera, light_source, background or global_settings, found '" +
+                    t.text + "'");
+  }
+}
+
+ObjectDesc Parser::flatten(const PovObject& o, std::map<const MeshDesc*, int>& meshes) {
+  ObjectDesc d = o.desc;
+  d.material = o.material ? scene_.add_material(*o.material) : -1;
+  if (o.mesh) {
+    auto it = meshes.find(o.mesh.get());
+    int index;
+    if (it == meshes.end()) {
+      MeshDesc m = *o.mesh;
+      m.name = o.desc.name;
+      bool any = false;
+      for (const auto& tm : o.triangle_materials) any = any || tm.has_value();
+      if (any)
+        for (const auto& tm : o.triangle_materials)
+          m.triangle_materials.push_back(tm ? scene_.add_material(*tm) : -1);
+      scene_.meshes.push_back(std::move(m));
+      index = int(scene_.meshes.size()) - 1;
+      meshes[o.mesh.get()] = index;
+    } else {
+      index = it->second;
+    }
+    d.shape = MeshRefDesc{index};
+  } else if (auto* csg = std::get_if<CsgDesc>(&d.shape)) {
+    csg->children.clear();
+    for (const PovObject& c : o.children) csg->children.push_back(flatten(c, meshes));
+  }
+  return d;
+}
+
+SceneDesc Parser::finish_scene() {
+  if (!camera_seen_) scene_.camera = resolve_pov_camera(PovCameraParams{});
+  scene_.default_material = default_material_;
+  std::map<const MeshDesc*, int> meshes;
+  for (const PovObject& o : objects_) scene_.objects.push_back(flatten(o, meshes));
+  return std::move(scene_);
+}
+
+SceneDesc Parser::parse_text(const std::string& text, const std::string& name) {
+  scene_.source = name;
+  for (const auto& [key, value] : opts_.declares) {
+    char* end = nullptr;
+    double x = std::strtod(value.c_str(), &end);
+    bool number = !value.empty() && end && *end == '\0';
+    declare(key, number ? Value::number(x) : Value::string(value), false, SourceLoc{"<declare>", 0, 0});
+  }
+  push_text(text, name);
+  for (;;) {
+    Token t = next();
+    if (t.kind == TokenKind::End) break;
+    parse_statement(t);
+  }
+  return finish_scene();
+}
+
+SceneDesc Parser::parse_file(const std::string& path) {
+  std::ifstream probe(path);
+  if (!probe) throw Error("cannot open scene '" + path + "'");
+  std::stringstream ss;
+  ss << probe.rdbuf();
+  return parse_text(ss.str(), path);
+}
+
+}  // namespace lucent::pov
+
+namespace lucent {
+
+SceneDesc load_pov_scene(const std::string& path, const PovOptions& opts) {
+  pov::Parser p(opts);
+  return p.parse_file(path);
+}
+
+SceneDesc load_pov_string(const std::string& text, const std::string& name, const PovOptions& opts) {
+  pov::Parser p(opts);
+  return p.parse_text(text, name);
+}
+
+}  // namespace lucent

@@ -1,0 +1,331 @@
+// The SDL token stream: a stack of sources (files and macro bodies), the
+// skipping of inactive #if branches, #include resolution, macro calls, the
+// symbol scopes, and warnings.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/base/error.h"
+#include "importers/pov/pov_parser.h"
+
+namespace lucent::pov {
+
+namespace fs = std::filesystem;
+
+NestingGuard::NestingGuard(Parser& p, const SourceLoc& loc) : p_(p) {
+  if (++p_.nesting_ > kMaxNesting) {
+    --p_.nesting_;
+    p_.fail(loc, "nesting too deep (more than " + std::to_string(kMaxNesting) + " levels)");
+  }
+}
+
+const char* kind_name(Value::Kind k) {
+  switch (k) {
+    case Value::Kind::Float: return "float";
+    case Value::Kind::Vector: return "vector";
+    case Value::Kind::Color: return "colour";
+    case Value::Kind::String: return "string";
+    case Value::Kind::Object: return "object";
+    case Value::Kind::Texture: return "texture";
+    case Value::Kind::Pigment: return "pigment";
+    case Value::Kind::Finish: return "finish";
+    case Value::Kind::Interior: return "interior";
+    case Value::Kind::Camera: return "camera";
+    case Value::Kind::Light: return "light_source";
+    case Value::Kind::Array: return "array";
+    case Value::Kind::Macro: return "macro";
+    case Value::Kind::Transform: return "transform";
+    case Value::Kind::Function: return "function";
+  }
+  return "value";
+}
+
+Parser::Parser(const PovOptions& opts) : opts_(opts) {
+  scopes_.emplace_back();
+  scene_.globals.assumed_gamma = 1.0;
+}
+
+void Parser::fail(const SourceLoc& loc, const std::string& msg) const {
+  throw Error(loc, msg);
+}
+
+void Parser::warn(const SourceLoc& loc, const std::string& msg) {
+  if (opts_.warning_sink) {
+    opts_.warning_sink({loc, msg});
+  } else {
+    std::fprintf(stderr, "%s: warning: %s\n", loc.str().c_str(), msg.c_str());
+  }
+}
+
+void Parser::unsupported(const SourceLoc& loc, const std::string& feature) {
+  if (opts_.strict) fail(loc, feature + " is not supported yet");
+  if (warned_.insert(feature).second) warn(loc, feature + " is not supported yet; ignored");
+}
+
+// ---- sources -------------------------------------------------------------
+
+void Parser::push_text(const std::string& text, const std::string& name) {
+  if (sources_.size() >= size_t(kMaxIncludeDepth) + size_t(macro_depth_))
+    fail(last_.loc, "include files nested too deep (more than " + std::to_string(kMaxIncludeDepth) + ")");
+  Source s;
+  s.tokens = lex_pov(text, name);
+  s.end = s.tokens->size() - 1;  // before the End token
+  s.file = name;
+  s.pops_scope = !sources_.empty();
+  if (s.pops_scope) scopes_.emplace_back();
+  sources_.push_back(std::move(s));
+}
+
+void Parser::push_file(const std::string& path, const SourceLoc& from) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(from, "cannot open '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  push_text(ss.str(), path);
+}
+
+std::string Parser::resolve_include(const std::string& name, const SourceLoc& loc) const {
+  std::vector<fs::path> roots;
+  std::string here = sources_.empty() ? std::string() : sources_.front().file;
+  roots.push_back(fs::path(here).parent_path());
+  if (!sources_.empty()) {
+    fs::path cur = fs::path(sources_.back().file).parent_path();
+    if (cur != roots.front()) roots.push_back(cur);
+  }
+  for (const std::string& p : opts_.include_paths) roots.emplace_back(p);
+  if (!opts_.system_include_path.empty()) roots.emplace_back(opts_.system_include_path);
+  std::error_code ec;
+  std::vector<fs::path> canon_roots;
+  for (fs::path r : roots) {
+    if (r.empty()) r = ".";
+    canon_roots.push_back(fs::weakly_canonical(fs::absolute(r, ec), ec));
+  }
+  auto inside = [&](const fs::path& p) {
+    for (const fs::path& r : canon_roots) {
+      auto rel = p.lexically_relative(r);
+      if (!rel.empty() && *rel.begin() != "..") return true;
+    }
+    return false;
+  };
+  for (const fs::path& r : canon_roots) {
+    fs::path cand = fs::weakly_canonical(r / name, ec);
+    if (fs::is_regular_file(cand, ec)) {
+      if (!inside(cand)) fail(loc, "refusing to include '" + name + "': it lies outside the include paths");
+      return cand.string();
+    }
+  }
+  fail(loc, "cannot find include file '" + name + "'");
+}
+
+void Parser::pop_source() {
+  size_t idx = sources_.size() - 1;
+  if (!controls_.empty() && controls_.back().source == idx)
+    fail(controls_.back().loc, "this block has no #end before the end of its file or macro");
+  if (sources_.back().pops_scope) scopes_.pop_back();
+  if (sources_.back().macro) --macro_depth_;
+  sources_.pop_back();
+}
+
+Token Parser::raw_next() {
+  if (!pushback_.empty()) {
+    Token t = pushback_.back();
+    pushback_.pop_back();
+    return t;
+  }
+  while (!sources_.empty()) {
+    Source& s = sources_.back();
+    if (s.pos < s.end) {
+      if (++tokens_read_ > kMaxTokens) fail((*s.tokens)[s.pos].loc, "too many tokens read (a runaway loop?)");
+      last_ = (*s.tokens)[s.pos++];
+      return last_;
+    }
+    if (sources_.size() == 1) {
+      if (!controls_.empty()) fail(controls_.back().loc, "this block has no #end before the end of the file");
+      Token end = (*s.tokens)[s.end];
+      return end;
+    }
+    pop_source();
+  }
+  Token end;
+  end.loc = last_.loc;
+  return end;
+}
+
+Token Parser::next() {
+  for (;;) {
+    Token t = raw_next();
+    if (t.kind == TokenKind::Directive) {
+      directive(t);
+      continue;
+    }
+    if (t.kind == TokenKind::Ident) {
+      const Value* v = lookup(t.text);
+      if (v && v->kind == Value::Kind::Macro) {
+        auto m = v->macro;
+        call_macro(*m, t.loc);
+        continue;
+      }
+    }
+    return t;
+  }
+}
+
+Token Parser::peek_raw() {
+  if (!pushback_.empty()) return pushback_.back();
+  // Finished macro bodies are left (an expression may go on after a call),
+  // finished include files are not: an #include at the end of an included
+  // file must not pop that file before the new one is pushed.
+  while (sources_.size() > 1 && sources_.back().pos >= sources_.back().end && sources_.back().macro)
+    pop_source();
+  const Source& s = sources_.back();
+  if (s.pos < s.end) return (*s.tokens)[s.pos];
+  Token end;
+  end.loc = last_.loc;
+  return end;
+}
+
+Token Parser::peek() {
+  Token t = next();
+  unget(t);
+  return t;
+}
+
+bool Parser::accept_sym(const char* s) {
+  Token t = next();
+  if (t.sym(s)) return true;
+  unget(t);
+  return false;
+}
+
+bool Parser::accept_ident(const char* s) {
+  Token t = next();
+  if (t.ident(s)) return true;
+  unget(t);
+  return false;
+}
+
+Token Parser::expect_sym(const char* s, const char* what) {
+  Token t = next();
+  if (!t.sym(s)) {
+    std::string found = t.kind == TokenKind::End ? "the end of the input" : "'" + t.text + "'";
+    fail(t.loc, std::string("expected '") + s + "'" + (what ? std::string(" ") + what : "") +
+                    ", found " + found);
+  }
+  return t;
+}
+
+void Parser::skip_braced() {
+  int depth = 1;
+  while (depth > 0) {
+    Token t = next();
+    if (t.kind == TokenKind::End) fail(t.loc, "missing '}' before the end of the input");
+    if (t.sym("{")) ++depth;
+    if (t.sym("}")) --depth;
+  }
+}
+
+void Parser::skip_block_after(const Token& keyword) {
+  Token t = next();
+  if (!t.sym("{")) fail(t.loc, "expected '{' after " + keyword.text);
+  skip_braced();
+}
+
+// Skips raw tokens of an inactive branch up to the directive that ends it at
+// this nesting level: #end always, #else/#elseif when stop_at_else, #case,
+// #range, #else when stop_at_case. Returns that directive, consumed.
+Token Parser::skip_inactive(const SourceLoc& from, bool stop_at_else, bool stop_at_case) {
+  int depth = 0;
+  std::vector<Token> ahead;
+  ahead.swap(pushback_);
+  Source& s = sources_.back();
+  while (!ahead.empty() || s.pos < s.end) {
+    Token t;
+    if (!ahead.empty()) {
+      t = ahead.back();
+      ahead.pop_back();
+    } else {
+      t = (*s.tokens)[s.pos++];
+    }
+    if (t.kind != TokenKind::Directive) continue;
+    const std::string& d = t.text;
+    if (d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" || d == "switch" ||
+        d == "macro") {
+      ++depth;
+    } else if (d == "end") {
+      if (depth == 0) return t;
+      --depth;
+    } else if (depth == 0 && stop_at_else && (d == "else" || d == "elseif")) {
+      return t;
+    } else if (depth == 0 && stop_at_case && (d == "case" || d == "range" || d == "else")) {
+      return t;
+    }
+  }
+  fail(from, "this block has no #end");
+}
+
+void Parser::call_macro(const MacroDef& m, const SourceLoc& loc) {
+  if (macro_depth_ >= kMaxMacroDepth)
+    fail(loc, "macro calls nested too deep (more than " + std::to_string(kMaxMacroDepth) + ")");
+  Token open = next();
+  if (!open.sym("(")) fail(open.loc, "expected '(' after macro name " + m.name);
+  std::map<std::string, Value> locals;
+  size_t i = 0;
+  if (!accept_sym(")")) {
+    do {
+      Value v = parse_rvalue();
+      if (i >= m.params.size())
+        fail(loc, "too many arguments for macro " + m.name + " (takes " + std::to_string(m.params.size()) + ")");
+      locals[m.params[i++]] = v;
+    } while (accept_sym(","));
+    expect_sym(")", "after the macro arguments");
+  }
+  if (i != m.params.size())
+    fail(loc, "macro " + m.name + " takes " + std::to_string(m.params.size()) + " arguments, given " +
+                  std::to_string(i));
+  // Tokens already read ahead belong after the macro's expansion.
+  rewind_pushback();
+  Source s;
+  s.tokens = m.tokens;
+  s.pos = m.body_begin;
+  s.end = m.body_end;
+  s.macro = true;
+  s.pops_scope = true;
+  s.file = m.loc.file;
+  scopes_.push_back(std::move(locals));
+  sources_.push_back(std::move(s));
+  ++macro_depth_;
+}
+
+// ---- symbols ---------------------------------------------------------------
+
+const Value* Parser::lookup(const std::string& name) const {
+  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+    auto f = it->find(name);
+    if (f != it->end()) return &f->second;
+  }
+  return nullptr;
+}
+
+void Parser::declare(const std::string& name, const Value& v, bool local, const SourceLoc& loc) {
+  if (is_keyword(name)) fail(loc, "'" + name + "' is a reserved word and cannot be declared");
+  if (local) {
+    scopes_.back()[name] = v;
+    return;
+  }
+  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+    auto f = it->find(name);
+    if (f != it->end()) {
+      f->second = v;
+      return;
+    }
+  }
+  scopes_.front()[name] = v;
+}
+
+void Parser::undeclare(const std::string& name) {
+  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
+    if (it->erase(name)) return;
+}
+
+}  // namespace lucent::pov
