@@ -134,6 +134,7 @@ inline double ramp_term(int j, double w, double dx, double dy, double dz) {
 }  // namespace
 
 double noise(const Vec3& p, int generator) {
+  if (generator == 3) return std::clamp(0.5 * (1.59 * solid_noise(p) + 0.985), 0.0, 1.0);
   const Lattice l(p);
   const Axis &x = l.x, &y = l.y, &z = l.z;
   const double tt = x.t * y.t, st = x.s * y.t, ts = x.t * y.s, ss = x.s * y.s;

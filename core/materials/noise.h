@@ -9,8 +9,13 @@
 namespace lucent {
 
 // Scalar noise at p in [0, 1]. generator 1 is POV-Ray's original mapping
-// (raw sum + 0.5), 2 its range-corrected one (the 3.7 default); both clamp.
+// (raw sum + 0.5), 2 its range-corrected one (the 3.7 default), 3 its
+// Perlin-style solid noise mapped as 0.5 (1.59 n + 0.985); all clamp.
 double noise(const Vec3& p, int generator = 2);
+
+// POV-Ray's Perlin-style gradient noise (generator 3), unmapped: roughly
+// [-0.62, 0.62] (noise_solid.cpp).
+double solid_noise(const Vec3& p);
 
 // Vector noise at p (POV-Ray's DNoise): three unclamped lattice sums, each
 // roughly in [-1, 1], from three consecutive ramps of the same table.

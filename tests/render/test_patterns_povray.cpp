@@ -162,6 +162,16 @@ TEST(PatternsVsPovray, NoisePatterns) {
   check("dents", "dents", kind(PatternKind::Dents));
   check("bozo_gen1", "bozo noise_generator 1",
         kind(PatternKind::Bozo, [](PatternParams& q) { q.noise_generator = 1; }));
+  check("bozo_gen3", "bozo noise_generator 3",
+        kind(PatternKind::Bozo, [](PatternParams& q) { q.noise_generator = 3; }),
+        {-5.3, 7.1, 6.0, 6.0});
+  check("granite_gen3", "granite noise_generator 3",
+        kind(PatternKind::Granite, [](PatternParams& q) { q.noise_generator = 3; }));
+  check("marble_gen3", "marble turbulence 0.7 noise_generator 3",
+        kind(PatternKind::Marble, [](PatternParams& q) {
+          q.noise_generator = 3;
+          q.turbulence = Vec3(0.7);
+        }));
   check("wrinkles", "wrinkles", kind(PatternKind::Wrinkles));
   check("granite", "granite", kind(PatternKind::Granite));
 }
