@@ -2,6 +2,7 @@
 // write the image atomically, and print the statistics (also as JSON).
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,8 @@
 #include "core/base/error.h"
 #include "core/image/image_io.h"
 #include "core/render/renderer.h"
+#include "importers/pov/pov_diagnostics.h"
+#include "importers/pov/pov_importer.h"
 #include "reference/builtin_scenes.h"
 
 namespace lucent::cli {
@@ -38,6 +41,9 @@ const char* kRenderUsage =
     "  --bits 8|16           PNG bit depth (default 8)\n"
     "  --stats-json FILE     write the statistics as JSON\n"
     "  --quiet               no progress and no statistics on stdout\n"
+    "  --declare NAME=VALUE  declare NAME before a .pov scene is read (POV-Ray Declare=)\n"
+    "  -L PATH               also search PATH for #include files\n"
+    "  --strict              unsupported POV-Ray features are errors, not warnings\n"
     "  --list-builtins       list the built-in scenes\n";
 
 struct RenderOptions {
@@ -46,6 +52,7 @@ struct RenderOptions {
   std::string output;
   std::string stats_json;
   RenderSettings settings;
+  PovOptions pov;
   int bits = 8;
   bool quiet = false;
 };
@@ -154,6 +161,13 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
       if (o.bits != 8 && o.bits != 16) p.fail("--bits takes 8 or 16");
     } else if (a == "--stats-json") o.stats_json = p.value();
     else if (a == "--quiet" || a == "-q") o.quiet = true;
+    else if (a == "--declare") {
+      std::string d = p.value();
+      size_t eq = d.find('=');
+      if (eq == std::string::npos || eq == 0) p.fail("--declare takes NAME=VALUE, not '" + d + "'");
+      o.pov.declares.emplace_back(d.substr(0, eq), d.substr(eq + 1));
+    } else if (a == "-L" || a == "--include-path") o.pov.include_paths.push_back(p.value());
+    else if (a == "--strict") o.pov.strict = true;
     else if (!a.empty() && a[0] == '-') p.fail("unknown option '" + a + "'");
     else if (o.scene.empty()) o.scene = a;
     else p.fail("more than one scene given ('" + o.scene + "' and '" + a + "')");
@@ -202,8 +216,17 @@ int cmd_render(const Args& args) {
       std::ifstream in(o.scene);
       if (!in) throw Error("cannot open scene '" + o.scene + "'");
       if (same_file(o.scene, o.output)) throw Error("refusing to write the output over the scene file");
-      throw Error("cannot load '" + o.scene + "': no importer for this file type yet "
-                  "(the POV-Ray SDL and glTF importers are still to come); use --demo or --builtin NAME");
+      std::string ext = std::filesystem::path(o.scene).extension().string();
+      for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+      if (ext != ".pov")
+        throw Error("cannot load '" + o.scene + "': no importer for this file type yet "
+                    "(only POV-Ray .pov scenes; glTF is still to come); use --demo or --builtin NAME");
+      try {
+        desc = load_pov_scene(o.scene, o.pov);
+      } catch (const Error& e) {
+        std::fputs(format_pov_diagnostic(e).c_str(), stderr);
+        return 1;
+      }
     }
     ProgressReporter progress(!o.quiet);
     o.settings.progress = [&progress](double f) { progress(f); };

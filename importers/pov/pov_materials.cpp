@@ -22,15 +22,15 @@ bool starts_color(const Token& t) {
 // matter to them; each takes an optional value or block.
 const std::set<std::string>& unsupported_pattern_words() {
   static const std::set<std::string> k = {
-      "agate", "aoi", "average", "boxed", "bozo", "brick", "bumps", "cells", "crackle",
-      "cylindrical", "density_file", "dents", "facets", "function", "gradient", "granite",
-      "hexagon", "image_map", "image_pattern", "julia", "leopard", "magnet", "mandel", "marble",
-      "object", "onion", "pavement", "planar", "quilted", "radial", "ripples", "slope", "spherical",
-      "spiral1", "spiral2", "spotted", "square", "tiling", "triangular", "waves", "wood",
-      "wrinkles", "color_map", "colour_map", "pigment_map", "turbulence", "octaves", "omega",
-      "lambda", "frequency", "phase", "ramp_wave", "triangle_wave", "sine_wave", "scallop_wave",
-      "cubic_wave", "poly_wave", "warp", "quick_color", "quick_colour", "uv_mapping", "noise_generator",
-      "form", "metric", "offset", "mortar", "brick_size", "control0", "control1", "orientation",
+      "aoi", "average", "cells", "crackle",
+      "density_file", "facets", "function",
+      "image_map", "image_pattern", "julia", "magnet", "mandel",
+      "object", "pavement", "planar", "quilted", "slope",
+      "spiral1", "spiral2", "square", "tiling", "triangular",
+      "pigment_map",
+      "scallop_wave",
+      "warp", "quick_color", "quick_colour", "uv_mapping",
+      "form", "metric", "offset", "control0", "control1", "orientation",
       "accuracy", "arms", "coords", "interpolate", "once", "map_type", "gamma", "premultiplied"};
   return k;
 }
@@ -135,33 +135,7 @@ PigmentDesc Parser::parse_pigment(const PigmentDesc& base) {
       p.color = c;
       continue;
     }
-    if (t.ident("checker")) {
-      p.pattern = PatternKind::Checker;
-      p.map.clear();
-      std::vector<PigmentDesc> entries;
-      for (int i = 0; i < 2; ++i) {
-        Token e = peek();
-        const Value* ev = e.kind == TokenKind::Ident ? lookup(e.text) : nullptr;
-        if (starts_color(e) || (ev && ev->numeric()) || e.sym("<")) {
-          entries.push_back(PigmentDesc::solid(Color(0.0)));
-          entries.back().color = parse_color();
-        } else if (e.ident("pigment")) {
-          next();
-          entries.push_back(parse_pigment(PigmentDesc::solid(Color(0.0))));
-        } else {
-          break;
-        }
-        accept_sym(",");
-      }
-      if (entries.size() == 1) entries.push_back(PigmentDesc::solid(Color(0.0, 1.0, 0.0)));
-      if (entries.size() == 2) p = [&] {
-        PigmentDesc c = PigmentDesc::checker(entries[0], entries[1]);
-        c.transform = p.transform;
-        c.loc = p.loc;
-        return c;
-      }();
-      continue;
-    }
+    if (try_pattern_item(p, t)) continue;
     if (unsupported_seen && t.sym(",")) continue;  // between the colours of a block pattern
     if (t.kind == TokenKind::Ident && unsupported_pattern_words().count(t.text)) {
       unsupported(t.loc, "pigment '" + t.text + "'");

@@ -67,6 +67,9 @@ class Parser {
   bool try_transform(const Token& t, Transform& out);
   MaterialDesc parse_texture(const MaterialDesc& base);
   PigmentDesc parse_pigment(const PigmentDesc& base);
+  bool try_pattern_item(PigmentDesc& p, const Token& t);  // pov_patterns.cpp
+  std::vector<PigmentMapEntry> parse_color_map();
+  void set_number_of_waves(MaterialDesc& m, int n);
   FinishDesc parse_finish(const FinishDesc& base);
   InteriorDesc parse_interior(const InteriorDesc& base);
   MaterialDesc parse_material(const MaterialDesc& base);
@@ -168,6 +171,7 @@ class Parser {
   bool camera_seen_ = false;
   bool gamma_seen_ = false;
   double version_ = 3.7;
+  int number_of_waves_ = 10;
 
   friend struct NestingGuard;
 };

@@ -76,7 +76,13 @@ Value Parser::parse_rvalue() {
     if (!open.sym("{")) fail(open.loc, "expected '{' after function");
     skip_braced();
     v.kind = Value::Kind::Function;
-  } else if (k == "normal" || k == "color_map" || k == "colour_map" || k == "pigment_map" ||
+  } else if (k == "color_map" || k == "colour_map") {
+    next();
+    auto holder = std::make_shared<PigmentDesc>();
+    holder->map = parse_color_map();
+    v.kind = Value::Kind::ColorMap;
+    v.pigment = holder;
+  } else if (k == "normal" || k == "pigment_map" ||
              k == "normal_map" || k == "slope_map" || k == "texture_map" || k == "density_map" ||
              k == "density" || k == "media" || k == "spline" || k == "fog" || k == "rainbow" ||
              k == "sky_sphere" || k == "photons" || k == "radiosity" || k == "material_map") {
@@ -230,7 +236,8 @@ void Parser::parse_global_settings() {
       next();
     } else if (k == "number_of_waves" || k == "noise_generator" || k == "max_intersections" ||
                k == "mm_per_unit" || k == "hf_gray_16" || k == "irid_wavelength") {
-      if (k == "irid_wavelength") parse_color();
+      if (k == "number_of_waves") number_of_waves_ = int(parse_float());
+      else if (k == "irid_wavelength") parse_color();
       else if (k == "hf_gray_16") parse_bool_optional(true);
       else parse_float();
     } else {
@@ -310,6 +317,10 @@ SceneDesc Parser::finish_scene() {
   scene_.default_material = default_material_;
   std::map<const MeshDesc*, int> meshes;
   for (const PovObject& o : objects_) scene_.objects.push_back(flatten(o, meshes));
+  if (number_of_waves_ != 10) {
+    for (MaterialDesc& m : scene_.materials) set_number_of_waves(m, number_of_waves_);
+    set_number_of_waves(scene_.default_material, number_of_waves_);
+  }
   return std::move(scene_);
 }
 

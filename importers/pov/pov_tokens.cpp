@@ -37,6 +37,7 @@ const char* kind_name(Value::Kind k) {
     case Value::Kind::Macro: return "macro";
     case Value::Kind::Transform: return "transform";
     case Value::Kind::Function: return "function";
+    case Value::Kind::ColorMap: return "color_map";
   }
   return "value";
 }

@@ -47,7 +47,7 @@ struct MacroDef {
 struct Value {
   enum class Kind {
     Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior,
-    Camera, Light, Array, Macro, Transform, Function
+    Camera, Light, Array, Macro, Transform, Function, ColorMap
   };
   Kind kind = Kind::Float;
   int terms = 1;  // Float 1, Vector 2-5, Color 5
@@ -55,7 +55,7 @@ struct Value {
   std::string str;
   std::shared_ptr<const PovObject> object;
   std::shared_ptr<const MaterialDesc> texture;
-  std::shared_ptr<const PigmentDesc> pigment;
+  std::shared_ptr<const PigmentDesc> pigment;  // also a ColorMap's entries, in its map
   std::shared_ptr<const FinishDesc> finish;
   std::shared_ptr<const InteriorDesc> interior;
   std::shared_ptr<const PovCameraParams> camera;

@@ -1,0 +1,164 @@
+// SDL pigment patterns: the pattern keywords of PatternKind (block patterns
+// with their listed colours, continuous ones with colour maps), their
+// modifiers (turbulence, octaves, omega, lambda, frequency, phase, wave
+// types, gradient, brick_size, mortar, agate_turb, noise_generator) and
+// colour maps, inline or declared.
+#include <map>
+
+#include "core/base/error.h"
+#include "importers/pov/pov_parser.h"
+
+namespace lucent::pov {
+
+namespace {
+
+const std::map<std::string, PatternKind>& pattern_words() {
+  static const std::map<std::string, PatternKind> k = {
+      {"checker", PatternKind::Checker},   {"hexagon", PatternKind::Hexagon},
+      {"brick", PatternKind::Brick},       {"gradient", PatternKind::Gradient},
+      {"radial", PatternKind::Radial},     {"onion", PatternKind::Onion},
+      {"leopard", PatternKind::Leopard},   {"boxed", PatternKind::Boxed},
+      {"spherical", PatternKind::Spherical}, {"cylindrical", PatternKind::Cylindrical},
+      {"bozo", PatternKind::Bozo},         {"spotted", PatternKind::Spotted},
+      {"bumps", PatternKind::Bumps},       {"dents", PatternKind::Dents},
+      {"marble", PatternKind::Marble},     {"wood", PatternKind::Wood},
+      {"agate", PatternKind::Agate},       {"granite", PatternKind::Granite},
+      {"wrinkles", PatternKind::Wrinkles}, {"ripples", PatternKind::Ripples},
+      {"waves", PatternKind::Waves}};
+  return k;
+}
+
+int block_entries(PatternKind k) {
+  switch (k) {
+    case PatternKind::Checker: return 2;
+    case PatternKind::Hexagon: return 3;
+    case PatternKind::Brick: return 2;
+    default: return 0;
+  }
+}
+
+bool starts_colour_token(const Token& t) {
+  static const std::set<std::string> k = {"rgb",  "rgbf",   "rgbt", "rgbft", "srgb",     "srgbf",
+                                          "srgbt", "srgbft", "red",  "green", "blue",     "filter",
+                                          "transmit", "color", "colour"};
+  return (t.kind == TokenKind::Ident && k.count(t.text)) || t.sym("<");
+}
+
+}  // namespace
+
+std::vector<PigmentMapEntry> Parser::parse_color_map() {
+  expect_sym("{", "after color_map");
+  std::vector<PigmentMapEntry> map;
+  Token first = peek();
+  if (first.kind == TokenKind::Ident) {
+    const Value* v = lookup(first.text);
+    if (v && v->kind == Value::Kind::ColorMap) {
+      next();
+      map = v->pigment->map;
+    }
+  }
+  for (;;) {
+    Token t = next();
+    if (t.sym("}")) return map;
+    if (!t.sym("[")) fail(t.loc, "expected '[' or '}' in color_map, found '" + t.text + "'");
+    double a = parse_float();
+    accept_sym(",");
+    Token n = peek();
+    if (n.kind == TokenKind::Number) {  // the old form: [a b color A color B]
+      double b = parse_float();
+      ColorFT ca = parse_color();
+      ColorFT cb = parse_color();
+      map.push_back({a, std::make_shared<PigmentDesc>(PigmentDesc::solid(ca.rgb, ca.filter, ca.transmit))});
+      map.push_back({b, std::make_shared<PigmentDesc>(PigmentDesc::solid(cb.rgb, cb.filter, cb.transmit))});
+    } else {
+      ColorFT c = parse_color();
+      map.push_back({a, std::make_shared<PigmentDesc>(PigmentDesc::solid(c.rgb, c.filter, c.transmit))});
+    }
+    expect_sym("]", "after a color_map entry");
+  }
+}
+
+bool Parser::try_pattern_item(PigmentDesc& p, const Token& t) {
+  if (t.kind != TokenKind::Ident) return false;
+  const std::string& k = t.text;
+  PatternParams& pp = p.params;
+  if (auto it = pattern_words().find(k); it != pattern_words().end()) {
+    p.pattern = it->second;
+    p.map.clear();
+    if (p.pattern == PatternKind::Gradient) pp.gradient = parse_vector();
+    int n = block_entries(p.pattern);
+    for (int i = 0; i < n; ++i) {
+      Token e = peek();
+      const Value* ev = e.kind == TokenKind::Ident ? lookup(e.text) : nullptr;
+      PigmentDesc entry = PigmentDesc::solid(Color(0.0));
+      if (starts_colour_token(e) || (ev && ev->numeric())) {
+        entry.color = parse_color();
+      } else if (e.ident("pigment")) {
+        next();
+        entry = parse_pigment(entry);
+      } else {
+        break;
+      }
+      p.map.push_back({double(i), std::make_shared<PigmentDesc>(entry)});
+      accept_sym(",");
+    }
+    while (!p.map.empty() && int(p.map.size()) < n)
+      p.map.push_back({double(p.map.size()), std::make_shared<PigmentDesc>(PigmentDesc::solid(Color(0.0)))});
+    return true;
+  }
+  if (k == "color_map" || k == "colour_map") {
+    p.map = parse_color_map();
+  } else if (k == "turbulence") {
+    pp.turbulence = parse_vector();
+  } else if (k == "octaves") {
+    pp.octaves = int(parse_float());
+  } else if (k == "omega") {
+    pp.omega = parse_float();
+  } else if (k == "lambda") {
+    pp.lambda = parse_float();
+  } else if (k == "frequency") {
+    pp.frequency = parse_float();
+  } else if (k == "phase") {
+    pp.phase = parse_float();
+  } else if (k == "ramp_wave") {
+    pp.wave = WaveType::Ramp;
+  } else if (k == "sine_wave") {
+    pp.wave = WaveType::Sine;
+  } else if (k == "triangle_wave") {
+    pp.wave = WaveType::Triangle;
+  } else if (k == "scallop_wave") {
+    pp.wave = WaveType::Scallop;
+  } else if (k == "cubic_wave") {
+    pp.wave = WaveType::Cubic;
+  } else if (k == "poly_wave") {
+    pp.wave = WaveType::Poly;
+    Token n = peek_raw();
+    if (n.kind == TokenKind::Number || n.sym("(")) pp.poly_exponent = parse_float();
+  } else if (k == "noise_generator") {
+    pp.noise_generator = int(parse_float());
+  } else if (k == "brick_size") {
+    pp.brick_size = parse_vector();
+  } else if (k == "mortar") {
+    pp.mortar = parse_float();
+  } else if (k == "agate_turb") {
+    pp.agate_turb = parse_float();
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void Parser::set_number_of_waves(MaterialDesc& m, int n) {
+  std::function<void(PigmentDesc&)> walk = [&](PigmentDesc& p) {
+    p.params.number_of_waves = n;
+    for (PigmentMapEntry& e : p.map)
+      if (e.pigment) {
+        auto copy = std::make_shared<PigmentDesc>(*e.pigment);
+        walk(*copy);
+        e.pigment = copy;
+      }
+  };
+  walk(m.pigment);
+}
+
+}  // namespace lucent::pov
