@@ -32,6 +32,10 @@ constexpr double kMaxError = 0.55 / 65535.0;
 
 struct View {
   double cx, cy, w, h;  // camera location (x, y) and right/up lengths
+  // false: the plane z = 0 seen along +z (points (x, y, 0)); true: the
+  // plane y = 0 seen from above, up being +z (points (x, 0, y)), for the
+  // patterns that live in x-z (hexagon) or need z to vary (brick).
+  bool top = false;
 };
 
 bool have_povray() {
@@ -73,10 +77,16 @@ std::vector<double> povray_values(const std::string& name, const std::string& bo
   fs::create_directories(dir);
   fs::path pov = dir / (name + ".pov"), ppm = dir / (name + ".ppm");
   std::ofstream out(pov);
-  out << "#version 3.7;\nglobal_settings { assumed_gamma 1.0 " << globals << " }\n"
-      << "camera { orthographic location <" << v.cx << ", " << v.cy << ", -1> direction z "
-      << "right <" << v.w << ", 0, 0> up <0, " << v.h << ", 0> }\n"
-      << "plane { z, 0 pigment { " << body << " } finish { ambient 1 diffuse 0 } }\n";
+  out << "#version 3.7;\nglobal_settings { assumed_gamma 1.0 " << globals << " }\n";
+  if (v.top) {
+    out << "camera { orthographic location <" << v.cx << ", 1, " << v.cy << "> direction -y "
+        << "right <" << v.w << ", 0, 0> up <0, 0, " << v.h << "> }\n"
+        << "plane { y, 0 pigment { " << body << " } finish { ambient 1 diffuse 0 } }\n";
+  } else {
+    out << "camera { orthographic location <" << v.cx << ", " << v.cy << ", -1> direction z "
+        << "right <" << v.w << ", 0, 0> up <0, " << v.h << ", 0> }\n"
+        << "plane { z, 0 pigment { " << body << " } finish { ambient 1 diffuse 0 } }\n";
+  }
   out.close();
   fs::remove(ppm);
   std::ostringstream cmd;
@@ -122,7 +132,8 @@ double max_difference(const Case& c) {
       // POV-Ray's orthographic ray origin for a pixel centre.
       double x0 = (px + 0.5) / kSize - 0.5;
       double y0 = ((kSize - 1) - (py - 0.5)) / kSize - 0.5;
-      Vec3 p(c.view.cx + x0 * c.view.w, c.view.cy + y0 * c.view.h, 0.0);
+      double a = c.view.cx + x0 * c.view.w, b = c.view.cy + y0 * c.view.h;
+      Vec3 p = c.view.top ? Vec3(a, 0.0, b) : Vec3(a, b, 0.0);
       double got = std::clamp(pigment.eval(p).rgb.x, 0.0, 1.0);
       double want = pov[size_t(py * kSize + px)];
       worst = std::max(worst, std::fabs(got - want));
@@ -173,6 +184,7 @@ TEST(PatternsVsPovray, NoisePatterns) {
           q.turbulence = Vec3(0.7);
         }));
   check("wrinkles", "wrinkles", kind(PatternKind::Wrinkles));
+  check("bozo_top", "bozo", kind(PatternKind::Bozo), {-3.1, 4.2, 5.0, 5.0, true});
   check("granite", "granite", kind(PatternKind::Granite));
 }
 
@@ -272,6 +284,19 @@ TEST(PatternsVsPovray, BlockPatterns) {
   check("hexagon", "hexagon rgb 0, rgb 0.5, rgb 1", blocks(PatternKind::Hexagon, 3),
         {0.3, -0.2, 7.0, 7.0});
   check("brick", "brick rgb 0, rgb 0.5", blocks(PatternKind::Brick, 2), {1.3, -2.0, 30.0, 30.0});
+  check("checker_top", "checker rgb 0, rgb 0.5", blocks(PatternKind::Checker, 2),
+        {0.3, 0.2, 4.0, 4.0, true});
+  check("hexagon_top", "hexagon rgb 0, rgb 0.5, rgb 1", blocks(PatternKind::Hexagon, 3),
+        {0.3, -0.2, 7.0, 7.0, true});
+  check("brick_top", "brick rgb 0, rgb 0.5", blocks(PatternKind::Brick, 2),
+        {1.3, -2.0, 30.0, 30.0, true});
+  check("brick_sized_top", "brick rgb 0, rgb 0.5 brick_size <1, 0.5, 0.7> mortar 0.1",
+        blocks(PatternKind::Brick, 2,
+               [](PatternParams& q) {
+                 q.brick_size = {1.0, 0.5, 0.7};
+                 q.mortar = 0.1;
+               }),
+        {0.3, 0.2, 4.0, 4.0, true});
   check("brick_sized", "brick rgb 0, rgb 0.5 brick_size <1, 0.5, 0.7> mortar 0.1",
         blocks(PatternKind::Brick, 2,
                [](PatternParams& q) {
