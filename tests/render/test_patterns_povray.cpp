@@ -117,13 +117,14 @@ double max_difference(const Case& c) {
   std::string body = c.body;
   bool block =
       body.rfind("hexagon", 0) == 0 || body.rfind("brick", 0) == 0 || body.rfind("checker", 0) == 0;
-  if (!block) body += " color_map { [0 rgb 0] [1 rgb 1] }";
+  const bool own_map = body.find("pigment_map") != std::string::npos;
+  if (!block && !own_map) body += " color_map { [0 rgb 0] [1 rgb 1] }";
   std::vector<double> pov = povray_values(c.name, body, c.view, c.globals);
   EXPECT_EQ(pov.size(), size_t(kSize * kSize)) << c.name << ": POV-Ray render failed";
   if (pov.size() != size_t(kSize * kSize)) return 1.0;
   PigmentDesc d;
   c.setup(d);
-  if (!block) d.map = grey_map();
+  if (!block && !own_map) d.map = grey_map();
   Pigment pigment(d);
   double worst = 0.0;
   code_mismatches = 0;
@@ -266,6 +267,31 @@ TEST(PatternsVsPovray, WavesAndFrequency) {
           q.wave = WaveType::Ramp;
           q.turbulence = Vec3(0.5);
         }));
+}
+
+// A pigment_map: the entries are pigments with their own patterns and
+// transforms, evaluated at the parent's turbulence-displaced point.
+TEST(PatternsVsPovray, PigmentMap) {
+  POVRAY_OR_SKIP();
+  auto setup = [](PigmentDesc& d) {
+    d.pattern = PatternKind::Gradient;
+    d.params.turbulence = Vec3(0.3);
+    auto bozo = std::make_shared<PigmentDesc>();
+    bozo->pattern = PatternKind::Bozo;
+    bozo->map = grey_map();
+    bozo->transform = Transform::scale(Vec3(0.5));
+    auto ramp = std::make_shared<PigmentDesc>();
+    ramp->pattern = PatternKind::Gradient;
+    ramp->params.gradient = {0, 1, 0};
+    ramp->map = {grey_map()[1], grey_map()[0]};
+    ramp->map[0].value = 0.0;
+    ramp->map[1].value = 1.0;
+    d.map = {{0.0, bozo}, {1.0, ramp}};
+  };
+  check("pigment_map",
+        "gradient x turbulence 0.3 pigment_map { [0 bozo color_map { [0 rgb 0] [1 rgb 1] } "
+        "scale 0.5] [1 gradient y color_map { [0 rgb 1] [1 rgb 0] }] }",
+        setup);
 }
 
 // Block patterns with entries 0, 0.5 and 1 grey.
