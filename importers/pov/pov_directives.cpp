@@ -75,7 +75,7 @@ void Parser::directive(const Token& t) {
   }
   if (d == "version") {
     version_ = parse_float();
-    accept_sym(";");
+    if (peek_raw().sym(";")) next();
     return;
   }
   if (d == "default") return directive_default(t);
@@ -105,6 +105,11 @@ std::string Parser::message_text() {
 
 void Parser::directive_declare(const Token& t, bool local) {
   Token name = raw_next();
+  if (name.ident("deprecated")) {  // #declare deprecated [once] ["message"] Name = ...
+    name = raw_next();
+    if (name.ident("once")) name = raw_next();
+    if (name.kind == TokenKind::String) name = raw_next();
+  }
   if (name.kind != TokenKind::Ident) fail(name.loc, "expected an identifier after #" + t.text);
   std::vector<int> index;
   Token eq = next();
@@ -115,7 +120,9 @@ void Parser::directive_declare(const Token& t, bool local) {
   }
   if (!eq.sym("=")) fail(eq.loc, "expected '=' after #" + t.text + " " + name.text);
   Value v = parse_rvalue();
-  accept_sym(";");
+  // Only a ';' that is really next: a directive after the value must not run
+  // before the value is stored.
+  if (peek_raw().sym(";")) next();
   if (index.empty()) {
     declare(name.text, v, local, name.loc);
     return;
@@ -304,8 +311,10 @@ void Parser::directive_macro(const Token& t) {
       m->params.push_back(p.text);
       p = raw_next();
       if (p.sym(")")) break;
+      if (p.kind == TokenKind::Ident) continue;  // POV-Ray lets the comma be left out
       if (!p.sym(",")) fail(p.loc, "expected ',' or ')' in the macro parameters");
       p = raw_next();
+      if (p.sym(")")) break;  // POV-Ray accepts a trailing comma
     }
   }
   rewind_pushback();

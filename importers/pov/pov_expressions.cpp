@@ -77,16 +77,19 @@ Vec3 Parser::parse_vector() {
   return Vec3(v.v[0], v.v[1], v.terms > 2 ? v.v[2] : 0.0);
 }
 
+bool Parser::starts_float(const Token& t) const {
+  if (t.kind == TokenKind::Number || t.sym("(") || t.sym("-") || t.sym("+") || t.sym("!")) return true;
+  if (t.kind != TokenKind::Ident) return false;
+  static const std::set<std::string> k = {"on", "off", "true", "false", "yes", "no", "pi", "clock",
+                                          "abs", "int", "min", "max", "sqrt", "pow", "select", "mod",
+                                          "div", "rand", "floor", "ceil", "sin", "cos", "version"};
+  if (k.count(t.text)) return true;
+  const Value* v = lookup(t.text);
+  return v && (v->kind == Value::Kind::Float || v->kind == Value::Kind::Macro);
+}
+
 bool Parser::parse_bool_optional(bool dflt) {
-  Token t = peek_raw();
-  bool starts = t.kind == TokenKind::Number || t.sym("(") || t.sym("-") || t.sym("!") ||
-                t.ident("on") || t.ident("off") || t.ident("true") || t.ident("false") ||
-                t.ident("yes") || t.ident("no");
-  if (t.kind == TokenKind::Ident && !starts) {
-    const Value* v = lookup(t.text);
-    starts = v && v->kind == Value::Kind::Float;
-  }
-  if (!starts) return dflt;
+  if (!starts_float(peek_raw())) return dflt;
   return std::fabs(parse_float()) > 1e-10;
 }
 
@@ -260,7 +263,11 @@ Value Parser::parse_primary() {
       v.v[size_t(v.terms++)] = c.v[0];
       Token sep = next();
       if (sep.sym(">")) break;
-      if (!sep.sym(",")) fail(sep.loc, "expected ',' or '>' in a vector, found '" + sep.text + "'");
+      if (sep.sym(",")) continue;
+      // POV-Ray allows the commas between terms to be left out: <-1 0 0>.
+      if (sep.kind == TokenKind::End || sep.sym(";") || sep.sym("}") || sep.sym(")"))
+        fail(sep.loc, "expected ',' or '>' in a vector, found '" + sep.text + "'");
+      unget(sep);
     }
     if (v.terms < 2) fail(t.loc, "a vector needs at least 2 terms");
     return v;

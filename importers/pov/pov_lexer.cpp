@@ -121,7 +121,7 @@ class Lexer {
     advance();  // opening quote
     t.kind = TokenKind::String;
     for (;;) {
-      if (i_ >= s_.size() || s_[i_] == '\n') throw Error(t.loc, "unterminated string");
+      if (i_ >= s_.size()) throw Error(t.loc, "unterminated string");  // POV-Ray strings may span lines
       char c = s_[i_];
       if (c == '"') {
         advance();

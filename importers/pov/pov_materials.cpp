@@ -197,8 +197,7 @@ FinishDesc Parser::parse_finish(const FinishDesc& base) {
     } else if (k == "roughness") {
       f.roughness = parse_float();
     } else if (k == "metallic") {
-      Token n = peek_raw();
-      f.metallic = (n.kind == TokenKind::Number || n.sym("(")) ? parse_float() : 1.0;
+      f.metallic = starts_float(peek_raw()) ? parse_float() : 1.0;
     } else if (k == "reflection_exponent") {
       f.reflection_exponent = parse_float();
     } else if (k == "conserve_energy") {

@@ -201,7 +201,7 @@ bool Parser::try_object_modifier(PovObject& o, const Token& t) {
     if (o.material) keep = o.material->interior;
     MaterialDesc m = parse_texture(default_material_);
     if (keep) m.interior = *keep;
-    if (peek().ident("texture")) unsupported(t.loc, "layered textures");
+    if (peek_raw().ident("texture")) unsupported(t.loc, "layered textures");
     o.material = m;
   } else if (k == "pigment") {
     MaterialDesc& m = material_of(o);

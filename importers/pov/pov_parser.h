@@ -59,7 +59,8 @@ class Parser {
   Vec3 parse_vector();
   ColorFT parse_color();  // a colour: `rgb <..>`, `color red 1`, an identifier, a vector
   Value parse_rvalue();   // anything #declare accepts
-  bool parse_bool_optional(bool dflt);  // an optional float after a flag keyword
+  bool parse_bool_optional(bool dflt);
+  bool starts_float(const Token& t) const;  // whether t can begin a float expression  // an optional float after a flag keyword
 
   // ---- scene (pov_scene.cpp, pov_objects.cpp, pov_materials.cpp) ----
   bool is_object_start(const Token& t) const;

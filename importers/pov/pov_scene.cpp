@@ -24,6 +24,11 @@ Value Parser::parse_rvalue() {
     next();
     v.kind = Value::Kind::Texture;
     v.texture = std::make_shared<MaterialDesc>(parse_texture(default_material_));
+    while (peek_raw().ident("texture")) {  // layered textures: only the bottom layer is kept
+      Token layer = next();
+      unsupported(layer.loc, "layered textures");
+      parse_texture(default_material_);
+    }
   } else if (k == "material") {
     next();
     v.kind = Value::Kind::Texture;
