@@ -300,6 +300,18 @@ Value Parser::parse_primary() {
   if (s == "version") return Value::number(version_);
   if (s == "image_width") return Value::number(320.0);
   if (s == "image_height") return Value::number(240.0);
+  if (s == "trace" || s == "min_extent" || s == "max_extent" || s == "inside" || s == "vturbulence") {
+    // Functions of objects and noise: parsed, warned about, and answered with zero.
+    expect_sym("(", ("after " + s).c_str());
+    for (int depth = 1; depth > 0;) {
+      Token a = next();
+      if (a.kind == TokenKind::End) fail(t.loc, s + "( is not closed");
+      if (a.sym("(")) ++depth;
+      if (a.sym(")")) --depth;
+    }
+    unsupported(t.loc, s + "()");
+    return s == "inside" ? Value::number(0.0) : Value::vector(Vec3(0.0));
+  }
   Value f;
   if (try_function(t, f)) return f;
   return parse_identifier_value(t);

@@ -216,7 +216,7 @@ FinishDesc Parser::parse_finish(const FinishDesc& base) {
         if (r.sym("}")) break;
         if (r.ident("falloff")) f.reflection_falloff = parse_float();
         else if (r.ident("exponent")) f.reflection_exponent = parse_float();
-        else if (r.ident("metallic")) f.reflection_metallic = parse_float();
+        else if (r.ident("metallic")) f.reflection_metallic = starts_float(peek_raw()) ? parse_float() : 1.0;
         else if (r.ident("fresnel")) f.reflection_fresnel = parse_bool_optional(true);
         else fail(r.loc, "unexpected '" + r.text + "' in reflection { }");
       }
@@ -272,6 +272,13 @@ MaterialDesc Parser::parse_texture(const MaterialDesc& base) {
   Token first = peek();
   if (first.kind == TokenKind::Ident) {
     const Value* v = lookup(first.text);
+    Value held;
+    if (v && v->kind == Value::Kind::Array) {
+      held = parse_identifier_value(next());
+      if (held.kind != Value::Kind::Texture) fail(first.loc, "expected a texture, found a " + std::string(kind_name(held.kind)));
+      v = &held;
+      unget(first);  // consumed below like a plain identifier
+    }
     if (v && v->kind == Value::Kind::Texture) {
       next();
       InteriorDesc keep = m.interior;
@@ -294,6 +301,15 @@ MaterialDesc Parser::parse_texture(const MaterialDesc& base) {
       skip_block_after(t);
     } else if (t.ident("uv_mapping")) {
       unsupported(t.loc, "uv_mapping");
+    } else if (t.ident("checker") || t.ident("hexagon") || t.ident("brick") || t.ident("gradient") ||
+               t.ident("marble") || t.ident("wood") || t.ident("bozo") || t.ident("granite") ||
+               t.ident("agate") || t.ident("leopard") || t.ident("onion") || t.ident("radial") ||
+               t.ident("spotted") || t.ident("bumps") || t.ident("wrinkles") || t.ident("ripples") ||
+               t.ident("waves") || t.ident("dents") || t.ident("boxed") || t.ident("spherical") ||
+               t.ident("cylindrical")) {
+      unsupported(t.loc, "patterned textures (texture maps)");
+      skip_braced();
+      return m;
     } else if (t.ident("material_map") || t.ident("texture_map") || t.ident("tiles") ||
                unsupported_pattern_words().count(t.text)) {
       unsupported(t.loc, "texture " + t.text);

@@ -71,7 +71,7 @@ PovObject Parser::parse_object(const Token& kw) {
   if (k == "sphere") {
     SphereDesc s;
     s.center = parse_vector();
-    expect_sym(",", "after the sphere centre");
+    accept_sym(",");
     s.radius = parse_float();
     o.desc.shape = s;
   } else if (k == "plane") {
@@ -85,58 +85,58 @@ PovObject Parser::parse_object(const Token& kw) {
   } else if (k == "box") {
     BoxDesc b;
     b.corner1 = parse_vector();
-    expect_sym(",", "after the first box corner");
+    accept_sym(",");
     b.corner2 = parse_vector();
     o.desc.shape = b;
   } else if (k == "cylinder") {
     CylinderDesc c;
     c.base = parse_vector();
-    expect_sym(",", "after the cylinder base");
+    accept_sym(",");
     c.cap = parse_vector();
-    expect_sym(",", "after the cylinder cap");
+    accept_sym(",");
     c.radius = parse_float();
     o.desc.shape = c;
   } else if (k == "cone") {
     ConeDesc c;
     c.base = parse_vector();
-    expect_sym(",", "after the cone base");
+    accept_sym(",");
     c.base_radius = parse_float();
-    expect_sym(",", "after the cone base radius");
+    accept_sym(",");
     c.cap = parse_vector();
-    expect_sym(",", "after the cone cap");
+    accept_sym(",");
     c.cap_radius = parse_float();
     o.desc.shape = c;
   } else if (k == "disc") {
     DiscDesc d;
     d.center = parse_vector();
-    expect_sym(",", "after the disc centre");
+    accept_sym(",");
     Token at = peek();
     d.normal = parse_vector();
     if (glm::length(d.normal) == 0.0) fail(at.loc, "disc normal is zero");
     d.normal = glm::normalize(d.normal);
-    expect_sym(",", "after the disc normal");
+    accept_sym(",");
     d.radius = parse_float();
     if (accept_sym(",")) d.hole_radius = parse_float();
     o.desc.shape = d;
   } else if (k == "torus") {
     TorusDesc t;
     t.major = parse_float();
-    expect_sym(",", "after the torus major radius");
+    accept_sym(",");
     t.minor = parse_float();
     o.desc.shape = t;
   } else if (k == "triangle") {
     TriangleDesc t;
     for (int i = 0; i < 3; ++i) {
-      if (i) expect_sym(",", "between triangle corners");
+      if (i) accept_sym(",");
       t.p[i] = parse_vector();
     }
     o.desc.shape = t;
   } else if (k == "smooth_triangle") {
     SmoothTriangleDesc t;
     for (int i = 0; i < 3; ++i) {
-      if (i) expect_sym(",", "between smooth_triangle corners");
+      if (i) accept_sym(",");
       t.p[i] = parse_vector();
-      expect_sym(",", "after a smooth_triangle corner");
+      accept_sym(",");
       t.n[i] = unit_or(parse_vector(), Vec3(0, 1, 0));
     }
     o.desc.shape = t;
@@ -153,7 +153,12 @@ PovObject Parser::parse_object(const Token& kw) {
     o.desc.shape = c;
   } else if (k == "object") {
     Token id = next();
+    Value held;
     const Value* v = id.kind == TokenKind::Ident ? lookup(id.text) : nullptr;
+    if (v && v->kind == Value::Kind::Array) {
+      held = parse_identifier_value(id);
+      v = &held;
+    }
     if (v && v->kind == Value::Kind::Object) {
       o = *v->object;
     } else if (is_object_start(id)) {
@@ -164,6 +169,10 @@ PovObject Parser::parse_object(const Token& kw) {
     o.desc.loc = kw.loc;
   }
   parse_object_body(o, kw);
+  if (std::holds_alternative<CsgDesc>(o.desc.shape) && o.children.empty() && !o.mesh) {
+    warn(kw.loc, k + " has no supported children; left out");
+    o.skipped = true;
+  }
   return o;
 }
 
@@ -266,10 +275,10 @@ void Parser::parse_mesh_body(PovObject& o) {
       tri.smooth = t.text == "smooth_triangle";
       expect_sym("{", ("after " + t.text).c_str());
       for (int i = 0; i < 3; ++i) {
-        if (i) expect_sym(",", "between corners");
+        if (i) accept_sym(",");
         tri.p[i] = parse_vector();
         if (tri.smooth) {
-          expect_sym(",", "after a corner");
+          accept_sym(",");
           tri.n[i] = unit_or(parse_vector(), Vec3(0, 1, 0));
         }
       }
@@ -313,7 +322,7 @@ void Parser::parse_mesh2_body(PovObject& o) {
     double n = parse_float();
     if (n < 0 || n > 5e7) fail(kw.loc, kw.text + ": bad count");
     for (long i = 0; i < long(n); ++i) {
-      expect_sym(",", ("in " + kw.text).c_str());
+      accept_sym(",");  // POV-Ray lets the commas be left out
       read_one();
     }
     accept_sym(",");
