@@ -120,11 +120,11 @@ void Parser::directive_declare(const Token& t, bool local) {
   }
   if (!eq.sym("=")) fail(eq.loc, "expected '=' after #" + t.text + " " + name.text);
   Value v = parse_rvalue();
-  // Only a ';' that is really next: a directive after the value must not run
-  // before the value is stored.
-  if (peek_raw().sym(";")) next();
+  // Store first, then take an optional ';' that is really next: looking past
+  // the value may end a macro body (and its scope) or reach a directive.
   if (index.empty()) {
     declare(name.text, v, local, name.loc);
+    if (peek_raw().sym(";")) next();
     return;
   }
   const Value* a = lookup(name.text);
@@ -137,6 +137,7 @@ void Parser::directive_declare(const Token& t, bool local) {
     flat = flat * size_t(arr.dims[i]) + size_t(index[i]);
   }
   arr.items[flat] = std::make_shared<Value>(v);
+  if (peek_raw().sym(";")) next();
 }
 
 bool Parser::defined_test() {

@@ -158,6 +158,8 @@ class Parser {
   std::vector<Token> pushback_;
   std::vector<Control> controls_;
   std::vector<std::map<std::string, Value>> scopes_;
+  // Per scope: macro parameters passed a bare identifier, by reference (name -> caller's name).
+  std::vector<std::map<std::string, std::string>> scope_refs_;
   std::map<std::pair<const TokenList*, size_t>, long> loop_counts_;
   std::set<std::string> warned_;
   std::vector<uint32_t> rand_streams_;

@@ -44,6 +44,7 @@ const char* kind_name(Value::Kind k) {
 
 Parser::Parser(const PovOptions& opts) : opts_(opts) {
   scopes_.emplace_back();
+  scope_refs_.emplace_back();
   scene_.globals.assumed_gamma = 1.0;
 }
 
@@ -74,7 +75,10 @@ void Parser::push_text(const std::string& text, const std::string& name) {
   s.end = s.tokens->size() - 1;  // before the End token
   s.file = name;
   s.pops_scope = !sources_.empty();
-  if (s.pops_scope) scopes_.emplace_back();
+  if (s.pops_scope) {
+    scopes_.emplace_back();
+    scope_refs_.emplace_back();
+  }
   sources_.push_back(std::move(s));
 }
 
@@ -123,7 +127,10 @@ void Parser::pop_source() {
   size_t idx = sources_.size() - 1;
   if (!controls_.empty() && controls_.back().source == idx)
     fail(controls_.back().loc, "this block has no #end before the end of its file or macro");
-  if (sources_.back().pops_scope) scopes_.pop_back();
+  if (sources_.back().pops_scope) {
+    scopes_.pop_back();
+    scope_refs_.pop_back();
+  }
   if (sources_.back().macro) --macro_depth_;
   sources_.pop_back();
 }
@@ -174,13 +181,13 @@ Token Parser::next() {
 
 Token Parser::peek_raw() {
   if (!pushback_.empty()) return pushback_.back();
-  // Finished macro bodies are left (an expression may go on after a call),
-  // finished include files are not: an #include at the end of an included
-  // file must not pop that file before the new one is pushed.
-  while (sources_.size() > 1 && sources_.back().pos >= sources_.back().end && sources_.back().macro)
-    pop_source();
-  const Source& s = sources_.back();
-  if (s.pos < s.end) return (*s.tokens)[s.pos];
+  // Looks through finished sources without leaving them: a macro's scope
+  // must live until the statement that ends its body is complete, and an
+  // #include at the end of an included file must not pop that file first.
+  for (size_t i = sources_.size(); i-- > 0;) {
+    const Source& s = sources_[i];
+    if (s.pos < s.end) return (*s.tokens)[s.pos];
+  }
   Token end;
   end.loc = last_.loc;
   return end;
@@ -271,10 +278,17 @@ void Parser::call_macro(const MacroDef& m, const SourceLoc& loc) {
   Token open = next();
   if (!open.sym("(")) fail(open.loc, "expected '(' after macro name " + m.name);
   std::map<std::string, Value> locals;
+  std::map<std::string, std::string> refs;
   size_t i = 0;
   if (!accept_sym(")")) {
     do {
+      Token at = peek();
       Value v = parse_rvalue();
+      // A bare identifier is passed by reference: #declare of the parameter
+      // inside the macro changes the caller's identifier (POV-Ray semantics).
+      bool bare = at.kind == TokenKind::Ident && lookup(at.text) && last_.loc.line == at.loc.line &&
+                  last_.loc.column == at.loc.column && last_.loc.file == at.loc.file;
+      if (bare && i < m.params.size()) refs[m.params[i]] = at.text;
       if (i >= m.params.size())
         fail(loc, "too many arguments for macro " + m.name + " (takes " + std::to_string(m.params.size()) + ")");
       locals[m.params[i++]] = v;
@@ -294,6 +308,7 @@ void Parser::call_macro(const MacroDef& m, const SourceLoc& loc) {
   s.pops_scope = true;
   s.file = m.loc.file;
   scopes_.push_back(std::move(locals));
+  scope_refs_.push_back(std::move(refs));
   sources_.push_back(std::move(s));
   ++macro_depth_;
 }
@@ -314,12 +329,28 @@ void Parser::declare(const std::string& name, const Value& v, bool local, const 
     scopes_.back()[name] = v;
     return;
   }
-  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
-    auto f = it->find(name);
-    if (f != it->end()) {
-      f->second = v;
-      return;
+  for (size_t i = scopes_.size(); i-- > 0;) {
+    auto f = scopes_[i].find(name);
+    if (f == scopes_[i].end()) continue;
+    f->second = v;
+    // A by-reference parameter: the caller's identifier changes too.
+    std::string target = name;
+    for (size_t j = i; j > 0;) {
+      auto r = scope_refs_[j].find(target);
+      if (r == scope_refs_[j].end()) break;
+      target = r->second;
+      bool found = false;
+      while (j-- > 0) {
+        auto g = scopes_[j].find(target);
+        if (g != scopes_[j].end()) {
+          g->second = v;
+          found = true;
+          break;
+        }
+      }
+      if (!found) break;
     }
+    return;
   }
   scopes_.front()[name] = v;
 }

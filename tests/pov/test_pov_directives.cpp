@@ -63,6 +63,16 @@ TEST(PovDirectives, MacrosWithLocalsAndRecursion) {
   EXPECT_DOUBLE_EQ(std::get<SphereDesc>(p.scene.objects[0].shape).radius, 3.0);
 }
 
+TEST(PovDirectives, BareIdentifierArgumentsArePassedByReference) {
+  Parsed p("#declare T = 1;\n#declare U = 1;\n#macro Inc(S) #declare S = S + 1 #end\n"
+           "Inc(T)\nInc(U + 0)\n#declare O = sphere { 0, 1 }\n"
+           "#macro Move(Stuff) #declare Stuff = object { Stuff translate x } #end\nMove(O)");
+  EXPECT_DOUBLE_EQ(p.num("T"), 2.0);  // changed through the parameter, even without a ';'
+  EXPECT_DOUBLE_EQ(p.num("U"), 1.0);  // an expression is passed by value
+  EXPECT_DOUBLE_EQ(p.get("O").object->desc.transform.point(Vec3(0.0)).x, 1.0);
+  EXPECT_EQ(p.parser->lookup("Stuff"), nullptr);
+}
+
 TEST(PovDirectives, DeclareAndLocalScopes) {
   Parsed p("#declare A = 1;\n#macro M() #local A = 5; #declare A = A + 1; #declare B = A; #end\nM()\n"
            "#declare C = A;\n#undef A\n#ifdef (A) #declare D = 1; #else #declare D = 0; #end");

@@ -27,6 +27,7 @@ struct Sample {
 // Measured when this test was written: all identical except sombrero (88 dB).
 const Sample kSamplesToRender[] = {
     {"language/macros/macro1.pov", 60.0},
+    {"language/macros/macro2.pov", 60.0},  // parameters passed by reference
     {"language/macros/macro3.pov", 60.0},
     {"language/macros/local.pov", 60.0},
     {"templates/Basic_Scenes/Orthographic_scene.pov", 60.0},
