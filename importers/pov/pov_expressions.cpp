@@ -131,6 +131,8 @@ Value Parser::parse_relation(bool in_vector) {
     if (op.kind != TokenKind::Symbol) return l;
     const std::string& s = op.text;
     bool rel = s == "<" || s == "<=" || s == "=" || s == "!=" || s == ">=" || (s == ">" && !in_vector);
+    // `<a> <b>`: a vector right after a vector literal starts the next value.
+    if (s == "<" && last_.sym(">")) rel = false;
     if (!rel) return l;
     next();
     Value r = parse_sum(in_vector);
