@@ -102,14 +102,7 @@ PigmentDesc Parser::parse_pigment(const PigmentDesc& base) {
   NestingGuard guard(*this, open.loc);
   PigmentDesc p = base;
   p.loc = open.loc;
-  Token first = peek();
-  if (first.kind == TokenKind::Ident) {
-    const Value* v = lookup(first.text);
-    if (v && v->kind == Value::Kind::Pigment) {
-      next();
-      p = *v->pigment;
-    }
-  }
+  if (auto v = take_declared(Value::Kind::Pigment)) p = *v->pigment;
   bool unsupported_seen = false;  // an unsupported pattern: its first colour stands in as a solid
   bool fallback_taken = false;
   for (;;) {
@@ -163,14 +156,7 @@ FinishDesc Parser::parse_finish(const FinishDesc& base) {
   Token open = expect_sym("{", "after finish");
   FinishDesc f = base;
   f.loc = open.loc;
-  Token first = peek();
-  if (first.kind == TokenKind::Ident) {
-    const Value* v = lookup(first.text);
-    if (v && v->kind == Value::Kind::Finish) {
-      next();
-      f = *v->finish;
-    }
-  }
+  if (auto v = take_declared(Value::Kind::Finish)) f = *v->finish;
   for (;;) {
     Token t = next();
     if (t.sym("}")) return f;
@@ -236,14 +222,7 @@ InteriorDesc Parser::parse_interior(const InteriorDesc& base) {
   Token open = expect_sym("{", "after interior");
   InteriorDesc in = base;
   in.loc = open.loc;
-  Token first = peek();
-  if (first.kind == TokenKind::Ident) {
-    const Value* v = lookup(first.text);
-    if (v && v->kind == Value::Kind::Interior) {
-      next();
-      in = *v->interior;
-    }
-  }
+  if (auto v = take_declared(Value::Kind::Interior)) in = *v->interior;
   for (;;) {
     Token t = next();
     if (t.sym("}")) return in;
@@ -326,14 +305,7 @@ MaterialDesc Parser::parse_texture(const MaterialDesc& base) {
 MaterialDesc Parser::parse_material(const MaterialDesc& base) {
   Token open = expect_sym("{", "after material");
   MaterialDesc m = base;
-  Token first = peek();
-  if (first.kind == TokenKind::Ident) {
-    const Value* v = lookup(first.text);
-    if (v && v->kind == Value::Kind::Texture) {
-      next();
-      m = *v->texture;
-    }
-  }
+  if (auto v = take_declared(Value::Kind::Texture)) m = *v->texture;
   for (;;) {
     Token t = next();
     if (t.sym("}")) return m;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -49,6 +50,10 @@ class Parser {
 
   // ---- symbols ----
   const Value* lookup(const std::string& name) const;
+  // A block may start with a declared identifier of `kind` to copy and
+  // override: if the next token is one, consumes it and returns a copy of its
+  // value (a copy, because consuming the token may end the scope it lives in).
+  std::optional<Value> take_declared(Value::Kind kind);
   void declare(const std::string& name, const Value& v, bool local, const SourceLoc& loc);
   void undeclare(const std::string& name);
   bool is_keyword(const std::string& s) const;

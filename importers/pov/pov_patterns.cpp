@@ -49,14 +49,7 @@ bool starts_colour_token(const Token& t) {
 std::vector<PigmentMapEntry> Parser::parse_color_map() {
   expect_sym("{", "after color_map");
   std::vector<PigmentMapEntry> map;
-  Token first = peek();
-  if (first.kind == TokenKind::Ident) {
-    const Value* v = lookup(first.text);
-    if (v && v->kind == Value::Kind::ColorMap) {
-      next();
-      map = v->pigment->map;
-    }
-  }
+  if (auto v = take_declared(Value::Kind::ColorMap)) map = v->pigment->map;
   for (;;) {
     Token t = next();
     if (t.sym("}")) return map;

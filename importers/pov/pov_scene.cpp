@@ -105,12 +105,7 @@ PovCameraParams Parser::parse_camera(const PovCameraParams& base) {
   Token open = expect_sym("{", "after camera");
   PovCameraParams c = base;
   c.loc = open.loc;
-  Token first = peek();
-  if (first.kind == TokenKind::Ident && lookup(first.text) &&
-      lookup(first.text)->kind == Value::Kind::Camera) {
-    next();
-    c = *lookup(first.text)->camera;
-  }
+  if (auto v = take_declared(Value::Kind::Camera)) c = *v->camera;
   for (;;) {
     Token t = next();
     if (t.sym("}")) return c;
@@ -151,11 +146,8 @@ LightDesc Parser::parse_light(const SourceLoc& loc, const LightDesc* base) {
   expect_sym("{", "after light_source");
   LightDesc l = base ? *base : LightDesc{};
   l.loc = loc;
-  Token first = peek();
-  if (first.kind == TokenKind::Ident && lookup(first.text) &&
-      lookup(first.text)->kind == Value::Kind::Light) {
-    next();
-    l = *lookup(first.text)->light;
+  if (auto v = take_declared(Value::Kind::Light)) {
+    l = *v->light;
   } else {
     l.position = parse_vector();
     accept_sym(",");

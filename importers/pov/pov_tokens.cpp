@@ -323,6 +323,16 @@ const Value* Parser::lookup(const std::string& name) const {
   return nullptr;
 }
 
+std::optional<Value> Parser::take_declared(Value::Kind kind) {
+  Token first = peek();
+  if (first.kind != TokenKind::Ident) return std::nullopt;
+  const Value* v = lookup(first.text);
+  if (!v || v->kind != kind) return std::nullopt;
+  Value copy = *v;
+  next();
+  return copy;
+}
+
 void Parser::declare(const std::string& name, const Value& v, bool local, const SourceLoc& loc) {
   if (is_keyword(name)) fail(loc, "'" + name + "' is a reserved word and cannot be declared");
   if (local) {
