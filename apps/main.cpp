@@ -6,6 +6,8 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "apps/option_parser.h"
+#include "apps/pov_switches.h"
 
 namespace {
 
@@ -13,6 +15,8 @@ void print_usage() {
   std::fputs(
       "usage: lucent <command> [options]\n"
       "  render SCENE -o OUT.png [options]   render a scene (SCENE may be --demo or --builtin NAME)\n"
+      "  SCENE.pov [+W.. +H.. +A[t] -J …]   render with POV-Ray's switches (+I +O +W +H +A -A +AM1\n"
+      "                                      +R +J -J +L +WT +FN[16] +FE Declare=N=V)\n"
       "  diff A B [--json] [--heatmap OUT.png] [--fail-psnr DB] [--fail-fraction F --fail-threshold T]\n"
       "                                      compare two images\n"
       "Run 'lucent <command> --help' for a command's options.\n",
@@ -35,6 +39,8 @@ int main(int argc, char** argv) {
   Args args(argv + 2, argv + argc);
   try {
     if (command == "render") return cmd_render(args);
+    Args all(argv + 1, argv + argc);
+    if (looks_like_pov_invocation(all)) return cmd_render(translate_pov_switches(all));
     if (command == "diff") return cmd_diff(args);
     if (command == "--help" || command == "-h" || command == "help") {
       print_usage();
@@ -42,6 +48,9 @@ int main(int argc, char** argv) {
     }
     std::fprintf(stderr, "lucent: unknown command '%s'\n", command.c_str());
     print_usage();
+    return 2;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lucent: %s\n", e.what());
