@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "apps/option_parser.h"
 #include "core/image/image_io.h"
 #include "core/image/image_metrics.h"
 
@@ -40,84 +41,48 @@ struct DiffArgs {
   std::optional<double> fail_threshold;
 };
 
-// A bad command line or file: reported on one line, exit status 2.
-struct UsageError {
-  std::string message;
-};
-
-double parse_number(const std::string& option, const std::string& text) {
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw UsageError{option + " needs a number, not '" + text + "'"};
-  return v;
-}
-
 DiffArgs parse_args(const Args& args, bool& help) {
   DiffArgs d;
   std::vector<std::string> positional;
-  for (size_t i = 0; i < args.size(); ++i) {
-    std::string opt = args[i], value;
-    bool has_inline = false;
-    if (opt.rfind("--", 0) == 0 && opt.find('=') != std::string::npos) {
-      value = opt.substr(opt.find('=') + 1);
-      opt = opt.substr(0, opt.find('='));
-      has_inline = true;
-    }
-    auto next = [&]() -> std::string {
-      if (has_inline) return value;
-      if (i + 1 >= args.size()) throw UsageError{opt + " needs a value"};
-      return args[++i];
-    };
+  OptionParser p("lucent diff", args);
+  constexpr double kHuge = 1e300;
+  while (p.next()) {
+    const std::string& opt = p.arg();
     if (opt == "--help" || opt == "-h") {
       help = true;
       return d;
     } else if (opt == "--json") {
       d.json = true;
     } else if (opt == "--heatmap") {
-      d.heatmap = next();
-      if (d.heatmap.empty()) throw UsageError{"--heatmap needs a file name"};
+      d.heatmap = p.value();
+      if (d.heatmap.empty()) p.fail("--heatmap needs a file name");
     } else if (opt == "--heatmap-scale") {
-      d.heatmap_scale = parse_number(opt, next());
-      if (d.heatmap_scale <= 0.0) throw UsageError{"--heatmap-scale must be positive"};
+      d.heatmap_scale = p.double_value(-kHuge, kHuge);
+      if (d.heatmap_scale <= 0.0) p.fail("--heatmap-scale must be positive");
     } else if (opt == "--fail-psnr") {
-      d.fail_psnr = parse_number(opt, next());
+      d.fail_psnr = p.double_value(-kHuge, kHuge);
     } else if (opt == "--fail-fraction") {
-      d.fail_fraction = parse_number(opt, next());
-      if (*d.fail_fraction < 0.0 || *d.fail_fraction > 1.0)
-        throw UsageError{"--fail-fraction must be between 0 and 1"};
+      d.fail_fraction = p.double_value(0.0, 1.0);
     } else if (opt == "--fail-threshold") {
-      d.fail_threshold = parse_number(opt, next());
-      if (*d.fail_threshold < 0.0) throw UsageError{"--fail-threshold must not be negative"};
+      d.fail_threshold = p.double_value(0.0, kHuge);
     } else if (opt.size() > 1 && opt[0] == '-') {
-      throw UsageError{"unknown option '" + opt + "'"};
+      p.fail("unknown option '" + opt + "'");
     } else {
-      positional.push_back(args[i]);
+      positional.push_back(opt);
     }
   }
   if (positional.size() != 2)
-    throw UsageError{"expected two images (A B), got " + std::to_string(positional.size())};
+    p.fail("expected two images (A B), got " + std::to_string(positional.size()));
   if (d.fail_threshold && !d.fail_fraction)
-    throw UsageError{"--fail-threshold only applies with --fail-fraction"};
+    p.fail("--fail-threshold only applies with --fail-fraction");
   d.a = positional[0];
   d.b = positional[1];
   return d;
 }
 
-// True when `out` names the same file as `input` (after resolving links).
-bool same_file(const std::string& out, const std::string& input) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(out, ec) && fs::equivalent(out, input, ec)) return true;
-  fs::path o = fs::weakly_canonical(out, ec);
-  if (ec) return false;
-  fs::path i = fs::weakly_canonical(input, ec);
-  return !ec && o == i;
+// Unreadable or unwritable files: reported like a usage error, exit status 2.
+[[noreturn]] void file_error(const std::string& message) {
+  throw UsageError("lucent diff: " + message);
 }
 
 void print_text(const DiffArgs& d, const ImageDiff& r) {
@@ -176,7 +141,7 @@ int run_diff(const DiffArgs& d) {
     b = read_image(d.b);
     r = compare_images(a, b);
   } catch (const Error& e) {
-    throw UsageError{e.what()};
+    file_error(e.what());
   }
 
   std::vector<std::string> failures;
@@ -199,11 +164,11 @@ int run_diff(const DiffArgs& d) {
 
   if (!d.heatmap.empty()) {
     if (same_file(d.heatmap, d.a) || same_file(d.heatmap, d.b))
-      throw UsageError{"refusing to write the heatmap over an input: " + d.heatmap};
+      file_error("refusing to write the heatmap over an input: " + d.heatmap);
     try {
       write_image(d.heatmap, diff_heatmap(a, b, d.heatmap_scale / 255.0));
     } catch (const Error& e) {
-      throw UsageError{e.what()};
+      file_error(e.what());
     }
   }
 
@@ -240,7 +205,7 @@ int cmd_diff(const Args& args) {
     }
     return run_diff(d);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "lucent diff: %s\n", e.message.c_str());
+    std::fprintf(stderr, "%s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lucent diff: %s\n", e.what());

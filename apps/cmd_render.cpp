@@ -122,12 +122,6 @@ nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o) {
           {"mrays_per_second", s.mrays_per_second()}};
 }
 
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ec;
-  return std::filesystem::exists(a, ec) && std::filesystem::exists(b, ec) &&
-         std::filesystem::equivalent(a, b, ec);
-}
-
 RenderOptions parse(const Args& args, bool& list_only, bool& help) {
   RenderOptions o;
   AaSettings& aa = o.settings.aa;
