@@ -70,9 +70,6 @@ class Accelerator {
   // nearest-hit search). Thread-safe.
   bool occluded(const Ray& ray, double tmax, RayKind kind) const;
 
-  size_t bounded_solid_count() const;
-  size_t unbounded_solid_count() const;
-
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -203,8 +203,6 @@ Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> 
 
 Accelerator::~Accelerator() = default;
 
-size_t Accelerator::bounded_solid_count() const { return impl_->state.bounded.size(); }
-size_t Accelerator::unbounded_solid_count() const { return impl_->state.unbounded.size(); }
 
 namespace {
 

@@ -22,9 +22,6 @@ class WhittedIntegrator {
   // a camera ray.
   SampleColor trace_camera(const Ray& ray, RayCounters& counters) const;
 
-  // The interiors that contain the camera (computed once at construction).
-  const InteriorStack& camera_interiors() const { return camera_interiors_; }
-
  private:
   struct Path {
     double weight;

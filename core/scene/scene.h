@@ -55,7 +55,6 @@ class Scene {
   const GlobalSettings& globals() const { return globals_; }
   const std::vector<Light>& lights() const { return lights_; }
   const std::vector<SceneObject>& objects() const { return objects_; }
-  size_t material_count() const { return materials_.size(); }
   const Material& object_material(int object) const {
     return materials_[size_t(objects_[size_t(object)].material)];
   }
