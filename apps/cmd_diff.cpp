@@ -27,7 +27,10 @@ const char* kDiffUsage =
     "  --fail-psnr DB         exit 1 if PSNR < DB (identical images pass)\n"
     "  --fail-fraction F      exit 1 if more than fraction F of the R, G, B values\n"
     "                         differ by more than the threshold\n"
-    "  --fail-threshold T     that threshold in 1/255 units; default 1\n"
+    "  --fail-pixels F        exit 1 if more than fraction F of the pixels have an\n"
+    "                         R, G or B value more than the threshold off\n"
+    "  --fail-threshold T     the threshold of --fail-fraction and --fail-pixels,\n"
+    "                         in 1/255 units; default 1\n"
     "  --help                 show this help\n"
     "Exit status: 0 ok, 1 a --fail-* test failed, 2 bad arguments or unreadable files.\n";
 
@@ -38,6 +41,7 @@ struct DiffArgs {
   double heatmap_scale = 16.0;
   std::optional<double> fail_psnr;
   std::optional<double> fail_fraction;
+  std::optional<double> fail_pixels;
   std::optional<double> fail_threshold;
 };
 
@@ -63,6 +67,8 @@ DiffArgs parse_args(const Args& args, bool& help) {
       d.fail_psnr = p.double_value(-kHuge, kHuge);
     } else if (opt == "--fail-fraction") {
       d.fail_fraction = p.double_value(0.0, 1.0);
+    } else if (opt == "--fail-pixels") {
+      d.fail_pixels = p.double_value(0.0, 1.0);
     } else if (opt == "--fail-threshold") {
       d.fail_threshold = p.double_value(0.0, kHuge);
     } else if (opt.size() > 1 && opt[0] == '-') {
@@ -73,8 +79,8 @@ DiffArgs parse_args(const Args& args, bool& help) {
   }
   if (positional.size() != 2)
     p.fail("expected two images (A B), got " + std::to_string(positional.size()));
-  if (d.fail_threshold && !d.fail_fraction)
-    p.fail("--fail-threshold only applies with --fail-fraction");
+  if (d.fail_threshold && !d.fail_fraction && !d.fail_pixels)
+    p.fail("--fail-threshold only applies with --fail-fraction or --fail-pixels");
   d.a = positional[0];
   d.b = positional[1];
   return d;
@@ -108,6 +114,7 @@ void print_text(const DiffArgs& d, const ImageDiff& r) {
               100.0 * double(r.differing_pixels) / total);
   std::printf("over 1/255:      %.6f %s\n", r.frac_over_1, ch(r.frac_over_1_channels).c_str());
   std::printf("over 2/255:      %.6f %s\n", r.frac_over_2, ch(r.frac_over_2_channels).c_str());
+  std::printf("px over 2/255:   %.6f\n", r.pixels_over_2);
   std::printf("SSIM:            %.6f %s\n", r.ssim, ch(r.ssim_channels).c_str());
 }
 
@@ -119,6 +126,7 @@ nlohmann::json to_json(const DiffArgs& d, const ImageDiff& r) {
   j["max_abs"] = r.max_abs;
   j["frac_over_1"] = r.frac_over_1;
   j["frac_over_2"] = r.frac_over_2;
+  j["pixels_over_2"] = r.pixels_over_2;
   j["ssim"] = r.ssim;
   j["max_x"] = r.max_x >= 0 ? nlohmann::json(r.max_x) : nlohmann::json(nullptr);
   j["max_y"] = r.max_y >= 0 ? nlohmann::json(r.max_y) : nlohmann::json(nullptr);
@@ -162,6 +170,17 @@ int run_diff(const DiffArgs& d) {
     }
   }
 
+  std::optional<double> pixel_frac;
+  if (d.fail_pixels) {
+    pixel_frac = pixel_fraction_over(a, b, threshold);
+    if (*pixel_frac > *d.fail_pixels) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "fraction %.6f of pixels over %g/255 exceeds %g", *pixel_frac,
+                    threshold, *d.fail_pixels);
+      failures.push_back(buf);
+    }
+  }
+
   if (!d.heatmap.empty()) {
     if (same_file(d.heatmap, d.a) || same_file(d.heatmap, d.b))
       file_error("refusing to write the heatmap over an input: " + d.heatmap);
@@ -174,10 +193,9 @@ int run_diff(const DiffArgs& d) {
 
   if (d.json) {
     nlohmann::json j = to_json(d, r);
-    if (frac) {
-      j["fail_threshold"] = threshold;
-      j["frac_over_threshold"] = *frac;
-    }
+    if (frac || pixel_frac) j["fail_threshold"] = threshold;
+    if (frac) j["frac_over_threshold"] = *frac;
+    if (pixel_frac) j["pixels_over_threshold"] = *pixel_frac;
     if (!d.heatmap.empty()) j["heatmap"] = d.heatmap;
     j["failures"] = failures;
     j["pass"] = failures.empty();
@@ -185,6 +203,8 @@ int run_diff(const DiffArgs& d) {
   } else {
     print_text(d, r);
     if (frac) std::printf("over %g/255 (--fail-threshold): %.6f\n", threshold, *frac);
+    if (pixel_frac)
+      std::printf("pixels over %g/255 (--fail-threshold): %.6f\n", threshold, *pixel_frac);
     if (!d.heatmap.empty())
       std::printf("heatmap:         %s (white = %g/255)\n", d.heatmap.c_str(), d.heatmap_scale);
     for (const std::string& f : failures) std::printf("FAIL: %s\n", f.c_str());

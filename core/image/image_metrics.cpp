@@ -118,6 +118,20 @@ double fraction_over(const Image& a, const Image& b, double threshold_255,
   return double(count[0] + count[1] + count[2]) / (3.0 * n);
 }
 
+double pixel_fraction_over(const Image& a, const Image& b, double threshold_255) {
+  check_sizes(a, b);
+  int64_t count = 0;
+  double limit = threshold_255 + kThresholdSlack;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      bool over = false;
+      for (int c = 0; c < 3 && !over; ++c)
+        over = sample_error(a.rgba(x, y, c), b.rgba(x, y, c)) * 255.0 > limit;
+      if (over) ++count;
+    }
+  return double(count) / double(a.pixel_count());
+}
+
 double ssim_channel(const Image& a, const Image& b, int channel) {
   check_sizes(a, b);
   const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
@@ -177,6 +191,7 @@ ImageDiff compare_images(const Image& a, const Image& b) {
 
   d.frac_over_1 = fraction_over(a, b, 1.0, &d.frac_over_1_channels);
   d.frac_over_2 = fraction_over(a, b, 2.0, &d.frac_over_2_channels);
+  d.pixels_over_2 = pixel_fraction_over(a, b, 2.0);
 
   if (d.differing_pixels == 0) {
     d.ssim_channels = {1.0, 1.0, 1.0};

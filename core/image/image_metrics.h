@@ -20,6 +20,7 @@ struct ImageDiff {
   int64_t differing_pixels = 0;  // pixels where R, G or B differ at all
   double frac_over_1 = 0.0;      // fraction of R, G, B values with |a - b| > 1/255
   double frac_over_2 = 0.0;      // ... > 2/255
+  double pixels_over_2 = 0.0;    // fraction of pixels whose largest R, G, B error is > 2/255
   std::array<double, 3> frac_over_1_channels{};  // the same per channel (R, G, B)
   std::array<double, 3> frac_over_2_channels{};
   double ssim = 1.0;  // mean of the three channel SSIMs
@@ -38,6 +39,10 @@ ImageDiff compare_images(const Image& a, const Image& b);
 // `per_channel`, when given, receives the fraction for each of R, G and B.
 double fraction_over(const Image& a, const Image& b, double threshold_255,
                      std::array<double, 3>* per_channel = nullptr);
+
+// Fraction of pixels whose largest R, G, B error exceeds `threshold_255` / 255
+// (the same slack as fraction_over).
+double pixel_fraction_over(const Image& a, const Image& b, double threshold_255);
 
 // Mean SSIM of one channel (Wang et al. 2004: 11x11 Gaussian window, sigma 1.5,
 // C1 = 0.01^2, C2 = 0.03^2, windows wholly inside the image). Images smaller

@@ -82,6 +82,7 @@ TEST_F(DiffCli, JsonHasTheDocumentedKeys) {
   EXPECT_NEAR(j["max_abs"].get<double>(), 3.0 / 255.0, 1e-6);
   EXPECT_NEAR(j["frac_over_2"].get<double>(), 1.0 / (12 * 9 * 3), 1e-9);
   EXPECT_NEAR(j["frac_over_2_channels"][2].get<double>(), 1.0 / (12 * 9), 1e-9);
+  EXPECT_NEAR(j["pixels_over_2"].get<double>(), 1.0 / (12 * 9), 1e-9);
   EXPECT_GT(j["psnr"].get<double>(), 40.0);
   EXPECT_LT(j["ssim"].get<double>(), 1.0);
 
@@ -107,11 +108,24 @@ TEST_F(DiffCli, FailFractionWithThreshold) {
   EXPECT_EQ(diff("a.png b.png --fail-fraction 0 --fail-threshold 3").status, 0);  // not over 3
 }
 
+TEST_F(DiffCli, FailPixelsCountsPixelsNotValues) {
+  // One pixel of 108 has one channel 3/255 off: 1/108 of the pixels, 1/324 of the values.
+  EXPECT_EQ(diff("a.png b.png --fail-pixels 0.005").status, 1);
+  EXPECT_EQ(diff("a.png b.png --fail-fraction 0.005").status, 0);
+  EXPECT_EQ(diff("a.png b.png --fail-pixels 0.01").status, 0);
+  EXPECT_EQ(diff("a.png b.png --fail-pixels 0 --fail-threshold 3").status, 0);
+  RunResult r = diff("a.png b.png --fail-pixels 0 --fail-threshold 2 --json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["pixels_over_threshold"].get<double>(), 1.0 / 108,
+              1e-9);
+}
+
 TEST_F(DiffCli, BadArgumentsAndFilesExitTwo) {
   for (const char* args :
        {"a.png", "a.png b.png c.png", "a.png missing.png", "a.png b.png --bogus",
         "a.png b.png --fail-psnr abc", "a.png b.png --fail-psnr", "a.png small.png",
-        "a.png b.png --fail-fraction 2", "a.png b.png --fail-threshold 2"}) {
+        "a.png b.png --fail-fraction 2", "a.png b.png --fail-pixels -1",
+        "a.png b.png --fail-threshold 2"}) {
     RunResult r = diff(args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_EQ(r.err.rfind("lucent diff: ", 0), 0u) << args << ": " << r.err;
