@@ -50,3 +50,28 @@ foreach(src ${reference_tests})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS reference ${povray_fixture})
 endforeach()
+
+# The POV-Ray reference suite (reference/pov): one test per scene and mode,
+# Lucent's render against the committed POV-Ray image (reference/pov/suite.py
+# check). Sample scenes that are not installed skip (exit 77).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(suite_py ${PROJECT_SOURCE_DIR}/reference/pov/suite.py)
+file(GLOB suite_inputs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reference/pov/scenes/*.pov
+     ${PROJECT_SOURCE_DIR}/reference/pov/blender/*.pov ${PROJECT_SOURCE_DIR}/reference/scenes/*.pov)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${suite_py} ${PROJECT_SOURCE_DIR}/reference/pov/examples.txt ${suite_inputs})
+execute_process(COMMAND ${Python3_EXECUTABLE} ${suite_py} list --cases
+                OUTPUT_VARIABLE suite_cases RESULT_VARIABLE suite_status)
+if(NOT suite_status EQUAL 0)
+  message(FATAL_ERROR "reference/pov/suite.py list failed")
+endif()
+string(REPLACE "\n" ";" suite_cases "${suite_cases}")
+foreach(case ${suite_cases})
+  if(case)
+    add_test(NAME pov_suite.${case}
+             COMMAND ${Python3_EXECUTABLE} ${suite_py} check ${case} --lucent $<TARGET_FILE:lucent>
+                     --out ${CMAKE_BINARY_DIR}/reference/pov/check)
+    set_tests_properties(pov_suite.${case} PROPERTIES LABELS pov_suite SKIP_RETURN_CODE 77
+                         TIMEOUT 300)
+  endif()
+endforeach()
