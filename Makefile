@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 REPORT_ARGS ?=
 
-.PHONY: deps configure build demo test reference report clean
+.PHONY: deps configure build demo test reference report reference-report clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -26,6 +26,11 @@ test: build
 report: build
 	@python3 reference/make_report.py --lucent $(BUILD)/bin/lucent \
 	  --out $(BUILD)/reference/report $(REPORT_ARGS)
+
+# The POV-Ray reference suite (reference/pov): POV-Ray and Lucent side by side.
+reference-report: build
+	@python3 reference/pov/suite_report.py --lucent $(BUILD)/bin/lucent \
+	  --out $(BUILD)/reference/pov/report $(REPORT_ARGS)
 
 clean:
 	rm -rf $(BUILD) out
