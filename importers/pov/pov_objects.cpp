@@ -3,6 +3,7 @@
 // transforms that textures follow, flags). Unsupported shapes are parsed,
 // warned about once and left out.
 #include <cmath>
+#include <map>
 
 #include "core/base/error.h"
 #include "importers/pov/pov_parser.h"
@@ -48,8 +49,18 @@ void Parser::apply_transform(PovObject& o, const Transform& t) {
   o.desc.transform = o.desc.transform.then(t);
   std::function<void(PovObject&)> follow = [&](PovObject& n) {
     if (n.material) n.material->pigment.transform = n.material->pigment.transform.then(t);
-    for (auto& m : n.triangle_materials)
-      if (m) m->pigment.transform = m->pigment.transform.then(t);
+    // Copy on write: a declared mesh's textures are shared with its copies, so
+    // transform fresh copies (one per shared texture, keeping the sharing).
+    std::map<const MaterialDesc*, std::shared_ptr<MaterialDesc>> moved;
+    for (auto& m : n.triangle_materials) {
+      if (!m) continue;
+      auto [at, fresh] = moved.emplace(m.get(), nullptr);
+      if (fresh) {
+        at->second = std::make_shared<MaterialDesc>(*m);
+        at->second->pigment.transform = at->second->pigment.transform.then(t);
+      }
+      m = at->second;
+    }
     for (PovObject& c : n.children) follow(c);
   };
   follow(o);
@@ -223,7 +234,11 @@ bool Parser::try_object_modifier(PovObject& o, const Token& t) {
     m.interior = parse_interior(m.interior);
   } else if (k == "material") {
     o.material = parse_material(material_of(o));
-  } else if (k == "normal" || k == "photons" || k == "radiosity" || k == "interior_texture") {
+  } else if (k == "radiosity") {
+    // An object's radiosity { importance } only tunes global radiosity, which
+    // warns on its own where global_settings asks for it.
+    skip_block_after(t);
+  } else if (k == "normal" || k == "photons" || k == "interior_texture") {
     unsupported(t.loc, k);
     skip_block_after(t);
   } else if (k == "bounded_by" || k == "clipped_by") {
@@ -282,11 +297,11 @@ void Parser::parse_mesh_body(PovObject& o) {
           tri.n[i] = unit_or(parse_vector(), Vec3(0, 1, 0));
         }
       }
-      std::optional<MaterialDesc> mat;
+      std::shared_ptr<MaterialDesc> mat;
       for (;;) {
         Token m = next();
         if (m.sym("}")) break;
-        if (m.ident("texture")) mat = parse_texture(default_material_);
+        if (m.ident("texture")) mat = std::make_shared<MaterialDesc>(parse_texture(default_material_));
         else fail(m.loc, "unexpected '" + m.text + "' in a mesh triangle");
       }
       smooth = smooth || tri.smooth;
@@ -314,7 +329,7 @@ void Parser::parse_mesh_body(PovObject& o) {
 void Parser::parse_mesh2_body(PovObject& o) {
   std::vector<Vec3> verts, norms;
   std::vector<Vec2> uvs;
-  std::vector<MaterialDesc> textures;
+  std::vector<std::shared_ptr<MaterialDesc>> textures;
   std::vector<std::array<int, 3>> faces, normal_faces;
   std::vector<int> face_tex;
   auto read_list = [&](const Token& kw, auto&& read_one) {
@@ -349,7 +364,7 @@ void Parser::parse_mesh2_body(PovObject& o) {
       read_list(t, [&] {
         Token k = next();
         if (!k.ident("texture")) fail(k.loc, "expected texture in texture_list");
-        textures.push_back(parse_texture(default_material_));
+        textures.push_back(std::make_shared<MaterialDesc>(parse_texture(default_material_)));
       });
     } else if (t.ident("face_indices")) {
       read_list(t, [&] {
@@ -407,7 +422,7 @@ void Parser::parse_mesh2_body(PovObject& o) {
     mesh->indices.insert(mesh->indices.end(), {base, base + 1, base + 2});
     int tex = f < face_tex.size() ? face_tex[f] : -1;
     if (tex >= 0 && size_t(tex) < textures.size()) o.triangle_materials.push_back(textures[size_t(tex)]);
-    else o.triangle_materials.push_back(std::nullopt);
+    else o.triangle_materials.push_back(nullptr);
   }
   if (faces.empty()) fail(o.desc.loc, "mesh2 has no face_indices");
   o.mesh = mesh;

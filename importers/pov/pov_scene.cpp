@@ -123,7 +123,11 @@ PovCameraParams Parser::parse_camera(const PovCameraParams& base) {
     else if (k == "direction") c.direction = parse_vector();
     else if (k == "sky") c.sky = parse_vector();
     else if (k == "look_at") c.look_at = parse_vector();
-    else if (k == "angle") c.angle = parse_float();
+    else if (k == "angle") {
+      // The value is optional (Blender's exporter writes a bare `angle` for
+      // orthographic cameras); without one the angle stays as it was.
+      if (starts_float(peek_raw())) c.angle = parse_float();
+    }
     else if (k == "fisheye" || k == "ultra_wide_angle" || k == "omnimax" || k == "panoramic" ||
              k == "spherical" || k == "cylinder") {
       unsupported(t.loc, "camera type " + k);
@@ -291,10 +295,25 @@ ObjectDesc Parser::flatten(const PovObject& o, std::map<const MeshDesc*, int>& m
       MeshDesc m = *o.mesh;
       m.name = o.desc.name;
       bool any = false;
-      for (const auto& tm : o.triangle_materials) any = any || tm.has_value();
+      for (const auto& tm : o.triangle_materials) any = any || tm != nullptr;
+      // A texture has no interior in POV-Ray: every triangle refracts with
+      // the mesh object's interior. One material per distinct texture.
+      const InteriorDesc& interior = (o.material ? *o.material : default_material_).interior;
+      std::map<const MaterialDesc*, int> added;
       if (any)
-        for (const auto& tm : o.triangle_materials)
-          m.triangle_materials.push_back(tm ? scene_.add_material(*tm) : -1);
+        for (const auto& tm : o.triangle_materials) {
+          if (!tm) {
+            m.triangle_materials.push_back(-1);
+            continue;
+          }
+          auto [at, fresh] = added.emplace(tm.get(), 0);
+          if (fresh) {
+            MaterialDesc with_interior = *tm;
+            with_interior.interior = interior;
+            at->second = scene_.add_material(std::move(with_interior));
+          }
+          m.triangle_materials.push_back(at->second);
+        }
       scene_.meshes.push_back(std::move(m));
       index = int(scene_.meshes.size()) - 1;
       meshes[o.mesh.get()] = index;

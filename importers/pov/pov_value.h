@@ -26,7 +26,10 @@ struct PovObject {
   std::optional<MaterialDesc> material;
   std::vector<PovObject> children;
   std::shared_ptr<MeshDesc> mesh;
-  std::vector<std::optional<MaterialDesc>> triangle_materials;  // mesh: per triangle
+  // Mesh: each triangle's own texture, or null. Triangles that share a
+  // texture_list entry share one pointer, so they become one material (one
+  // interior for refraction) and each transform is applied to it once.
+  std::vector<std::shared_ptr<MaterialDesc>> triangle_materials;
   bool skipped = false;  // an unsupported shape, parsed and left out
 };
 

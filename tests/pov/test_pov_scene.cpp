@@ -115,6 +115,44 @@ TEST(PovScene, MeshesAreSharedAndMesh2Expands) {
   EXPECT_DOUBLE_EQ(p.scene.meshes[1].normals[4].z, 1.0);
 }
 
+TEST(PovScene, BlenderExporterForms) {
+  // render_povray writes a bare `angle` for orthographic cameras and
+  // `radiosity { importance }` in every object: both parse, and the object
+  // modifier warns about nothing when radiosity is off.
+  Parsed p("camera { orthographic angle right <-4, 0, 0> up <0, 3, 0> }\n"
+           "sphere { 0, 1 radiosity { importance 0.5 } }");
+  EXPECT_NEAR(glm::length(p.scene.camera.right), 4.0, 1e-9);
+  EXPECT_TRUE(p.warnings.empty());
+  EXPECT_EQ(p.scene.objects.size(), 1u);
+}
+
+TEST(PovScene, Mesh2TextureListSharesMaterialsAndTakesTheObjectsInterior) {
+  // Four faces, two textures: two materials (plus the object's), each with the
+  // mesh's interior, so a ray refracts into and out of the same interior.
+  Parsed p("mesh2 { vertex_vectors { 4, <0,0,0>, <1,0,0>, <0,1,0>, <1,1,0> }\n"
+           "  texture_list { 2, texture { pigment { rgb x } } texture { pigment { rgb y } } }\n"
+           "  face_indices { 4, <0,1,2>, 0, <1,3,2>, 1, <0,2,1>, 0, <1,2,3>, 1 }\n"
+           "  interior { ior 1.5 } }");
+  ASSERT_EQ(p.scene.meshes.size(), 1u);
+  const std::vector<int>& tm = p.scene.meshes[0].triangle_materials;
+  ASSERT_EQ(tm.size(), 4u);
+  EXPECT_EQ(tm[0], tm[2]);
+  EXPECT_EQ(tm[1], tm[3]);
+  EXPECT_NE(tm[0], tm[1]);
+  EXPECT_EQ(p.scene.materials.size(), 3u);
+  for (int m : tm) EXPECT_DOUBLE_EQ(p.scene.materials[size_t(m)].interior.ior, 1.5);
+}
+
+TEST(PovScene, DeclaredMeshTexturesFollowEachCopysTransformOnly) {
+  Parsed p("#declare M = mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }\n"
+           "object { M translate x } object { M translate y }");
+  ASSERT_EQ(p.scene.meshes.size(), 1u);  // shared mesh: the first copy's textures
+  int m = p.scene.meshes[0].triangle_materials.at(0);
+  Vec3 o = p.scene.materials[size_t(m)].pigment.transform.point(Vec3(0.0));
+  EXPECT_DOUBLE_EQ(o.x, 1.0);  // translated by the first copy only, not by both
+  EXPECT_DOUBLE_EQ(o.y, 0.0);
+}
+
 TEST(PovScene, UnsupportedFeaturesWarnOnceAndStrictRefuses) {
   Parsed p("sphere { 0, 1 normal { bumps 0.5 } }\nsphere { 0, 2 normal { bumps 0.5 } }\n"
            "blob { threshold 0.5 sphere { 0, 1, 1 } }\nglobal_settings { radiosity { } }\n");
