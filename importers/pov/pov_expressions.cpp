@@ -442,7 +442,7 @@ Value Parser::parse_array_decl(const SourceLoc& loc) {
     std::function<void(size_t)> fill = [&](size_t dim) {
       Token open = expect_sym("{", "in the array initialiser");
       for (int i = 0; i < arr->dims[dim]; ++i) {
-        if (i > 0) expect_sym(",", "between array elements");
+        if (i > 0) accept_sym(",");  // optional, as everywhere POV-Ray uses Parse_Comma
         if (dim + 1 < arr->dims.size()) {
           fill(dim + 1);
         } else {

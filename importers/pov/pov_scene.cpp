@@ -265,6 +265,8 @@ void Parser::parse_statement(const Token& t) {
     scene_.lights.push_back(parse_light(t.loc, nullptr));
   } else if (t.ident("global_settings")) {
     parse_global_settings();
+  } else if (t.ident("default")) {
+    directive_default(t);  // the old form of #default, still valid in 3.7
   } else if (t.ident("background")) {
     parse_background();
   } else if (is_object_start(t)) {

@@ -90,6 +90,12 @@ TEST(PovDirectives, CommandLineDeclares) {
   EXPECT_EQ(p.str("Name"), "abc");
 }
 
+TEST(PovDirectives, DefaultWithoutTheHash) {
+  Parsed p("default { finish { ambient 0.4 } }\nsphere { 0, 1 pigment { rgb 1 } }");
+  ASSERT_EQ(p.scene.materials.size(), 1u);
+  EXPECT_DOUBLE_EQ(p.scene.materials[0].finish.ambient.r, 0.4);
+}
+
 TEST(PovDirectives, IncludeSearchAndRefusal) {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / "lucent_pov_inc_test";

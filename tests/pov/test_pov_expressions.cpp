@@ -115,6 +115,10 @@ TEST(PovExpressions, Arrays) {
   EXPECT_DOUBLE_EQ(p.num("D"), 3.0);
   EXPECT_NE(parse_error("#declare A = array[2];\n#declare B = A[0];").find("not initialised"), std::string::npos);
   EXPECT_NE(parse_error("#declare A = array[2] {1, 2};\n#declare B = A[2];").find("out of range"), std::string::npos);
+  // Commas between elements are optional, as in POV-Ray (lemon.inc leaves some out).
+  Parsed q("#declare V = array[3] { <1, 2>, <3, 4>\n <5, 6> };\n#declare S = V[2].u + V[1].v;");
+  EXPECT_DOUBLE_EQ(q.num("S"), 9.0);
+  EXPECT_NE(parse_error("#declare A = array[2] {1, 2, 3};").find("too many"), std::string::npos);
 }
 
 TEST(PovExpressions, Constants) {
