@@ -265,7 +265,13 @@ Value Parser::parse_primary() {
       v.v[size_t(v.terms++)] = c.v[0];
       Token sep = next();
       if (sep.sym(">")) break;
-      if (sep.sym(",")) continue;
+      if (sep.sym(",")) {
+        if (peek_raw().sym(">")) {  // a trailing comma: <0.2, 0.1, 0.5,>
+          next();
+          break;
+        }
+        continue;
+      }
       // POV-Ray allows the commas between terms to be left out: <-1 0 0>.
       if (sep.kind == TokenKind::End || sep.sym(";") || sep.sym("}") || sep.sym(")"))
         fail(sep.loc, "expected ',' or '>' in a vector, found '" + sep.text + "'");

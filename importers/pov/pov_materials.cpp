@@ -114,7 +114,7 @@ PigmentDesc Parser::parse_pigment(const PigmentDesc& base) {
       continue;
     }
     const Value* v = t.kind == TokenKind::Ident ? lookup(t.text) : nullptr;
-    if (starts_color(t) || (v && v->numeric()) || t.sym("<")) {
+    if (starts_color(t) || (v && v->numeric_or_numeric_array()) || t.sym("<")) {
       unget(t);
       ColorFT c = parse_color();
       if (unsupported_seen) {

@@ -323,10 +323,39 @@ const Value* Parser::lookup(const std::string& name) const {
   return nullptr;
 }
 
+bool Value::numeric_or_numeric_array() const {
+  if (kind != Kind::Array) return numeric();
+  for (const auto& item : array->items)
+    if (item) return item->numeric();
+  return false;
+}
+
 std::optional<Value> Parser::take_declared(Value::Kind kind) {
   Token first = peek();
   if (first.kind != TokenKind::Ident) return std::nullopt;
   const Value* v = lookup(first.text);
+  if (v && v->kind == Value::Kind::Array) {
+    // An array element (`material { MArr[I] }`). POV-Ray arrays hold one
+    // kind, so the kind of any element that is set decides, before any token
+    // is consumed; another kind is left for the caller's expression parser.
+    const Value* sample = nullptr;
+    for (const auto& item : v->array->items)
+      if (item && item->kind != Value::Kind::Array) {
+        sample = item.get();
+        break;
+      }
+    if (!sample || sample->kind != kind) return std::nullopt;
+    Token name = next();
+    if (!peek_raw().sym("[")) {
+      unget(name);
+      return std::nullopt;
+    }
+    Value element = parse_identifier_value(name);
+    if (element.kind != kind)
+      fail(name.loc, "array element of " + name.text + " is a " + kind_name(element.kind) +
+                         ", expected a " + kind_name(kind));
+    return element;
+  }
   if (!v || v->kind != kind) return std::nullopt;
   Value copy = *v;
   next();

@@ -68,6 +68,8 @@ struct Value {
   std::shared_ptr<const Transform> transform;
 
   bool numeric() const { return kind == Kind::Float || kind == Kind::Vector || kind == Kind::Color; }
+  // A number, or an array of numbers (whose elements start expressions).
+  bool numeric_or_numeric_array() const;
   static Value number(double x) {
     Value r;
     r.v[0] = x;

@@ -115,6 +115,13 @@ TEST(PovExpressions, Arrays) {
   EXPECT_DOUBLE_EQ(p.num("D"), 3.0);
   EXPECT_NE(parse_error("#declare A = array[2];\n#declare B = A[0];").find("not initialised"), std::string::npos);
   EXPECT_NE(parse_error("#declare A = array[2] {1, 2};\n#declare B = A[2];").find("out of range"), std::string::npos);
+  Parsed m("#declare Mats = array[2] { material { texture { pigment { rgb x } } },\n"
+           "  material { texture { pigment { rgb y } } } }\n"
+           "#declare Cols = array[2] { rgb 1, rgb <0.2, 0.1, 0.5,> }\n"
+           "sphere { 0, 1 material { Mats[1] } }\nsphere { 0, 1 pigment { Cols[1] } }");
+  ASSERT_EQ(m.scene.materials.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.scene.materials[0].pigment.color.rgb.g, 1.0);  // material from an array
+  EXPECT_DOUBLE_EQ(m.scene.materials[1].pigment.color.rgb.b, 0.5);  // colour array; trailing comma
   // Commas between elements are optional, as in POV-Ray (lemon.inc leaves some out).
   Parsed q("#declare V = array[3] { <1, 2>, <3, 4>\n <5, 6> };\n#declare S = V[2].u + V[1].v;");
   EXPECT_DOUBLE_EQ(q.num("S"), 9.0);
