@@ -34,6 +34,15 @@ double triangle_wave(double v) {
   return f >= 0.5 ? 2.0 * (1.0 - f) : 2.0 * f;
 }
 
+void search_blend_map(const std::vector<double>& values, double v, size_t& prev, size_t& cur) {
+  const size_t last = values.size() - 1;
+  cur = prev = last;
+  if (v >= values[last]) return;
+  cur = prev = 0;
+  while (v > values[cur]) prev = cur++;
+  if (v == values[cur]) prev = cur;
+}
+
 bool is_block_pattern(PatternKind kind) {
   return kind == PatternKind::Checker || kind == PatternKind::Hexagon || kind == PatternKind::Brick;
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "core/materials/noise.h"
 #include "core/math/types.h"
@@ -38,6 +39,20 @@ bool is_block_pattern(PatternKind kind);
 // 0 -> 1 over the first half of each unit and falls back over the second.
 double cycloidal(double v);
 double triangle_wave(double v);
+
+// POV-Ray's Search_Blend_Map over entry values in increasing order: a value
+// at or above the last entry takes the last; otherwise the first entry not
+// below it is `cur` and the one before it `prev` (a value below the first
+// entry, or equal to an entry, takes that entry alone: prev == cur).
+void search_blend_map(const std::vector<double>& values, double v, size_t& prev, size_t& cur);
+
+// The wave sources and frequencies POV-Ray sets up for waves and ripples
+// (pigment patterns and normals alike).
+struct WaveSources {
+  explicit WaveSources(int count);
+  std::vector<Vec3> centres;
+  std::vector<double> frequencies;
+};
 
 // A pattern with its modifiers, evaluated as POV-Ray's Compute_Pigment does.
 class PatternEvaluator {

@@ -30,6 +30,18 @@
 
 namespace lucent {
 
+WaveSources::WaveSources(int count) {
+  uint32_t r = uint32_t(-560851967);
+  for (int i = 0; i < count; ++i) {
+    Vec3 d = vector_noise(Vec3(double(i), 0.0, 0.0));
+    double l = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    centres.push_back(l != 0.0 ? Vec3(d.x / l, d.y / l, d.z / l) : d);
+    r = r * 1812433253u + 12345u;
+    int bits = int(uint32_t(int32_t(r) >> 16) & 0x7FFFu);
+    frequencies.push_back(double(bits) * 0.000030518509476 + 0.01);
+  }
+}
+
 namespace {
 
 double length(const Vec3& v) {
@@ -142,24 +154,6 @@ class AgatePattern final : public Pattern {
   double scale_;
   OctaveParams octaves_;
   int generator_;
-};
-
-// The wave sources and frequencies POV-Ray sets up for waves and ripples.
-struct WaveSources {
-  std::vector<Vec3> centres;
-  std::vector<double> frequencies;
-
-  explicit WaveSources(int count) {
-    uint32_t r = uint32_t(-560851967);
-    for (int i = 0; i < count; ++i) {
-      Vec3 d = vector_noise(Vec3(double(i), 0.0, 0.0));
-      double l = length(d);
-      centres.push_back(l != 0.0 ? Vec3(d.x / l, d.y / l, d.z / l) : d);
-      r = r * 1812433253u + 12345u;
-      int bits = int(uint32_t(int32_t(r) >> 16) & 0x7FFFu);
-      frequencies.push_back(double(bits) * 0.000030518509476 + 0.01);
-    }
-  }
 };
 
 class WavesPattern final : public Pattern {

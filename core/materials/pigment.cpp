@@ -115,11 +115,7 @@ ColorFT Pigment::eval_local(const Vec3& p) const {
     return entries_[i].eval(tp);
   }
   size_t cur = last, prev = last;
-  if (v < values_[last]) {
-    cur = prev = 0;
-    while (v > values_[cur]) prev = cur++;
-    if (v == values_[cur]) prev = cur;
-  }
+  search_blend_map(values_, v, prev, cur);
   ColorFT c = entries_[cur].eval(tp);
   if (prev == cur) return c;
   double f = (v - values_[prev]) / (values_[cur] - values_[prev]);

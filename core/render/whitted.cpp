@@ -1,5 +1,9 @@
 // The Whitted integrator after POV-Ray 3.7's Trace (backend/render/trace.cpp
-// facts, re-derived): see whitted.h. Only single-layer textures exist so far.
+// facts, re-derived): see whitted.h. Textures are walked as POV-Ray's
+// ComputeOneTextureColour and ComputeLightedTexture do: patterned textures
+// blend their entries' full results; plain layers add their own light, each
+// seen through the filter colour of the layers above, refraction uses the
+// top layer's normal and every layer reflects along its own normal.
 #include "core/render/whitted.h"
 
 #include <algorithm>
@@ -7,35 +11,12 @@
 
 #include "core/math/ray_offset.h"
 #include "core/render/optics.h"
+#include "core/render/whitted_util.h"
+
+using namespace lucent::whitted_detail;
 
 namespace lucent {
 
-namespace {
-
-constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
-
-double greyscale(const Color& c) { return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; }
-bool near_black(const Color& c) {
-  return std::fabs(c.r) < kEpsilon && std::fabs(c.g) < kEpsilon && std::fabs(c.b) < kEpsilon;
-}
-Color filter_color(const ColorFT& c) { return c.rgb * c.filter + Color(c.transmit); }
-
-// POV-Ray's empirical metallic Fresnel term for an angle with cosine `cos_angle`.
-double metallic_fresnel(double cos_angle) {
-  double x = std::fabs(std::acos(std::clamp(cos_angle, -1.0, 1.0))) / (kPi / 2.0);
-  double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
-  return std::clamp(f, 0.0, 1.0);
-}
-
-// Distance absorption of an interior over `depth` (fade_distance/fade_power).
-Color fade(const InteriorDesc& in, double depth) {
-  if (!(std::fabs(in.fade_distance) > kEpsilon)) return Color(1.0);
-  if (in.fade_power >= 1000.0) return glm::exp(-(Color(1.0) - in.fade_color) * (depth / in.fade_distance));
-  double k = 1.0 + std::pow(depth / in.fade_distance, in.fade_power);
-  return in.fade_color + (Color(1.0) - in.fade_color) / k;
-}
-
-}  // namespace
 
 WhittedIntegrator::WhittedIntegrator(const Scene& scene, int max_depth)
     : scene_(scene),
@@ -83,20 +64,43 @@ Vec3 WhittedIntegrator::spawn_origin(const SurfacePoint& sp, const Vec3& directi
 SampleColor WhittedIntegrator::shade(const Ray& ray, const AccelHit& hit, const Path& path,
                                      RayCounters& c) const {
   SurfacePoint sp = scene_.surface(ray, hit);
-  const Material& m = *sp.material;
-  const FinishDesc& f = m.finish;
-  const Vec3& d = ray.direction;
-  // The normal, flipped to face the incoming ray.
-  Vec3 n = glm::dot(sp.normal, d) > 0.0 ? -sp.normal : sp.normal;
-  ColorFT cp = m.pigment.eval(sp.point);
-  double cos_incidence = -glm::dot(d, n);
-  InteriorRef self{hit.object, &m};
+  // The raw normal, flipped to face the incoming ray.
+  Vec3 n = glm::dot(sp.normal, ray.direction) > 0.0 ? -sp.normal : sp.normal;
+  Hit h{ray, hit, sp, n, path};
+  return shade_texture(h, sp.material->texture, sp.point, nullptr, c);
+}
 
-  // Reflectivity and the reflected ray's weight.
-  double reflect_weight = path.weight;
+SampleColor WhittedIntegrator::shade_texture(const Hit& h, const TextureNode& node, const Vec3& p,
+                                             const WarpChain* warps, RayCounters& c) const {
+  if (!node.patterned()) return lighted_texture(h, node.layers(), p, warps, c);
+  TextureNode::Pick k = node.pick(p);
+  WarpChain inner{&node, warps};
+  SampleColor a = shade_texture(h, *k.cur, k.local, &inner, c);
+  if (k.prev == k.cur) return a;
+  SampleColor b = shade_texture(h, *k.prev, k.local, &inner, c);
+  return k.f * a + (1.0 - k.f) * b;
+}
+
+Vec3 WhittedIntegrator::layer_normal(const TextureLayer& layer, const Vec3& p, const Vec3& raw,
+                                     const WarpChain* warps) {
+  if (!layer.normal) return raw;
+  // Into the spaces of the enclosing texture patterns, outermost first.
+  const WarpChain* chain[64];
+  size_t depth = 0;
+  for (const WarpChain* w = warps; w && depth < 64; w = w->outer) chain[depth++] = w;
+  Vec3 n = raw;
+  for (size_t i = depth; i-- > 0;) n = Normal::to_pattern(chain[i]->node->transform(), n, true);
+  n = layer.normal->perturb(p, n);
+  for (size_t i = 0; i < depth; ++i) n = Normal::from_pattern(chain[i]->node->transform(), n, true);
+  return n;
+}
+
+Color WhittedIntegrator::reflectivity(const FinishDesc& f, double cos_incidence,
+                                      const InteriorStack& interiors, const InteriorRef& self,
+                                      double& weight) {
   Color reflec(0.0);
   if (f.reflection_fresnel) {
-    double ior = path.interiors.fresnel_ior(self);
+    double ior = interiors.fresnel_ior(self);
     double sqx = ior * ior + cos_incidence * cos_incidence - 1.0;
     if (sqx > 0.0) {
       double g = std::sqrt(sqx), ci = cos_incidence;
@@ -107,41 +111,85 @@ SampleColor WhittedIntegrator::shade(const Ray& ray, const AccelHit& hit, const 
     } else {
       reflec = f.reflection_max;
     }
-    reflect_weight *= max_component(reflec);
-  } else {
-    reflect_weight *= std::max(max_component(f.reflection_max), max_component(f.reflection_min));
-    double frac = std::fabs(f.reflection_falloff - 1.0) > kEpsilon
-                      ? std::pow(1.0 - cos_incidence, f.reflection_falloff)
-                      : 1.0 - cos_incidence;
-    if (std::fabs(frac) < kEpsilon) reflec = f.reflection_min;
-    else if (std::fabs(frac - 1.0) < kEpsilon) reflec = f.reflection_max;
-    else reflec = frac * f.reflection_max + (1.0 - frac) * f.reflection_min;
+    weight *= max_component(reflec);
+    return reflec;
   }
-  if (f.reflection_metallic != 0.0) {
-    double fm = metallic_fresnel(cos_incidence);
-    reflec *= Color(1.0) + f.reflection_metallic * (1.0 - fm) * (cp.rgb - Color(1.0));
+  weight *= std::max(max_component(f.reflection_max), max_component(f.reflection_min));
+  double frac = std::fabs(f.reflection_falloff - 1.0) > kEpsilon
+                    ? std::pow(1.0 - cos_incidence, f.reflection_falloff)
+                    : 1.0 - cos_incidence;
+  if (std::fabs(frac) < kEpsilon) return f.reflection_min;
+  if (std::fabs(frac - 1.0) < kEpsilon) return f.reflection_max;
+  return frac * f.reflection_max + (1.0 - frac) * f.reflection_min;
+}
+
+SampleColor WhittedIntegrator::lighted_texture(const Hit& h, const std::vector<TextureLayer>& layers,
+                                               const Vec3& p, const WarpChain* warps,
+                                               RayCounters& c) const {
+  const Ray& ray = h.ray;
+  const Vec3& d = ray.direction;
+  const Path& path = h.path;
+  const Material& m = *h.sp.material;
+  InteriorRef self{h.hit.object, &m};
+  // Per layer, what its reflection needs later (POV-Ray's WNRX list).
+  struct LayerReflection {
+    double weight;
+    Vec3 normal;
+    Color reflec;
+    double exponent;
+  };
+  LayerReflection inline_list[4];
+  std::vector<LayerReflection> heap_list;
+  LayerReflection* list = inline_list;
+  if (layers.size() > 4) {
+    heap_list.resize(layers.size());
+    list = heap_list.data();
   }
 
-  // Ambient, emission and direct light, scaled by the opacity.
-  double opacity = 1.0 - cp.filter - cp.transmit;
-  Color result = cp.rgb * f.ambient * ambient_light_ * opacity + cp.rgb * f.emission * opacity;
-  if (m.lit && !scene_.lights().empty())
-    result += direct_light(sp, n, ray, cp, opacity, path.interiors, c);
+  // The layers' own colours add up, each seen through the filter colour of
+  // the layers above it; the remaining translucency stops the walk early.
+  Color result(0.0), filter(1.0);
+  double trans = 1.0;
+  Vec3 top_normal = h.raw_normal;
+  size_t count = 0;
+  for (; count < layers.size() && trans > adc_bailout_; ++count) {
+    const TextureLayer& layer = layers[count];
+    const FinishDesc& f = layer.finish;
+    Vec3 n = layer_normal(layer, p, h.raw_normal, warps);
+    if (count == 0) top_normal = n;
+    ColorFT cp = layer.pigment.eval(p);
+    double cos_incidence = -glm::dot(d, n);
+    LayerReflection& lr = list[count];
+    lr.weight = path.weight * trans;
+    lr.normal = n;
+    lr.exponent = f.reflection_exponent;
+    lr.reflec = reflectivity(f, cos_incidence, path.interiors, self, lr.weight);
+    if (f.reflection_metallic != 0.0) {
+      double fm = metallic_fresnel(cos_incidence);
+      lr.reflec *= Color(1.0) + f.reflection_metallic * (1.0 - fm) * (cp.rgb - Color(1.0));
+    }
+    // Ambient, emission and direct light, scaled by the opacity.
+    double opacity = 1.0 - cp.filter - cp.transmit;
+    Color own = cp.rgb * f.ambient * ambient_light_ * opacity + cp.rgb * f.emission * opacity;
+    if (layer.lit && !scene_.lights().empty())
+      own += direct_light(h.sp, layer, n, ray, cp, opacity, path.interiors, c);
+    result += own * filter;
+    filter *= filter_color(cp);
+    if (f.conserve_energy)
+      filter *= Color(std::min(1.0, 1.0 - lr.reflec.r), std::min(1.0, 1.0 - lr.reflec.g),
+                      std::min(1.0, 1.0 - lr.reflec.b));
+    trans = std::min(1.0, std::fabs(greyscale(filter)));
+  }
 
-  // Transmission.
-  Color filter = filter_color(cp);
-  if (f.conserve_energy)
-    filter *= Color(std::min(1.0, 1.0 - reflec.r), std::min(1.0, 1.0 - reflec.g),
-                    std::min(1.0, 1.0 - reflec.b));
-  double trans = std::min(1.0, std::fabs(greyscale(filter)));
+  // Transmission, through the top layer's normal.
   double transmit = 0.0;
   bool tir = false;
   if (trans > adc_bailout_) {
     double w1 = std::max(std::fabs(filter.r), std::max(std::fabs(filter.g), std::fabs(filter.b)));
     SampleColor through(0.0);
-    tir = refract(ray, hit, sp, n, path, path.weight * w1, through, c);
+    tir = refract(ray, h.hit, h.sp, top_normal, h.raw_normal, path, path.weight * w1, through, c);
     // Leaving an interior: absorption over the distance travelled inside it.
-    Color att = path.interiors.contains(self) ? fade(m.interior, hit.t) : Color(1.0);
+    Color att = path.interiors.contains(self) ? fade(m.interior, h.hit.t) : Color(1.0);
     if (tir) {
       result += att * Color(through);
     } else {
@@ -150,106 +198,25 @@ SampleColor WhittedIntegrator::shade(const Ray& ray, const AccelHit& hit, const 
     }
   }
 
-  // Reflection (skipped after total internal reflection, which already
-  // traced the reflected ray).
-  if (!tir && (reflec.r != 0.0 || reflec.g != 0.0 || reflec.b != 0.0)) {
-    Color r = Color(reflect(ray, sp, n, path, reflect_weight, c));
+  // Reflection per layer (after total internal reflection, which already
+  // traced the top normal's reflected ray, only layers with other normals).
+  for (size_t i = 0; i < count; ++i) {
+    const LayerReflection& lr = list[i];
+    if (tir && std::fabs(top_normal.x - lr.normal.x) <= kEpsilon &&
+        std::fabs(top_normal.y - lr.normal.y) <= kEpsilon &&
+        std::fabs(top_normal.z - lr.normal.z) <= kEpsilon)
+      continue;
+    if (lr.reflec.r == 0.0 && lr.reflec.g == 0.0 && lr.reflec.b == 0.0) continue;
+    Color r = Color(reflect(ray, h.sp, lr.normal, h.raw_normal, path, lr.weight, c));
     // POV-Ray raises the reflected colour to 1/exponent (it stores the inverse).
-    if (f.reflection_exponent != 1.0)
-      r = glm::pow(glm::max(r, Color(0.0)), Color(1.0 / f.reflection_exponent));
-    result += reflec * r;
+    if (lr.exponent != 1.0) r = glm::pow(glm::max(r, Color(0.0)), Color(1.0 / lr.exponent));
+    result += lr.reflec * r;
   }
   return SampleColor(result, transmit);
 }
 
-Color WhittedIntegrator::direct_light(const SurfacePoint& sp, const Vec3& n, const Ray& ray,
-                                      const ColorFT& cp, double opacity,
-                                      const InteriorStack& interiors, RayCounters& c) const {
-  const Material& m = *sp.material;
-  const FinishDesc& f = m.finish;
-  bool double_illuminate = scene_.objects()[size_t(sp.object)].flags.double_illuminate;
-  const Vec3& d = ray.direction;
-  Color total(0.0);
-  for (const Light& light : scene_.lights()) {
-    LightSample ls = light.sample(sp.point);
-    if (near_black(ls.color)) continue;
-    bool backside = false;
-    double cos_light = glm::dot(n, ls.direction);
-    if (!double_illuminate && cos_light < kEpsilon) {
-      if (f.diffuse_back == 0.0) continue;
-      backside = true;
-    }
-    Color cl = ls.color;
-    if (!light.shadowless()) {
-      cl = shadow_filter(spawn_origin(sp, ls.direction, ray), ls, interiors, c);
-      if (near_black(cl)) continue;
-    }
-    double diffuse = backside ? f.diffuse_back : f.diffuse;
-    if (diffuse > 0.0) {
-      double intensity = f.brilliance != 1.0 ? std::pow(std::fabs(cos_light), f.brilliance)
-                                             : std::fabs(cos_light);
-      total += intensity * diffuse * opacity * cp.rgb * cl;
-    }
-    // No highlights from behind, nor from shadowless lights (POV-Ray's fill lights).
-    if (backside || light.shadowless()) continue;
-    // Metallic highlights take the pigment's colour, fading to white at grazing light.
-    Color highlight = cl;
-    if (f.metallic > 0.0 && m.has_highlights)
-      highlight = cl * (Color(1.0) + f.metallic * (1.0 - metallic_fresnel(cos_light)) * (cp.rgb - Color(1.0)));
-    if (f.phong > 0.0) {
-      Vec3 r = d - 2.0 * glm::dot(d, n) * n;
-      double cos_r = glm::dot(r, ls.direction);
-      if (cos_r > 0.0 && (f.phong_size < 60.0 || cos_r > 0.0008))
-        total += f.phong * std::pow(cos_r, f.phong_size) * highlight;
-    }
-    if (f.specular > 0.0) {
-      Vec3 h = 0.5 * (ls.direction - d);
-      double len = glm::length(h);
-      if (len > 0.0) {
-        double cos_h = glm::dot(h, n) / len;
-        if (cos_h > 0.0) total += f.specular * std::pow(cos_h, m.specular_exponent) * highlight;
-      }
-    }
-  }
-  return total;
-}
-
-Color WhittedIntegrator::shadow_filter(const Vec3& origin, const LightSample& ls,
-                                       const InteriorStack& interiors, RayCounters& c) const {
-  Color color = ls.color;
-  Ray r{origin, ls.direction};
-  double remaining = ls.distance * (1.0 - 1e-9);
-  if (scene_.all_opaque()) {  // nothing to filter through: any blocker will do
-    ++c.shadow;
-    return scene_.occluded(r, remaining, RayKind::Shadow) ? Color(0.0) : color;
-  }
-  // The shadow ray starts in the lit point's interiors and toggles each
-  // interior it crosses; fade applies over the stretch inside one (POV-Ray's
-  // ComputeShadowTexture and ComputeShadowMedia).
-  InteriorStack inside = interiors;
-  for (int crossings = 0; crossings < 256; ++crossings) {
-    ++c.shadow;
-    AccelHit hit;
-    if (!scene_.intersect(r, remaining, RayKind::Shadow, hit)) return color;
-    SurfacePoint sp = scene_.surface(r, hit);
-    const Material& m = *sp.material;
-    if (m.pigment.opaque()) return Color(0.0);
-    ColorFT cp = m.pigment.eval(sp.point);
-    if (std::fabs(cp.filter) + std::fabs(cp.transmit) < adc_bailout_) return Color(0.0);
-    color *= filter_color(cp);
-    InteriorRef self{hit.object, &m};
-    if (inside.contains(self) && m.interior.fade_power > 0.0) color *= fade(m.interior, hit.t);
-    if (near_black(color)) return Color(0.0);
-    if (inside.empty() || !inside.remove(self)) inside.push(self);
-    r.origin = spawn_origin(sp, r.direction, r);
-    remaining -= hit.t;
-    if (remaining <= 0.0) return color;
-  }
-  return color;
-}
-
 bool WhittedIntegrator::refract(const Ray& ray, const AccelHit& hit, const SurfacePoint& sp,
-                                const Vec3& n, const Path& path, double weight,
+                                const Vec3& n, const Vec3& raw, const Path& path, double weight,
                                 SampleColor& out, RayCounters& c) const {
   Path next{weight, path.level, path.interiors};
   double eta = next.interiors.cross(InteriorRef{hit.object, sp.material});
@@ -261,9 +228,11 @@ bool WhittedIntegrator::refract(const Ray& ray, const AccelHit& hit, const Surfa
     out = trace(nray, RayKind::Refracted, next, true, c);
     return false;
   }
-  if (!refract_direction(ray.direction, n, eta, nray.direction)) {
+  // A perturbed normal may face away from the ray: refract through its flip.
+  Vec3 facing = glm::dot(ray.direction, n) <= 0.0 ? n : -n;
+  if (!refract_direction(ray.direction, facing, eta, nray.direction)) {
     // Total internal reflection: the reflected ray carries the transmitted weight.
-    out = reflect(ray, sp, n, path, weight, c);
+    out = reflect(ray, sp, n, raw, path, weight, c);
     return true;
   }
   nray.origin = spawn_origin(sp, nray.direction, ray);
@@ -273,8 +242,19 @@ bool WhittedIntegrator::refract(const Ray& ray, const AccelHit& hit, const Surfa
 }
 
 SampleColor WhittedIntegrator::reflect(const Ray& ray, const SurfacePoint& sp, const Vec3& n,
-                                       const Path& path, double weight, RayCounters& c) const {
-  Vec3 r = reflect_direction(ray.direction, n);
+                                       const Vec3& raw, const Path& path, double weight,
+                                       RayCounters& c) const {
+  const Vec3& d = ray.direction;
+  Vec3 r = d - 2.0 * glm::dot(d, n) * n;
+  // A perturbed normal can send the ray below the raw surface: then mirror
+  // by the raw normal instead (the ray went into the rear side of the
+  // perturbed surface) or reflect it back up by the raw normal.
+  double below = glm::dot(r, raw);
+  if (below < 0.0) {
+    if (glm::dot(r, n) < 0.0) r = d - 2.0 * glm::dot(d, raw) * raw;
+    else r += -2.0 * below * raw;
+  }
+  r = glm::normalize(r);
   ++c.reflected;
   Path next{weight, path.level, path.interiors};
   return trace({spawn_origin(sp, r, ray), r}, RayKind::Reflected, next, false, c);

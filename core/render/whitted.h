@@ -29,19 +29,53 @@ class WhittedIntegrator {
     InteriorStack interiors;
   };
 
+  // What the texture walk needs of one hit: the ray, the hit, its surface
+  // data and the raw normal turned to face the ray (POV-Ray's rawnormal).
+  struct Hit {
+    const Ray& ray;
+    const AccelHit& hit;
+    const SurfacePoint& sp;
+    Vec3 raw_normal;
+    const Path& path;
+  };
+  // The texture patterns the walk has entered, innermost first: layer
+  // normals are taken into their spaces before perturbation and back after.
+  struct WarpChain {
+    const TextureNode* node;
+    const WarpChain* outer;
+  };
+
   SampleColor trace(const Ray& ray, RayKind kind, const Path& path, bool continued,
                     RayCounters& c) const;
   SampleColor shade(const Ray& ray, const AccelHit& hit, const Path& path, RayCounters& c) const;
-  Color direct_light(const SurfacePoint& sp, const Vec3& n, const Ray& ray,
-                     const ColorFT& pigment, double opacity,
+  // POV-Ray's ComputeOneTextureColour: a patterned node blends the results
+  // of its entries; a plain one is lit (lighted_texture).
+  SampleColor shade_texture(const Hit& h, const TextureNode& node, const Vec3& p,
+                            const WarpChain* warps, RayCounters& c) const;
+  // POV-Ray's ComputeLightedTexture over plain layers (top first) at p.
+  SampleColor lighted_texture(const Hit& h, const std::vector<TextureLayer>& layers,
+                              const Vec3& p, const WarpChain* warps, RayCounters& c) const;
+  // A layer's normal at p: the raw normal through the enclosing patterns'
+  // spaces and the layer's perturbation (the raw normal when it has none).
+  static Vec3 layer_normal(const TextureLayer& layer, const Vec3& p, const Vec3& raw,
+                           const WarpChain* warps);
+  // POV-Ray's ComputeReflectivity: the reflection colour of a finish at an
+  // incidence; scales `weight` by the largest reflection it can give.
+  static Color reflectivity(const FinishDesc& f, double cos_incidence,
+                            const InteriorStack& interiors, const InteriorRef& self,
+                            double& weight);
+  Color direct_light(const SurfacePoint& sp, const TextureLayer& layer, const Vec3& n,
+                     const Ray& ray, const ColorFT& pigment, double opacity,
                      const InteriorStack& interiors, RayCounters& c) const;
   Color shadow_filter(const Vec3& origin, const LightSample& ls, const InteriorStack& interiors,
                       RayCounters& c) const;
   // Returns true on total internal reflection; `out` receives the colour.
+  // `n` is the (top layer's) normal facing the ray, `raw` the unperturbed one.
   bool refract(const Ray& ray, const AccelHit& hit, const SurfacePoint& sp, const Vec3& n,
-               const Path& path, double weight, SampleColor& out, RayCounters& c) const;
-  SampleColor reflect(const Ray& ray, const SurfacePoint& sp, const Vec3& n, const Path& path,
-                      double weight, RayCounters& c) const;
+               const Vec3& raw, const Path& path, double weight, SampleColor& out,
+               RayCounters& c) const;
+  SampleColor reflect(const Ray& ray, const SurfacePoint& sp, const Vec3& n, const Vec3& raw,
+                      const Path& path, double weight, RayCounters& c) const;
   // The origin of a ray leaving `sp` along `direction`, off the surface.
   Vec3 spawn_origin(const SurfacePoint& sp, const Vec3& direction, const Ray& parent) const;
 

@@ -3,6 +3,7 @@
 // turns them into render-ready materials. Defaults are POV-Ray 3.7's.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -151,14 +152,89 @@ struct InteriorDesc {
   SourceLoc loc;
 };
 
-// One material: a POV-Ray texture (pigment + finish) and an interior.
+// A POV-Ray normal perturbation (`normal { pattern [bump_size] ... }`).
+// Bumps, dents, wrinkles, ripples and waves have their own perturbation
+// functions; every other pattern perturbs by the slope of its value sampled
+// at four points `accuracy` apart (through `slope_map` when given). With a
+// `normal_map` (or a block pattern's listed normals) the pattern picks and
+// blends the entries' perturbed normals instead.
+struct NormalDesc;
+
+struct NormalMapEntry {
+  double value = 0.0;
+  std::shared_ptr<NormalDesc> normal;
+};
+
+struct SlopeMapEntry {
+  double value = 0.0;
+  double height = 0.0;
+  double slope = 0.0;
+};
+
+struct NormalDesc {
+  PatternKind pattern = PatternKind::Bumps;
+  PatternParams params;
+  double amount = 0.5;     // bump_size (POV-Ray's default 0.5)
+  double accuracy = 0.02;  // sample spacing of slope normals
+  bool no_bump_scale = false;
+  std::vector<NormalMapEntry> map;
+  std::vector<SlopeMapEntry> slope_map;
+  Transform transform;  // pattern space to world space
+  SourceLoc loc;
+};
+
+// One texture of a layered or patterned POV-Ray texture. Plain (pattern
+// Solid): pigment, finish and optional normal. Patterned (texture_map or a
+// block pattern of textures): the pattern picks and blends the entries, each a
+// stack of plain layers (or one patterned texture), evaluated at the point in
+// this texture's pattern space.
+struct TextureDesc;
+
+struct TextureMapEntry {
+  double value = 0.0;
+  std::vector<TextureDesc> layers;  // bottom first
+};
+
+struct TextureDesc {
+  PigmentDesc pigment = PigmentDesc::solid(Color(0.0));
+  FinishDesc finish;
+  std::shared_ptr<NormalDesc> normal;  // null: the surface normal as is
+  PatternKind pattern = PatternKind::Solid;
+  PatternParams params;
+  Transform transform;  // patterned only
+  std::vector<TextureMapEntry> map;
+  SourceLoc loc;
+};
+
+// One material: a POV-Ray texture (pigment + finish + normal) and an
+// interior. When `layers` is non-empty it is the whole texture (layers bottom
+// first, or a single patterned texture) and pigment/finish/normal are unused.
 // (The glTF metallic-roughness model joins it in a later issue.)
 struct MaterialDesc {
   std::string name;
   PigmentDesc pigment = PigmentDesc::solid(Color(0.0));  // POV-Ray's default pigment is black
   FinishDesc finish;
+  std::shared_ptr<NormalDesc> normal;
+  std::vector<TextureDesc> layers;
   InteriorDesc interior;
   SourceLoc loc;
 };
+
+// The material's texture as layers, bottom first (one plain layer when
+// `layers` is empty).
+std::vector<TextureDesc> texture_layers(const MaterialDesc& m);
+
+// Moves a material's texture by `t` (applied after its current transforms):
+// pigments, normals and the patterns of patterned textures (whose entries
+// follow through the pattern space). Shared sub-descriptions are copied
+// before they change.
+void transform_material(MaterialDesc& m, const Transform& t);
+void transform_normal(std::shared_ptr<NormalDesc>& n, const Transform& t);
+void transform_texture(TextureDesc& tex, const Transform& t);
+
+// Calls `f` on the pattern parameters of every pattern in the material
+// (pigments, pigment maps, normals, normal maps, texture patterns and
+// entries), copying shared parts first.
+void for_each_pattern_params(MaterialDesc& m, const std::function<void(PatternParams&)>& f);
 
 }  // namespace lucent

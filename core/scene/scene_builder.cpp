@@ -36,7 +36,7 @@ class SceneBuilder {
     }
     for (const MaterialDesc& m : desc_.materials) s.materials_.emplace_back(m);
     s.materials_.emplace_back(desc_.default_material);
-    for (const Material& m : s.materials_) s.all_opaque_ = s.all_opaque_ && m.pigment.opaque();
+    for (const Material& m : s.materials_) s.all_opaque_ = s.all_opaque_ && m.opaque();
     default_material_ = int(s.materials_.size()) - 1;
     for (const MeshDesc& m : desc_.meshes) check_mesh(m, desc_.materials.size());
     s.meshes_ = desc_.meshes;

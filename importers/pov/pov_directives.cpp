@@ -338,12 +338,12 @@ void Parser::directive_default(const Token& t) {
     if (k.ident("texture")) {
       default_material_ = parse_texture(default_material_);
     } else if (k.ident("pigment")) {
+      if (!default_material_.layers.empty()) fail(k.loc, "the default texture cannot be layered or patterned");
       default_material_.pigment = parse_pigment(default_material_.pigment);
     } else if (k.ident("finish")) {
       default_material_.finish = parse_finish(default_material_.finish);
     } else if (k.ident("normal")) {
-      unsupported(k.loc, "normal");
-      skip_block_after(k);
+      default_material_.normal = parse_normal(default_material_.normal);
     } else {
       fail(k.loc, "expected texture, pigment, finish or normal in #default, found '" + k.text + "'");
     }

@@ -1,7 +1,7 @@
-// SDL materials: pigment (solid colours and checker; other patterns warn),
-// finish (every FinishDesc field), interior, texture and material blocks,
-// with declared identifiers as the starting point and later overrides; and
-// the transformation modifiers shared by everything.
+// SDL materials: pigment (the patterns of PatternKind; others warn), finish
+// (every FinishDesc field) and interior blocks, with declared identifiers as
+// the starting point and later overrides; and the transformation modifiers
+// shared by everything. Textures are in pov_textures.cpp.
 #include <cmath>
 
 #include "core/base/error.h"
@@ -18,6 +18,8 @@ bool starts_color(const Token& t) {
   return t.kind == TokenKind::Ident && k.count(t.text);
 }
 
+}  // namespace
+
 // Pigment patterns Lucent does not render yet, and modifiers that only
 // matter to them; each takes an optional value or block.
 const std::set<std::string>& unsupported_pattern_words() {
@@ -27,7 +29,6 @@ const std::set<std::string>& unsupported_pattern_words() {
       "image_map", "image_pattern", "julia", "magnet", "mandel",
       "object", "pavement", "planar", "quilted", "slope",
       "spiral1", "spiral2", "square", "tiling", "triangular",
-      "pigment_map",
       "scallop_wave",
       "warp", "quick_color", "quick_colour", "uv_mapping",
       "form", "metric", "offset", "control0", "control1", "orientation",
@@ -35,7 +36,21 @@ const std::set<std::string>& unsupported_pattern_words() {
   return k;
 }
 
-}  // namespace
+void Parser::skip_feature_argument() {
+  Token n = peek_raw();
+  const Value* nv = n.kind == TokenKind::Ident ? lookup(n.text) : nullptr;
+  if (n.sym("{")) {
+    next();
+    skip_braced();
+  } else if (n.kind == TokenKind::Number || n.sym("<") || n.sym("(") || n.sym("-") ||
+             n.ident("x") || n.ident("y") || n.ident("z") || (nv && nv->kind == Value::Kind::Float) ||
+             (nv && nv->kind == Value::Kind::Vector)) {
+    parse_expression();
+    if (accept_sym(",")) parse_expression();
+  } else if (n.kind == TokenKind::String) {
+    next();
+  }
+}
 
 bool Parser::try_transform(const Token& t, Transform& out) {
   if (t.ident("translate")) {
@@ -99,15 +114,21 @@ bool Parser::try_transform(const Token& t, Transform& out) {
 
 PigmentDesc Parser::parse_pigment(const PigmentDesc& base) {
   Token open = expect_sym("{", "after pigment");
-  NestingGuard guard(*this, open.loc);
+  return parse_pigment_body(base, "}", open.loc);
+}
+
+PigmentDesc Parser::parse_pigment_body(const PigmentDesc& base, const char* close,
+                                       const SourceLoc& open) {
+  NestingGuard guard(*this, open);
   PigmentDesc p = base;
-  p.loc = open.loc;
+  p.loc = open;
   if (auto v = take_declared(Value::Kind::Pigment)) p = *v->pigment;
   bool unsupported_seen = false;  // an unsupported pattern: its first colour stands in as a solid
   bool fallback_taken = false;
   for (;;) {
     Token t = next();
-    if (t.sym("}")) return p;
+    if (t.sym(close)) return p;
+    if (t.kind == TokenKind::End) fail(t.loc, std::string("missing '") + close + "' in pigment");
     Transform step;
     if (try_transform(t, step)) {
       p.transform = p.transform.then(step);
@@ -133,19 +154,7 @@ PigmentDesc Parser::parse_pigment(const PigmentDesc& base) {
     if (t.kind == TokenKind::Ident && unsupported_pattern_words().count(t.text)) {
       unsupported(t.loc, "pigment '" + t.text + "'");
       unsupported_seen = true;
-      Token n = peek_raw();
-      const Value* nv = n.kind == TokenKind::Ident ? lookup(n.text) : nullptr;
-      if (n.sym("{")) {
-        next();
-        skip_braced();
-      } else if (n.kind == TokenKind::Number || n.sym("<") || n.sym("(") || n.sym("-") ||
-                 n.ident("x") || n.ident("y") || n.ident("z") || (nv && nv->kind == Value::Kind::Float) ||
-                 (nv && nv->kind == Value::Kind::Vector)) {
-        parse_expression();
-        if (accept_sym(",")) parse_expression();
-      } else if (n.kind == TokenKind::String) {
-        next();
-      }
+      skip_feature_argument();
       continue;
     }
     fail(t.loc, "unexpected '" + t.text + "' in pigment");
@@ -241,88 +250,6 @@ InteriorDesc Parser::parse_interior(const InteriorDesc& base) {
       fail(t.loc, "unexpected '" + k + "' in interior");
     }
   }
-}
-
-MaterialDesc Parser::parse_texture(const MaterialDesc& base) {
-  Token open = expect_sym("{", "after texture");
-  NestingGuard guard(*this, open.loc);
-  MaterialDesc m = base;
-  m.loc = open.loc;
-  Token first = peek();
-  if (first.kind == TokenKind::Ident) {
-    const Value* v = lookup(first.text);
-    Value held;
-    if (v && v->kind == Value::Kind::Array) {
-      held = parse_identifier_value(next());
-      if (held.kind != Value::Kind::Texture) fail(first.loc, "expected a texture, found a " + std::string(kind_name(held.kind)));
-      v = &held;
-      unget(first);  // consumed below like a plain identifier
-    }
-    if (v && v->kind == Value::Kind::Texture) {
-      next();
-      InteriorDesc keep = m.interior;
-      m = *v->texture;
-      m.interior = keep;
-    }
-  }
-  for (;;) {
-    Token t = next();
-    if (t.sym("}")) return m;
-    Transform step;
-    if (try_transform(t, step)) {
-      m.pigment.transform = m.pigment.transform.then(step);
-    } else if (t.ident("pigment")) {
-      m.pigment = parse_pigment(m.pigment);
-    } else if (t.ident("finish")) {
-      m.finish = parse_finish(m.finish);
-    } else if (t.ident("normal")) {
-      unsupported(t.loc, "normal");
-      skip_block_after(t);
-    } else if (t.ident("uv_mapping")) {
-      unsupported(t.loc, "uv_mapping");
-    } else if (t.ident("checker") || t.ident("hexagon") || t.ident("brick") || t.ident("gradient") ||
-               t.ident("marble") || t.ident("wood") || t.ident("bozo") || t.ident("granite") ||
-               t.ident("agate") || t.ident("leopard") || t.ident("onion") || t.ident("radial") ||
-               t.ident("spotted") || t.ident("bumps") || t.ident("wrinkles") || t.ident("ripples") ||
-               t.ident("waves") || t.ident("dents") || t.ident("boxed") || t.ident("spherical") ||
-               t.ident("cylindrical")) {
-      unsupported(t.loc, "patterned textures (texture maps)");
-      skip_braced();
-      return m;
-    } else if (t.ident("material_map") || t.ident("texture_map") || t.ident("tiles") ||
-               unsupported_pattern_words().count(t.text)) {
-      unsupported(t.loc, "texture " + t.text);
-      if (peek_raw().sym("{")) {
-        next();
-        skip_braced();
-      }
-    } else {
-      fail(t.loc, "unexpected '" + t.text + "' in texture");
-    }
-  }
-}
-
-MaterialDesc Parser::parse_material(const MaterialDesc& base) {
-  Token open = expect_sym("{", "after material");
-  MaterialDesc m = base;
-  if (auto v = take_declared(Value::Kind::Texture)) m = *v->texture;
-  for (;;) {
-    Token t = next();
-    if (t.sym("}")) return m;
-    Transform step;
-    if (try_transform(t, step)) {
-      m.pigment.transform = m.pigment.transform.then(step);
-    } else if (t.ident("texture")) {
-      InteriorDesc keep = m.interior;
-      m = parse_texture(m);
-      m.interior = keep;
-    } else if (t.ident("interior")) {
-      m.interior = parse_interior(m.interior);
-    } else {
-      fail(t.loc, "unexpected '" + t.text + "' in material");
-    }
-  }
-  (void)open;
 }
 
 }  // namespace lucent::pov

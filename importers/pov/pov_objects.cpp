@@ -48,7 +48,7 @@ MaterialDesc& Parser::material_of(PovObject& o) {
 void Parser::apply_transform(PovObject& o, const Transform& t) {
   o.desc.transform = o.desc.transform.then(t);
   std::function<void(PovObject&)> follow = [&](PovObject& n) {
-    if (n.material) n.material->pigment.transform = n.material->pigment.transform.then(t);
+    if (n.material) transform_material(*n.material, t);
     // Copy on write: a declared mesh's textures are shared with its copies, so
     // transform fresh copies (one per shared texture, keeping the sharing).
     std::map<const MaterialDesc*, std::shared_ptr<MaterialDesc>> moved;
@@ -57,7 +57,7 @@ void Parser::apply_transform(PovObject& o, const Transform& t) {
       auto [at, fresh] = moved.emplace(m.get(), nullptr);
       if (fresh) {
         at->second = std::make_shared<MaterialDesc>(*m);
-        at->second->pigment.transform = at->second->pigment.transform.then(t);
+        transform_material(*at->second, t);
       }
       m = at->second;
     }
@@ -217,28 +217,38 @@ bool Parser::try_object_modifier(PovObject& o, const Token& t) {
   if (t.kind != TokenKind::Ident) return false;
   const std::string& k = t.text;
   if (k == "texture") {
-    std::optional<InteriorDesc> keep;
-    if (o.material) keep = o.material->interior;
+    // A second texture on the object is layered on top of the first.
     MaterialDesc m = parse_texture(default_material_);
-    if (keep) m.interior = *keep;
-    if (peek_raw().ident("texture")) unsupported(t.loc, "layered textures");
-    o.material = m;
+    if (o.textured && o.material) {
+      layer_texture(*o.material, m, t.loc);
+    } else {
+      if (o.material) m.interior = o.material->interior;
+      o.material = m;
+    }
+    o.textured = true;
   } else if (k == "pigment") {
-    MaterialDesc& m = material_of(o);
-    m.pigment = parse_pigment(m.pigment);
+    PigmentDesc& p = top_fields(material_of(o), t.loc).pigment;
+    p = parse_pigment(p);
+    o.textured = true;
   } else if (k == "finish") {
-    MaterialDesc& m = material_of(o);
-    m.finish = parse_finish(m.finish);
+    FinishDesc& f = top_fields(material_of(o), t.loc).finish;
+    f = parse_finish(f);
+    o.textured = true;
+  } else if (k == "normal") {
+    std::shared_ptr<NormalDesc>& n = top_fields(material_of(o), t.loc).normal;
+    n = parse_normal(n);
+    o.textured = true;
   } else if (k == "interior") {
     MaterialDesc& m = material_of(o);
     m.interior = parse_interior(m.interior);
   } else if (k == "material") {
     o.material = parse_material(material_of(o));
+    o.textured = true;
   } else if (k == "radiosity") {
     // An object's radiosity { importance } only tunes global radiosity, which
     // warns on its own where global_settings asks for it.
     skip_block_after(t);
-  } else if (k == "normal" || k == "photons" || k == "interior_texture") {
+  } else if (k == "photons" || k == "interior_texture") {
     unsupported(t.loc, k);
     skip_block_after(t);
   } else if (k == "bounded_by" || k == "clipped_by") {

@@ -2,7 +2,8 @@
 // stack of sources with directives executed in it), the symbol scopes, the
 // expression evaluator and the scene statements. Its methods are split over
 // pov_tokens.cpp, pov_directives.cpp, pov_expressions.cpp,
-// pov_functions.cpp, pov_materials.cpp, pov_objects.cpp and pov_scene.cpp.
+// pov_functions.cpp, pov_materials.cpp, pov_patterns.cpp, pov_normals.cpp,
+// pov_textures.cpp, pov_objects.cpp and pov_scene.cpp.
 #pragma once
 
 #include <cstdint>
@@ -43,6 +44,11 @@ class Parser {
   void warn(const SourceLoc& loc, const std::string& msg);
   // An unsupported feature: one warning per feature (an error when strict).
   void unsupported(const SourceLoc& loc, const std::string& feature);
+  // Skips what follows an unsupported pattern word: a block, a value (and
+  // a second after a comma) or a string, if any.
+  void skip_feature_argument();
+  // Consumes tokens through `close` ("}" or "]") at the current nesting.
+  void skip_until(const char* close);
   // Consumes tokens through the `}` matching an already consumed `{`.
   void skip_braced();
   // Consumes `{ ... }` (the opening brace is next).
@@ -72,9 +78,32 @@ class Parser {
   PovObject parse_object(const Token& keyword);
   bool try_transform(const Token& t, Transform& out);
   MaterialDesc parse_texture(const MaterialDesc& base);
+  // A texture's items up to `close` (a map entry's "]"): pov_textures.cpp.
+  MaterialDesc parse_texture_body(const MaterialDesc& base, const char* close, const SourceLoc& open);
+  // `texture {A} texture {B} ...` already started with `first`: layers the
+  // textures that follow directly (POV-Ray's layered textures).
+  MaterialDesc parse_layered_textures(const MaterialDesc& first);
+  // The pigment, finish and normal that direct changes go to: the
+  // material's own, or its top layer's (failing for a patterned texture).
+  struct PlainFields {
+    PigmentDesc& pigment;
+    FinishDesc& finish;
+    std::shared_ptr<NormalDesc>& normal;
+  };
+  PlainFields top_fields(MaterialDesc& m, const SourceLoc& loc);
+  // Puts `above` on top of `below` as layers (below keeps its interior).
+  void layer_texture(MaterialDesc& below, const MaterialDesc& above, const SourceLoc& loc);
+  // The normal block after `normal` (starting from `current`, the default
+  // normal, or a fresh one): pov_normals.cpp.
+  std::shared_ptr<NormalDesc> parse_normal(const std::shared_ptr<NormalDesc>& current);
+  NormalDesc parse_normal_body(const NormalDesc& base, const char* close, const SourceLoc& open);
   PigmentDesc parse_pigment(const PigmentDesc& base);
+  PigmentDesc parse_pigment_body(const PigmentDesc& base, const char* close, const SourceLoc& open);
   bool try_pattern_item(PigmentDesc& p, const Token& t);  // pov_patterns.cpp
+  bool try_pattern_modifier(PatternParams& pp, const Token& t);
+  static std::optional<PatternKind> pattern_keyword(const std::string& word);
   std::vector<PigmentMapEntry> parse_color_map();
+  std::vector<PigmentMapEntry> parse_pigment_map();
   void set_number_of_waves(MaterialDesc& m, int n);
   FinishDesc parse_finish(const FinishDesc& base);
   InteriorDesc parse_interior(const InteriorDesc& base);
@@ -183,6 +212,9 @@ class Parser {
 
   friend struct NestingGuard;
 };
+
+// Pattern words and modifiers Lucent does not render yet (pov_materials.cpp).
+const std::set<std::string>& unsupported_pattern_words();
 
 // Counts nesting of expressions and blocks; throws past kMaxNesting.
 struct NestingGuard {

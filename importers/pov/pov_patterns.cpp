@@ -1,8 +1,8 @@
 // SDL pigment patterns: the pattern keywords of PatternKind (block patterns
-// with their listed colours, continuous ones with colour maps), their
-// modifiers (turbulence, octaves, omega, lambda, frequency, phase, wave
-// types, gradient, brick_size, mortar, agate_turb, noise_generator) and
-// colour maps, inline or declared.
+// with their listed colours, continuous ones with colour or pigment maps),
+// their modifiers (turbulence, octaves, omega, lambda, frequency, phase, wave
+// types, gradient, brick_size, mortar, agate_turb, noise_generator, shared
+// with normals and patterned textures) and colour maps, inline or declared.
 #include <map>
 
 #include "core/base/error.h"
@@ -101,7 +101,39 @@ bool Parser::try_pattern_item(PigmentDesc& p, const Token& t) {
   }
   if (k == "color_map" || k == "colour_map") {
     p.map = parse_color_map();
-  } else if (k == "turbulence") {
+    return true;
+  }
+  if (k == "pigment_map") {
+    p.map = parse_pigment_map();
+    return true;
+  }
+  return try_pattern_modifier(pp, t);
+}
+
+std::optional<PatternKind> Parser::pattern_keyword(const std::string& word) {
+  auto it = pattern_words().find(word);
+  if (it == pattern_words().end()) return std::nullopt;
+  return it->second;
+}
+
+std::vector<PigmentMapEntry> Parser::parse_pigment_map() {
+  expect_sym("{", "after pigment_map");
+  std::vector<PigmentMapEntry> map;
+  for (;;) {
+    Token t = next();
+    if (t.sym("}")) return map;
+    if (!t.sym("[")) fail(t.loc, "expected '[' or '}' in pigment_map, found '" + t.text + "'");
+    double a = parse_float();
+    accept_sym(",");
+    PigmentDesc entry = parse_pigment_body(default_material_.pigment, "]", t.loc);
+    map.push_back({a, std::make_shared<PigmentDesc>(entry)});
+  }
+}
+
+bool Parser::try_pattern_modifier(PatternParams& pp, const Token& t) {
+  if (t.kind != TokenKind::Ident) return false;
+  const std::string& k = t.text;
+  if (k == "turbulence") {
     pp.turbulence = parse_vector();
   } else if (k == "octaves") {
     pp.octaves = int(parse_float());
@@ -142,16 +174,7 @@ bool Parser::try_pattern_item(PigmentDesc& p, const Token& t) {
 }
 
 void Parser::set_number_of_waves(MaterialDesc& m, int n) {
-  std::function<void(PigmentDesc&)> walk = [&](PigmentDesc& p) {
-    p.params.number_of_waves = n;
-    for (PigmentMapEntry& e : p.map)
-      if (e.pigment) {
-        auto copy = std::make_shared<PigmentDesc>(*e.pigment);
-        walk(*copy);
-        e.pigment = copy;
-      }
-  };
-  walk(m.pigment);
+  for_each_pattern_params(m, [n](PatternParams& pp) { pp.number_of_waves = n; });
 }
 
 }  // namespace lucent::pov

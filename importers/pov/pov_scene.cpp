@@ -23,12 +23,7 @@ Value Parser::parse_rvalue() {
   } else if (k == "texture") {
     next();
     v.kind = Value::Kind::Texture;
-    v.texture = std::make_shared<MaterialDesc>(parse_texture(default_material_));
-    while (peek_raw().ident("texture")) {  // layered textures: only the bottom layer is kept
-      Token layer = next();
-      unsupported(layer.loc, "layered textures");
-      parse_texture(default_material_);
-    }
+    v.texture = std::make_shared<MaterialDesc>(parse_layered_textures(parse_texture(default_material_)));
   } else if (k == "material") {
     next();
     v.kind = Value::Kind::Texture;
@@ -87,7 +82,15 @@ Value Parser::parse_rvalue() {
     holder->map = parse_color_map();
     v.kind = Value::Kind::ColorMap;
     v.pigment = holder;
-  } else if (k == "normal" || k == "pigment_map" ||
+  } else if (k == "normal") {
+    next();
+    v.kind = Value::Kind::Normal;
+    v.normal = parse_normal(nullptr);
+    if (!v.normal) {  // an unsupported pattern (warned): a flat normal
+      v.normal = std::make_shared<NormalDesc>();
+      v.normal->amount = 0.0;
+    }
+  } else if (k == "pigment_map" ||
              k == "normal_map" || k == "slope_map" || k == "texture_map" || k == "density_map" ||
              k == "density" || k == "media" || k == "spline" || k == "fog" || k == "rainbow" ||
              k == "sky_sphere" || k == "photons" || k == "radiosity" || k == "material_map") {

@@ -38,6 +38,7 @@ const char* kind_name(Value::Kind k) {
     case Value::Kind::Transform: return "transform";
     case Value::Kind::Function: return "function";
     case Value::Kind::ColorMap: return "color_map";
+    case Value::Kind::Normal: return "normal";
   }
   return "value";
 }
@@ -228,6 +229,17 @@ void Parser::skip_braced() {
   while (depth > 0) {
     Token t = next();
     if (t.kind == TokenKind::End) fail(t.loc, "missing '}' before the end of the input");
+    if (t.sym("{")) ++depth;
+    if (t.sym("}")) --depth;
+  }
+}
+
+void Parser::skip_until(const char* close) {
+  int depth = 0;
+  for (;;) {
+    Token t = next();
+    if (t.kind == TokenKind::End) fail(t.loc, std::string("missing '") + close + "' before the end of the input");
+    if (depth == 0 && t.sym(close)) return;
     if (t.sym("{")) ++depth;
     if (t.sym("}")) --depth;
   }

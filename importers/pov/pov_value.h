@@ -31,6 +31,7 @@ struct PovObject {
   // interior for refraction) and each transform is applied to it once.
   std::vector<std::shared_ptr<MaterialDesc>> triangle_materials;
   bool skipped = false;  // an unsupported shape, parsed and left out
+  bool textured = false;  // a texture, pigment, normal, finish or material was given
 };
 
 struct Value;
@@ -50,7 +51,7 @@ struct MacroDef {
 struct Value {
   enum class Kind {
     Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior,
-    Camera, Light, Array, Macro, Transform, Function, ColorMap
+    Camera, Light, Array, Macro, Transform, Function, ColorMap, Normal
   };
   Kind kind = Kind::Float;
   int terms = 1;  // Float 1, Vector 2-5, Color 5
@@ -60,6 +61,7 @@ struct Value {
   std::shared_ptr<const MaterialDesc> texture;
   std::shared_ptr<const PigmentDesc> pigment;  // also a ColorMap's entries, in its map
   std::shared_ptr<const FinishDesc> finish;
+  std::shared_ptr<NormalDesc> normal;  // shared: never modified in place
   std::shared_ptr<const InteriorDesc> interior;
   std::shared_ptr<const PovCameraParams> camera;
   std::shared_ptr<const LightDesc> light;

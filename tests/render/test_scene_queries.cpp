@@ -47,7 +47,7 @@ TEST(SceneQueries, OneMeshPlacedManyTimesIsHitEverywhere) {
     EXPECT_NEAR(sp.point.z, 5.0 + i, 1e-9);  // recomputed in double from barycentrics
     EXPECT_NEAR(std::fabs(sp.geometric_normal.z), 1.0, 1e-12);
     EXPECT_NEAR(sp.uv.x, 0.5, 1e-6);
-    EXPECT_EQ(sp.material->finish.diffuse, 0.6);
+    EXPECT_EQ(sp.material->single()->finish.diffuse, 0.6);
   }
 }
 
@@ -124,10 +124,10 @@ TEST(SceneQueries, CsgChildrenInheritTheParentMaterial) {
   AccelHit hit;
   ASSERT_TRUE(scene->intersect({{0, 0, 0}, {0, 0, 1}}, kInfinity, RayKind::Camera, hit));
   EXPECT_NEAR(hit.t, 4.0, 1e-12);
-  EXPECT_EQ(scene->surface({{0, 0, 0}, {0, 0, 1}}, hit).material->pigment.eval({0, 0, 4}).rgb.r, 1.0);
+  EXPECT_EQ(scene->surface({{0, 0, 0}, {0, 0, 1}}, hit).material->single()->pigment.eval({0, 0, 4}).rgb.r, 1.0);
   ASSERT_TRUE(scene->intersect({{0, 0, 10}, {0, 0, -1}}, kInfinity, RayKind::Camera, hit));
   EXPECT_NEAR(hit.t, 3.0, 1e-12);  // b's far side, at z = 7
-  EXPECT_EQ(scene->surface({{0, 0, 10}, {0, 0, -1}}, hit).material->pigment.eval({0, 0, 7}).rgb.r, 0.0);
+  EXPECT_EQ(scene->surface({{0, 0, 10}, {0, 0, -1}}, hit).material->single()->pigment.eval({0, 0, 7}).rgb.r, 0.0);
 }
 
 // Builder errors name the input's location and what is wrong.
