@@ -97,7 +97,11 @@ NormalDesc Parser::parse_normal_body(const NormalDesc& base, const char* close, 
         if (e.sym("}")) break;
         if (!e.sym("[")) fail(e.loc, "expected '[' or '}' in slope_map, found '" + e.text + "'");
         SlopeMapEntry s;
-        s.value = parse_float();
+        // `[0 <0, 1>]`: the value is read without comparisons, as POV-Ray does.
+        Token vat = peek();
+        Value value = numeric(parse_sum(false), vat.loc);
+        if (value.kind != Value::Kind::Float) fail(vat.loc, "expected a float slope_map value");
+        s.value = value.v[0];
         accept_sym(",");
         Token at = peek();
         Value hs = numeric(parse_expression(), at.loc);
