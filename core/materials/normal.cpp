@@ -81,7 +81,7 @@ Normal::Normal(const NormalDesc& desc)
       normalise_(!desc.no_bump_scale),
       transform_(desc.transform),
       slopes_(desc.slope_map) {
-  if (kind_ == PatternKind::Solid) throw Error(desc.loc, "normal without a pattern");
+  if (kind_ == PatternKind::Solid) return;  // flat: perturb() leaves the normal as is
   pattern_ = std::make_unique<PatternEvaluator>(kind_, params_);
   if (kind_ == PatternKind::Ripples || kind_ == PatternKind::Waves)
     waves_ = std::make_unique<WaveSources>(std::max(1, params_.number_of_waves));
@@ -117,6 +117,7 @@ Vec3 Normal::perturb_slope(const Vec3& tp, Vec3 n) const {
 Vec3 Normal::perturb(const Vec3& p, const Vec3& n) const { return normalised(perturb_raw(p, n)); }
 
 Vec3 Normal::perturb_raw(const Vec3& p, const Vec3& n) const {
+  if (!pattern_) return n;
   const Vec3 local = transform_.is_identity() ? p : transform_.inverse_point(p);
   const Vec3 tp = pattern_->warp(local);
   Vec3 ln = to_pattern(transform_, n, normalise_);
@@ -139,9 +140,6 @@ Vec3 Normal::perturb_raw(const Vec3& p, const Vec3& n) const {
     return normalised(from_pattern(transform_, ln, normalise_));
   }
 
-  // A block pattern without listed normals leaves the normal as is (POV-Ray
-  // reads its default colour map as slopes of zero).
-  if (pattern_->is_block()) return from_pattern(transform_, ln, normalise_);
   if (!own_perturbation(kind_)) return from_pattern(transform_, perturb_slope(tp, ln), normalise_);
 
   switch (kind_) {

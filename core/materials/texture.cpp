@@ -20,7 +20,7 @@ namespace lucent {
 TextureLayer::TextureLayer(const PigmentDesc& p, const FinishDesc& f, const NormalDesc* n)
     : pigment(p),
       finish(f),
-      normal(n ? std::make_unique<Normal>(*n) : nullptr),
+      normal(n && n->pattern != PatternKind::Solid ? std::make_unique<Normal>(*n) : nullptr),
       specular_exponent(f.roughness > 0.0 ? 1.0 / f.roughness : 1e12),
       has_highlights(f.phong > 0.0 || f.specular > 0.0),
       lit(f.diffuse != 0.0 || f.diffuse_back != 0.0 || has_highlights) {}

@@ -27,7 +27,7 @@ const std::set<std::string>& unsupported_pattern_words() {
       "aoi", "average", "cells", "crackle",
       "density_file", "facets", "function",
       "image_map", "image_pattern", "julia", "magnet", "mandel",
-      "object", "pavement", "planar", "quilted", "slope",
+      "object", "pavement", "pigment_pattern", "planar", "quilted", "slope",
       "spiral1", "spiral2", "square", "tiling", "triangular",
       "scallop_wave",
       "warp", "quick_color", "quick_colour", "uv_mapping",

@@ -4,7 +4,8 @@
 // with listed normals, bump_size, accuracy, no_bump_scale, slope_map and
 // normal_map, plus the pattern modifiers and transforms shared with pigments.
 // Normal-only patterns Lucent lacks (facets, quilted, bump_map, average) warn
-// once and leave the surface normal as is.
+// once and leave the surface normal as is (a normal of pattern Solid), as does
+// a normal without a pattern.
 #include "core/base/error.h"
 #include "importers/pov/pov_parser.h"
 
@@ -29,9 +30,7 @@ std::shared_ptr<NormalDesc> Parser::parse_normal(const std::shared_ptr<NormalDes
   if (current) base = *current;
   else if (default_material_.normal) base = *default_material_.normal;
   else base.pattern = PatternKind::Solid;  // no pattern yet
-  NormalDesc n = parse_normal_body(base, "}", open.loc);
-  if (n.pattern == PatternKind::Solid) return nullptr;  // an unsupported pattern: no perturbation
-  return std::make_shared<NormalDesc>(n);
+  return std::make_shared<NormalDesc>(parse_normal_body(base, "}", open.loc));
 }
 
 NormalDesc Parser::parse_normal_body(const NormalDesc& base, const char* close, const SourceLoc& open) {
@@ -43,8 +42,8 @@ NormalDesc Parser::parse_normal_body(const NormalDesc& base, const char* close, 
   for (;;) {
     Token t = next();
     if (t.sym(close)) {
-      if (n.pattern == PatternKind::Solid && !unsupported_seen)
-        fail(open, "normal without a pattern (bumps, dents, ripples, ...)");
+      // No pattern (as in `#default { normal { bump_size 2 } }`) or an
+      // unsupported one: a normal that leaves the surface normal as is.
       if (unsupported_seen) n.pattern = PatternKind::Solid;
       return n;
     }
@@ -66,17 +65,12 @@ NormalDesc Parser::parse_normal_body(const NormalDesc& base, const char* close, 
         n.accuracy = 0.02;
         for (int i = 0; i < count && peek().ident("normal"); ++i) {
           next();
-          auto entry = parse_normal(nullptr);
-          if (!entry) {  // unsupported entry pattern: a flat entry
-            entry = std::make_shared<NormalDesc>();
-            entry->amount = 0.0;
-          }
-          n.map.push_back({double(i), entry});
+          n.map.push_back({double(i), parse_normal(nullptr)});
           accept_sym(",");
         }
         while (!n.map.empty() && int(n.map.size()) < count) {
           auto flat = std::make_shared<NormalDesc>();
-          flat->amount = 0.0;
+          flat->pattern = PatternKind::Solid;
           n.map.push_back({double(n.map.size()), flat});
         }
       }
@@ -110,6 +104,8 @@ NormalDesc Parser::parse_normal_body(const NormalDesc& base, const char* close, 
         expect_sym("]", "after a slope_map entry");
         n.slope_map.push_back(s);
       }
+    } else if (k == "normal_map" && unsupported_seen) {
+      skip_block_after(t);  // the map of an unsupported pattern (average)
     } else if (k == "normal_map") {
       expect_sym("{", "after normal_map");
       n.map.clear();
@@ -123,7 +119,6 @@ NormalDesc Parser::parse_normal_body(const NormalDesc& base, const char* close, 
         if (default_material_.normal) fresh = *default_material_.normal;
         else fresh.pattern = PatternKind::Solid;
         NormalDesc entry = parse_normal_body(fresh, "]", e.loc);
-        if (entry.pattern == PatternKind::Solid) entry.amount = 0.0, entry.pattern = PatternKind::Bumps;
         n.map.push_back({value, std::make_shared<NormalDesc>(entry)});
       }
     } else if (try_pattern_modifier(n.params, t)) {
@@ -133,7 +128,8 @@ NormalDesc Parser::parse_normal_body(const NormalDesc& base, const char* close, 
       unsupported(t.loc, "normal '" + k + "'");
       unsupported_seen = true;
       skip_feature_argument();
-      if (starts_float(peek())) parse_float();
+      accept_sym(",");
+      if (starts_float(peek())) parse_float();  // its bump_size
     } else {
       fail(t.loc, "unexpected '" + k + "' in normal");
     }

@@ -86,10 +86,6 @@ Value Parser::parse_rvalue() {
     next();
     v.kind = Value::Kind::Normal;
     v.normal = parse_normal(nullptr);
-    if (!v.normal) {  // an unsupported pattern (warned): a flat normal
-      v.normal = std::make_shared<NormalDesc>();
-      v.normal->amount = 0.0;
-    }
   } else if (k == "pigment_map" ||
              k == "normal_map" || k == "slope_map" || k == "texture_map" || k == "density_map" ||
              k == "density" || k == "media" || k == "spline" || k == "fog" || k == "rainbow" ||
