@@ -1,7 +1,8 @@
 // Normal: the render-ready form of NormalDesc, POV-Ray's Perturb_Normal. It
 // takes a unit surface normal into the pattern's space (by the transpose of
 // the pattern's linear map, renormalised unless no_bump_scale), perturbs it
-// there, and brings it back (inverse transpose, renormalised).
+// there, and brings it back (inverse transpose, renormalised). A NormalDesc
+// of pattern Solid (no pattern, or one Lucent lacks) leaves normals as is.
 #pragma once
 
 #include <memory>

@@ -23,15 +23,16 @@
 //    vector is padded with zeros), `?:`, `|`, `&`, comparisons, `.x .red .t`
 //    and the common built-ins. rand/seed follow POV-Ray's generator exactly
 //    (a 32-bit LCG: s = s * 1812433253 + 12345, value s / (2^32 - 1)).
-//    Declared objects, textures, pigments, finishes, interiors, cameras,
-//    lights, arrays and macros are values too.
-// 5. Scene parser (pov_scene, pov_objects, pov_materials): camera (through
-//    resolve_pov_camera), lights, global settings, background, shapes, CSG
-//    and materials, into a parse tree whose textures follow later transforms;
-//    the tree is flattened into SceneDesc at the end.
+//    Declared objects, textures, pigments, normals, finishes, interiors,
+//    cameras, lights, arrays and macros are values too.
+// 5. Scene parser (pov_scene, pov_objects, pov_materials, pov_patterns,
+//    pov_normals, pov_textures): camera (through resolve_pov_camera), lights,
+//    global settings, background, shapes, CSG and materials (layered and
+//    patterned textures, normals), into a parse tree whose textures follow
+//    later transforms; the tree is flattened into SceneDesc at the end.
 //
 // Features that are parsed but not rendered yet (radiosity, photons, media,
-// normals, unsupported patterns and shapes, ...) give one warning per feature
+// unsupported patterns and shapes, ...) give one warning per feature
 // and kind of statement; with PovOptions::strict they are errors instead.
 //
 // Limits, so that bad input cannot hang or crash the parser: 32 nested
