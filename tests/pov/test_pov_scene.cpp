@@ -154,11 +154,11 @@ TEST(PovScene, DeclaredMeshTexturesFollowEachCopysTransformOnly) {
 }
 
 TEST(PovScene, UnsupportedFeaturesWarnOnceAndStrictRefuses) {
-  Parsed p("sphere { 0, 1 normal { bumps 0.5 } }\nsphere { 0, 2 normal { bumps 0.5 } }\n"
+  Parsed p("sphere { 0, 1 normal { facets 0.5 } }\nsphere { 0, 2 normal { facets 0.5 } }\n"
            "blob { threshold 0.5 sphere { 0, 1, 1 } }\nglobal_settings { radiosity { } }\n");
   int normals = 0, blobs = 0, radiosity = 0;
   for (const PovWarning& w : p.warnings) {
-    normals += w.message.find("normal") != std::string::npos;
+    normals += w.message.find("facets") != std::string::npos;
     blobs += w.message.find("blob") != std::string::npos;
     radiosity += w.message.find("radiosity") != std::string::npos;
   }
@@ -169,7 +169,7 @@ TEST(PovScene, UnsupportedFeaturesWarnOnceAndStrictRefuses) {
   EXPECT_EQ(p.scene.objects.size(), 2u);  // the blob is left out
   PovOptions strict;
   strict.strict = true;
-  EXPECT_NE(parse_error("sphere { 0, 1 normal { bumps 0.5 } }", strict).find(":1:15: normal is not supported"),
+  EXPECT_NE(parse_error("sphere { 0, 1 normal { facets 0.5 } }", strict).find(":1:24: normal 'facets' is not supported"),
             std::string::npos);
 }
 
