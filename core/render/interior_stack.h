@@ -24,6 +24,7 @@ class InteriorStack {
   bool empty() const { return size_ == 0; }
   int size() const { return size_; }
   const InteriorRef& back() const { return items_[size_ - 1]; }
+  const InteriorRef& at(int i) const { return items_[i]; }
   bool contains(const InteriorRef& r) const {
     for (int i = 0; i < size_; ++i)
       if (items_[i] == r) return true;

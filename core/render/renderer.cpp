@@ -8,7 +8,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <mutex>
 
@@ -40,10 +42,36 @@ void check_settings(const RenderSettings& s) {
   if (s.threads < 0) throw Error("thread count must be non-negative");
 }
 
+// POV-Ray's working gamma: with assumed_gamma G a working value v stands for
+// the linear value v^G (what the sRGB file encoding then sees); in the legacy
+// mode working values go to the file as they are, which we express as the
+// linear value whose sRGB encoding is v.
+void working_to_linear(const GlobalSettings& g, Film& film) {
+  if (!g.gamma_off && std::fabs(g.assumed_gamma - 1.0) < 1e-9) return;
+  auto convert = [&](float v) -> float {
+    v = std::max(v, 0.0f);
+    if (g.gamma_off) {
+      v = std::min(v, 1.0f);
+      return v < 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+    }
+    return float(std::pow(double(v), g.assumed_gamma));
+  };
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) {
+      glm::vec4 c = film.get(x, y);
+      film.set(x, y, {convert(c.r), convert(c.g), convert(c.b), c.a});
+    }
+}
+
 }  // namespace
 
-Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderStats* stats_out) {
-  check_settings(settings);
+Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, RenderStats* stats_out) {
+  check_settings(settings_in);
+  RenderSettings settings = settings_in;
+  // POV-Ray compares AA colours as working values decoded by assumed_gamma
+  // and encoded by the antialias gamma: one power law g / G.
+  if (!desc.globals.gamma_off && desc.globals.assumed_gamma > 0.0 && settings.aa.gamma > 0.0)
+    settings.aa.gamma /= desc.globals.assumed_gamma;
   auto t_build = Clock::now();
   std::unique_ptr<Scene> scene = Scene::build(desc);
   double build_seconds = seconds_since(t_build);
@@ -94,6 +122,7 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderS
     });
   });
 
+  working_to_linear(desc.globals, film);
   if (stats_out) {
     RenderStats& st = *stats_out;
     st = RenderStats{};

@@ -64,10 +64,19 @@ SampleColor WhittedIntegrator::trace(const Ray& ray, RayKind kind, const Path& p
     return SampleColor(0.0);
   }
   AccelHit hit;
-  if (!scene_.intersect(ray, kInfinity, kind, hit)) return background_;
-  Path next = path;
-  if (!continued) ++next.level;
-  return shade(ray, hit, next, c);
+  bool found = scene_.intersect(ray, kInfinity, kind, hit);
+  SampleColor colour;
+  if (found) {
+    Path next = path;
+    if (!continued) ++next.level;
+    colour = shade(ray, hit, next, c);
+  } else {
+    colour = sky(ray);
+  }
+  // Fog over the ray's stretch, when it travels through air or hollow interiors.
+  if (!scene_.fogs().empty() && hollow(path.interiors))
+    apply_fog(ray, found ? hit.t : kInfinity, colour);
+  return colour;
 }
 
 Vec3 WhittedIntegrator::spawn_origin(const SurfacePoint& sp, const Vec3& direction,
@@ -165,50 +174,66 @@ SampleColor WhittedIntegrator::shade(const Ray& ray, const AccelHit& hit, const 
 Color WhittedIntegrator::direct_light(const SurfacePoint& sp, const Vec3& n, const Ray& ray,
                                       const ColorFT& cp, double opacity,
                                       const InteriorStack& interiors, RayCounters& c) const {
-  const Material& m = *sp.material;
-  const FinishDesc& f = m.finish;
+  const FinishDesc& f = sp.material->finish;
   bool double_illuminate = scene_.objects()[size_t(sp.object)].flags.double_illuminate;
-  const Vec3& d = ray.direction;
   Color total(0.0);
   for (const Light& light : scene_.lights()) {
-    LightSample ls = light.sample(sp.point);
+    // area_illumination attenuates each grid point on its own, later.
+    LightSample ls = light.area_illumination() ? light.ray_to(sp.point, Vec3(0.0)) : light.sample(sp.point);
     if (near_black(ls.color)) continue;
     bool backside = false;
     double cos_light = glm::dot(n, ls.direction);
-    if (!double_illuminate && cos_light < kEpsilon) {
+    if (!double_illuminate && !light.area_illumination() && cos_light < kEpsilon) {
       if (f.diffuse_back == 0.0) continue;
       backside = true;
     }
     Color cl = ls.color;
     if (!light.shadowless()) {
-      cl = shadow_filter(spawn_origin(sp, ls.direction, ray), ls, interiors, c);
+      cl = light.area() ? area_shadow(sp, ray, light, ls.color, interiors, c)
+                        : shadow_filter(spawn_origin(sp, ls.direction, ray), ls, interiors, c);
       if (near_black(cl)) continue;
     }
-    double diffuse = backside ? f.diffuse_back : f.diffuse;
-    if (diffuse > 0.0) {
-      double intensity = f.brilliance != 1.0 ? std::pow(std::fabs(cos_light), f.brilliance)
-                                             : std::fabs(cos_light);
-      total += intensity * diffuse * opacity * cp.rgb * cl;
+    if (light.area_illumination()) {
+      total += full_area_light(sp, n, ray, cp, opacity, light, cl, double_illuminate);
+      continue;
     }
-    // No highlights from behind, nor from shadowless lights (POV-Ray's fill lights).
-    if (backside || light.shadowless()) continue;
-    // Metallic highlights take the pigment's colour, fading to white at grazing light.
-    Color highlight = cl;
-    if (f.metallic > 0.0 && m.has_highlights)
-      highlight = cl * (Color(1.0) + f.metallic * (1.0 - metallic_fresnel(cos_light)) * (cp.rgb - Color(1.0)));
-    if (f.phong > 0.0) {
-      Vec3 r = d - 2.0 * glm::dot(d, n) * n;
-      double cos_r = glm::dot(r, ls.direction);
-      if (cos_r > 0.0 && (f.phong_size < 60.0 || cos_r > 0.0008))
-        total += f.phong * std::pow(cos_r, f.phong_size) * highlight;
-    }
-    if (f.specular > 0.0) {
-      Vec3 h = 0.5 * (ls.direction - d);
-      double len = glm::length(h);
-      if (len > 0.0) {
-        double cos_h = glm::dot(h, n) / len;
-        if (cos_h > 0.0) total += f.specular * std::pow(cos_h, m.specular_exponent) * highlight;
-      }
+    total += light_terms(sp, n, ray, cp, opacity, light, ls.direction, cl, backside);
+  }
+  return total;
+}
+
+Color WhittedIntegrator::light_terms(const SurfacePoint& sp, const Vec3& n, const Ray& ray,
+                                     const ColorFT& cp, double opacity, const Light& light,
+                                     const Vec3& to_light, const Color& cl, bool backside) const {
+  const Material& m = *sp.material;
+  const FinishDesc& f = m.finish;
+  const Vec3& d = ray.direction;
+  Color total(0.0);
+  double cos_light = glm::dot(n, to_light);
+  double diffuse = backside ? f.diffuse_back : f.diffuse;
+  if (diffuse > 0.0) {
+    double intensity = f.brilliance != 1.0 ? std::pow(std::fabs(cos_light), f.brilliance)
+                                           : std::fabs(cos_light);
+    total += intensity * diffuse * opacity * cp.rgb * cl;
+  }
+  // No highlights from behind, nor from shadowless lights (POV-Ray's fill lights).
+  if (backside || light.shadowless()) return total;
+  // Metallic highlights take the pigment's colour, fading to white at grazing light.
+  Color highlight = cl;
+  if (f.metallic > 0.0 && m.has_highlights)
+    highlight = cl * (Color(1.0) + f.metallic * (1.0 - metallic_fresnel(cos_light)) * (cp.rgb - Color(1.0)));
+  if (f.phong > 0.0) {
+    Vec3 r = d - 2.0 * glm::dot(d, n) * n;
+    double cos_r = glm::dot(r, to_light);
+    if (cos_r > 0.0 && (f.phong_size < 60.0 || cos_r > 0.0008))
+      total += f.phong * std::pow(cos_r, f.phong_size) * highlight;
+  }
+  if (f.specular > 0.0) {
+    Vec3 h = 0.5 * (to_light - d);
+    double len = glm::length(h);
+    if (len > 0.0) {
+      double cos_h = glm::dot(h, n) / len;
+      if (cos_h > 0.0) total += f.specular * std::pow(cos_h, m.specular_exponent) * highlight;
     }
   }
   return total;

@@ -35,8 +35,24 @@ class WhittedIntegrator {
   Color direct_light(const SurfacePoint& sp, const Vec3& n, const Ray& ray,
                      const ColorFT& pigment, double opacity,
                      const InteriorStack& interiors, RayCounters& c) const;
+  // Diffuse, phong and specular from one light direction with colour `cl`.
+  Color light_terms(const SurfacePoint& sp, const Vec3& n, const Ray& ray, const ColorFT& pigment,
+                    double opacity, const Light& light, const Vec3& to_light, const Color& cl,
+                    bool backside) const;
   Color shadow_filter(const Vec3& origin, const LightSample& ls, const InteriorStack& interiors,
                       RayCounters& c) const;
+  // Area lights (whitted_area.cpp): the shadowed colour averaged over the
+  // grid, and area_illumination's per-grid-point lighting.
+  Color area_shadow(const SurfacePoint& sp, const Ray& ray, const Light& light, const Color& color,
+                    const InteriorStack& interiors, RayCounters& c) const;
+  Color full_area_light(const SurfacePoint& sp, const Vec3& n, const Ray& ray, const ColorFT& pigment,
+                        double opacity, const Light& light, const Color& cl,
+                        bool double_illuminate) const;
+  // sky_sphere and background for a ray that hits nothing (whitted_atmosphere.cpp),
+  // and the fogs over a stretch of `depth` along a ray.
+  SampleColor sky(const Ray& ray) const;
+  void apply_fog(const Ray& ray, double depth, SampleColor& colour) const;
+  bool hollow(const InteriorStack& interiors) const;
   // Returns true on total internal reflection; `out` receives the colour.
   bool refract(const Ray& ray, const AccelHit& hit, const SurfacePoint& sp, const Vec3& n,
                const Path& path, double weight, SampleColor& out, RayCounters& c) const;

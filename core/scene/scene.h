@@ -25,6 +25,13 @@ struct SurfacePoint {
   bool on_mesh = false;  // float triangle hit (offset in float ULPs) or analytic (double)
 };
 
+// The render-ready sky_sphere (pigments outermost last, as in SkySphereDesc).
+struct SkySphere {
+  std::vector<Pigment> pigments;
+  Color emission{1.0};
+  Transform transform;
+};
+
 struct SceneObject {
   std::string name;
   int material = -1;  // the object's own (root) material
@@ -55,6 +62,8 @@ class Scene {
   const GlobalSettings& globals() const { return globals_; }
   const std::vector<Light>& lights() const { return lights_; }
   const std::vector<SceneObject>& objects() const { return objects_; }
+  const SkySphere* sky_sphere() const { return sky_.get(); }
+  const std::vector<FogDesc>& fogs() const { return fogs_; }
   const Material& object_material(int object) const {
     return materials_[size_t(objects_[size_t(object)].material)];
   }
@@ -79,6 +88,8 @@ class Scene {
   std::vector<SceneObject> objects_;
   std::vector<std::unique_ptr<Solid>> solids_;  // per object; null for meshes
   std::unique_ptr<Accelerator> accel_;
+  std::unique_ptr<SkySphere> sky_;
+  std::vector<FogDesc> fogs_;
   bool all_opaque_ = true;
 };
 

@@ -34,6 +34,18 @@ class SceneBuilder {
         throw Error(l.loc, "light_source position, colour and point_at must be finite");
       s.lights_.emplace_back(l);
     }
+    if (!desc_.sky_sphere.empty()) {
+      const SkySphereDesc& sky = desc_.sky_sphere.back();
+      s.sky_ = std::make_unique<SkySphere>();
+      for (const PigmentDesc& p : sky.pigments) s.sky_->pigments.emplace_back(p);
+      s.sky_->emission = sky.emission;
+      s.sky_->transform = sky.transform;
+    }
+    for (const FogDesc& f : desc_.fogs) {
+      if (!is_finite(f.up) || !(glm::length(f.up) > 0.0))
+        throw Error(f.loc, "fog: the up vector must be finite and non-zero");
+      s.fogs_.push_back(f);
+    }
     for (const MaterialDesc& m : desc_.materials) s.materials_.emplace_back(m);
     s.materials_.emplace_back(desc_.default_material);
     for (const Material& m : s.materials_) s.all_opaque_ = s.all_opaque_ && m.pigment.opaque();

@@ -41,6 +41,16 @@ struct LightDesc {
   double fade_distance = 0.0;    // 0 = no distance attenuation
   double fade_power = 0.0;
   bool shadowless = false;
+  // area_light <axis1>, <axis2>, size1, size2 (POV-Ray's grid of point lights).
+  bool area = false;
+  Vec3 axis1{0.0, 0.0, 1.0};
+  Vec3 axis2{0.0, 1.0, 0.0};
+  int size1 = 0, size2 = 0;
+  int adaptive = 100;  // POV-Ray's default: subdivide all the way down
+  bool jitter = false;
+  bool circular = false;
+  bool orient = false;
+  bool area_illumination = false;
   SourceLoc loc;
 };
 
@@ -102,6 +112,32 @@ struct MeshDesc {
   SourceLoc loc;
 };
 
+// ---- Atmosphere -----------------------------------------------------------
+// sky_sphere: pigments evaluated on the ray direction (after the inverse of
+// `transform`), the last one outermost.
+struct SkySphereDesc {
+  std::vector<PigmentDesc> pigments;
+  Color emission{1.0};
+  Transform transform;
+  SourceLoc loc;
+};
+
+struct FogDesc {
+  int type = 1;  // 1 constant, 2 ground
+  double distance = 0.0;
+  ColorFT color{};
+  double offset = 0.0;  // fog_offset
+  double alt = 0.0;     // fog_alt
+  Vec3 up{0.0, 1.0, 0.0};  // unit
+  bool turbulent = false;
+  Vec3 turbulence{0.0};
+  int octaves = 6;
+  double omega = 0.5;
+  double lambda = 2.0;
+  double turb_depth = 0.5;
+  SourceLoc loc;
+};
+
 // ---- Global settings ------------------------------------------------------
 struct GlobalSettings {
   ColorFT background{};  // POV-Ray default: black
@@ -109,6 +145,10 @@ struct GlobalSettings {
   double adc_bailout = 1.0 / 255.0;
   Color ambient_light{1.0};
   double assumed_gamma = 1.0;
+  // POV-Ray's legacy mode (#version < 3.7 and no assumed_gamma): working
+  // values go to the file unchanged, with no gamma encoding at all.
+  bool gamma_off = false;
+  int noise_generator = 2;
   SourceLoc loc;
 };
 
@@ -120,6 +160,8 @@ struct SceneDesc {
   std::vector<ObjectDesc> objects;
   MaterialDesc default_material;  // POV-Ray's #default texture
   GlobalSettings globals;
+  std::vector<SkySphereDesc> sky_sphere;  // empty or one
+  std::vector<FogDesc> fogs;
   std::string source;  // the file it came from, or a description
 
   int add_material(MaterialDesc m) {

@@ -80,7 +80,13 @@ class Parser {
   InteriorDesc parse_interior(const InteriorDesc& base);
   MaterialDesc parse_material(const MaterialDesc& base);
   PovCameraParams parse_camera(const PovCameraParams& base);
-  LightDesc parse_light(const SourceLoc& loc, const LightDesc* base);
+  // A looks_like object goes to *looks_like when given, else into the scene.
+  LightDesc parse_light(const SourceLoc& loc, const LightDesc* base,
+                        std::optional<PovObject>* looks_like);
+  // ---- lights' area and looks_like items, sky_sphere, fog (pov_atmosphere.cpp) ----
+  bool try_light_item(LightDesc& l, const Token& t, std::optional<PovObject>& looks_like);
+  SkySphereDesc parse_sky_sphere(const SourceLoc& loc);
+  FogDesc parse_fog(const SourceLoc& loc);
   const MaterialDesc& default_material() const { return default_material_; }
   double assumed_gamma() const { return scene_.globals.assumed_gamma; }
 

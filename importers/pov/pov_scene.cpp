@@ -52,7 +52,9 @@ Value Parser::parse_rvalue() {
   } else if (k == "light_source") {
     next();
     v.kind = Value::Kind::Light;
-    v.light = std::make_shared<LightDesc>(parse_light(t.loc, nullptr));
+    std::optional<PovObject> looks_like;
+    v.light = std::make_shared<LightDesc>(parse_light(t.loc, nullptr, &looks_like));
+    if (looks_like) v.object = std::make_shared<PovObject>(std::move(*looks_like));
   } else if (k == "transform") {
     next();
     Transform tr;
@@ -87,10 +89,18 @@ Value Parser::parse_rvalue() {
     holder->map = parse_color_map();
     v.kind = Value::Kind::ColorMap;
     v.pigment = holder;
+  } else if (k == "sky_sphere") {
+    next();
+    v.kind = Value::Kind::SkySphere;
+    v.sky_sphere = std::make_shared<SkySphereDesc>(parse_sky_sphere(t.loc));
+  } else if (k == "fog") {
+    next();
+    v.kind = Value::Kind::Fog;
+    v.fog = std::make_shared<FogDesc>(parse_fog(t.loc));
   } else if (k == "normal" || k == "pigment_map" ||
              k == "normal_map" || k == "slope_map" || k == "texture_map" || k == "density_map" ||
-             k == "density" || k == "media" || k == "spline" || k == "fog" || k == "rainbow" ||
-             k == "sky_sphere" || k == "photons" || k == "radiosity" || k == "material_map") {
+             k == "density" || k == "media" || k == "spline" || k == "rainbow" ||
+             k == "photons" || k == "radiosity" || k == "material_map") {
     next();
     unsupported(t.loc, "declared " + k);
     skip_block_after(t);
@@ -146,12 +156,15 @@ PovCameraParams Parser::parse_camera(const PovCameraParams& base) {
   }
 }
 
-LightDesc Parser::parse_light(const SourceLoc& loc, const LightDesc* base) {
+LightDesc Parser::parse_light(const SourceLoc& loc, const LightDesc* base,
+                              std::optional<PovObject>* looks_like) {
   expect_sym("{", "after light_source");
   LightDesc l = base ? *base : LightDesc{};
   l.loc = loc;
+  std::optional<PovObject> ll;
   if (auto v = take_declared(Value::Kind::Light)) {
     l = *v->light;
+    if (v->object) ll = *v->object;
   } else {
     l.position = parse_vector();
     accept_sym(",");
@@ -159,57 +172,26 @@ LightDesc Parser::parse_light(const SourceLoc& loc, const LightDesc* base) {
   }
   for (;;) {
     Token t = next();
-    if (t.sym("}")) return l;
+    if (t.sym("}")) break;
     Transform step;
     if (try_transform(t, step)) {
+      // Axes move as directions (POV-Ray's Transform_Light_Source).
       l.position = step.point(l.position);
       l.point_at = step.point(l.point_at);
+      l.axis1 = step.vector(l.axis1);
+      l.axis2 = step.vector(l.axis2);
+      if (ll) apply_transform(*ll, step);
       continue;
     }
-    const std::string& k = t.text;
-    if (k == "color" || k == "colour" || k == "rgb") {
-      unget(t);
-      l.color = parse_color().rgb;
-    } else if (k == "spotlight") {
-      l.kind = LightDesc::Kind::Spot;
-    } else if (k == "parallel") {
-      l.kind = LightDesc::Kind::Parallel;
-    } else if (k == "point_at") {
-      l.point_at = parse_vector();
-    } else if (k == "radius") {
-      l.radius = parse_float();
-    } else if (k == "falloff") {
-      l.falloff = parse_float();
-    } else if (k == "tightness") {
-      l.tightness = parse_float();
-    } else if (k == "shadowless") {
-      l.shadowless = true;
-    } else if (k == "fade_distance") {
-      l.fade_distance = parse_float();
-    } else if (k == "fade_power") {
-      l.fade_power = parse_float();
-    } else if (k == "area_light") {
-      unsupported(t.loc, "area_light");
-      parse_vector();
-      expect_sym(",");
-      parse_vector();
-      expect_sym(",");
-      parse_float();
-      expect_sym(",");
-      parse_float();
-    } else if (k == "adaptive" || k == "area_illumination" || k == "media_interaction" ||
-               k == "media_attenuation") {
-      parse_bool_optional(true);
-    } else if (k == "jitter" || k == "circular" || k == "orient") {
-    } else if (k == "cylinder") {
-      unsupported(t.loc, "cylindrical lights");
-    } else if (k == "looks_like" || k == "projected_through" || k == "photons") {
-      unsupported(t.loc, "light_source " + k);
-      skip_block_after(t);
-    } else {
-      fail(t.loc, "unexpected '" + k + "' in light_source");
-    }
+    if (!try_light_item(l, t, ll)) fail(t.loc, "unexpected '" + t.text + "' in light_source");
   }
+  if (l.circular && l.area && (l.size1 <= 1 || l.size2 <= 1))
+    fail(loc, "a circular area_light must have more than 1 point per axis");
+  if (ll) {
+    if (looks_like) *looks_like = std::move(ll);
+    else if (!ll->skipped) objects_.push_back(std::move(*ll));
+  }
+  return l;
 }
 
 void Parser::parse_global_settings() {
@@ -220,10 +202,10 @@ void Parser::parse_global_settings() {
     if (t.sym("}")) return;
     const std::string& k = t.text;
     if (k == "assumed_gamma") {
-      scene_.globals.assumed_gamma = parse_float();
+      double gamma = parse_float();
+      if (gamma_seen_) warn(t.loc, "new instance of assumed_gamma ignored");
+      else scene_.globals.assumed_gamma = gamma;
       gamma_seen_ = true;
-      if (std::fabs(scene_.globals.assumed_gamma - 1.0) > 1e-9)
-        unsupported(t.loc, "assumed_gamma other than 1.0");
     } else if (k == "max_trace_level") {
       scene_.globals.max_trace_level = int(parse_float());
     } else if (k == "adc_bailout") {
@@ -238,6 +220,7 @@ void Parser::parse_global_settings() {
     } else if (k == "number_of_waves" || k == "noise_generator" || k == "max_intersections" ||
                k == "mm_per_unit" || k == "hf_gray_16" || k == "irid_wavelength") {
       if (k == "number_of_waves") number_of_waves_ = int(parse_float());
+      else if (k == "noise_generator") scene_.globals.noise_generator = int(parse_float());
       else if (k == "irid_wavelength") parse_color();
       else if (k == "hf_gray_16") parse_bool_optional(true);
       else parse_float();
@@ -262,7 +245,7 @@ void Parser::parse_statement(const Token& t) {
     scene_.camera.loc = t.loc;
     camera_seen_ = true;
   } else if (t.ident("light_source")) {
-    scene_.lights.push_back(parse_light(t.loc, nullptr));
+    scene_.lights.push_back(parse_light(t.loc, nullptr, nullptr));
   } else if (t.ident("global_settings")) {
     parse_global_settings();
   } else if (t.ident("default")) {
@@ -272,7 +255,12 @@ void Parser::parse_statement(const Token& t) {
   } else if (is_object_start(t)) {
     PovObject o = parse_object(t);
     if (!o.skipped) objects_.push_back(std::move(o));
-  } else if (t.ident("sky_sphere") || t.ident("fog") || t.ident("rainbow") || t.ident("media") ||
+  } else if (t.ident("sky_sphere")) {
+    if (!scene_.sky_sphere.empty()) warn(t.loc, "only one sky_sphere allowed (the last one is used)");
+    scene_.sky_sphere.assign(1, parse_sky_sphere(t.loc));
+  } else if (t.ident("fog")) {
+    scene_.fogs.push_back(parse_fog(t.loc));
+  } else if (t.ident("rainbow") || t.ident("media") ||
              t.ident("photons") || t.ident("radiosity")) {
     unsupported(t.loc, t.text);
     skip_block_after(t);
@@ -331,6 +319,9 @@ ObjectDesc Parser::flatten(const PovObject& o, std::map<const MeshDesc*, int>& m
 }
 
 SceneDesc Parser::finish_scene() {
+  // POV-Ray 3.7: a scene that ends with #version < 3.7 and never set
+  // assumed_gamma gets no gamma handling at all.
+  if (!gamma_seen_ && version_ < 3.7 - 1e-9) scene_.globals.gamma_off = true;
   if (!camera_seen_) scene_.camera = resolve_pov_camera(PovCameraParams{});
   scene_.default_material = default_material_;
   std::map<const MeshDesc*, int> meshes;

@@ -38,6 +38,8 @@ const char* kind_name(Value::Kind k) {
     case Value::Kind::Transform: return "transform";
     case Value::Kind::Function: return "function";
     case Value::Kind::ColorMap: return "color_map";
+    case Value::Kind::SkySphere: return "sky_sphere";
+    case Value::Kind::Fog: return "fog";
   }
   return "value";
 }

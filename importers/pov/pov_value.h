@@ -50,7 +50,7 @@ struct MacroDef {
 struct Value {
   enum class Kind {
     Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior,
-    Camera, Light, Array, Macro, Transform, Function, ColorMap
+    Camera, Light, Array, Macro, Transform, Function, ColorMap, SkySphere, Fog
   };
   Kind kind = Kind::Float;
   int terms = 1;  // Float 1, Vector 2-5, Color 5
@@ -62,7 +62,9 @@ struct Value {
   std::shared_ptr<const FinishDesc> finish;
   std::shared_ptr<const InteriorDesc> interior;
   std::shared_ptr<const PovCameraParams> camera;
-  std::shared_ptr<const LightDesc> light;
+  std::shared_ptr<const LightDesc> light;  // a looks_like object rides in `object`
+  std::shared_ptr<const SkySphereDesc> sky_sphere;
+  std::shared_ptr<const FogDesc> fog;
   std::shared_ptr<PovArray> array;
   std::shared_ptr<const MacroDef> macro;
   std::shared_ptr<const Transform> transform;
