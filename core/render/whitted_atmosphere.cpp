@@ -6,6 +6,7 @@
 //   rgb * opacity * emission * (what the pigments before let through), and
 //   lets rgb*filter + transmit through. The background colour is one more,
 //   opaque layer under them all. The result has no transmit.
+//   Scenes before #version 3.7 use 3.6's rule instead (see sky()).
 // - fog, over a segment of length `depth` (2e10 for a missed ray, as POV-Ray's
 //   BOUND_HUGE): constant fog lets exp(-depth/distance) through; ground fog
 //   integrates the density 1/(1+y^2) (1 below y = 0), y = (p.up - offset)/alt,
@@ -66,9 +67,28 @@ bool WhittedIntegrator::hollow(const InteriorStack& interiors) const {
 }
 
 SampleColor WhittedIntegrator::sky(const Ray& ray) const {
+  const SkySphere* sky = scene_.sky_sphere();
+  if (sky && scene_.globals().language_version < 3.7 - 1e-9) {
+    // Before 3.7: each layer is weighed by the summed filter and transmit of
+    // the product of the layers above it (all five channels multiplied), and
+    // the background shows through that product's filter colour.
+    Vec3 p = sky->transform.inverse_point(glm::normalize(ray.direction));
+    Color col(0.0), product(1.0);
+    double filter = 1.0, transmit = 1.0, trans = 1.0;
+    for (size_t i = sky->pigments.size(); i-- > 0;) {
+      ColorFT c = sky->pigments[i].eval(p);
+      col += c.rgb * (trans * (1.0 - c.filter - c.transmit));
+      product *= c.rgb;
+      filter *= c.filter;
+      transmit *= c.transmit;
+      trans = std::fabs(filter) + std::fabs(transmit);
+    }
+    col *= sky->emission;
+    return SampleColor(col + Color(background_) * (product * filter + Color(transmit)), 0.0);
+  }
   Color col(0.0);
   Color through(1.0);
-  if (const SkySphere* sky = scene_.sky_sphere()) {
+  if (sky) {
     Vec3 p = sky->transform.inverse_point(glm::normalize(ray.direction));
     for (size_t i = sky->pigments.size(); i-- > 0;) {
       ColorFT c = sky->pigments[i].eval(p);

@@ -149,6 +149,7 @@ struct GlobalSettings {
   // values go to the file unchanged, with no gamma encoding at all.
   bool gamma_off = false;
   int noise_generator = 2;
+  double language_version = 3.7;  // the scene's final #version (sky_sphere filtering differs before 3.7)
   SourceLoc loc;
 };
 

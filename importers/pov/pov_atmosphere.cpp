@@ -135,6 +135,9 @@ FogDesc Parser::parse_fog(const SourceLoc& loc) {
         k == "srgb" || k == "srgbf" || k == "srgbt" || k == "srgbft") {
       unget(t);
       f.color = parse_color();
+    } else if (t.kind == TokenKind::Ident && lookup(k) && lookup(k)->kind == Value::Kind::Color) {
+      unget(t);  // a bare colour expression (POV-Ray's CASE_COLOUR)
+      f.color = parse_color();
     } else if (k == "distance") {
       f.distance = parse_float();
     } else if (starts_float(t)) {

@@ -418,8 +418,13 @@ ColorFT Parser::parse_color() {
       c.v[3] = e.v[3];
       c.v[4] = e.v[4];
     }
-    if (srgb)
-      for (size_t i = 0; i < 3; ++i) c.v[i] = srgb_decode(c.v[i]);
+    if (srgb)  // sRGB to linear, then into the working gamma (POV-Ray's workingGammaToSRGB)
+      for (size_t i = 0; i < 3; ++i) {
+        c.v[i] = srgb_decode(c.v[i]);
+        double g = scene_.globals.assumed_gamma;
+        if (!scene_.globals.gamma_off && std::fabs(g - 1.0) > 1e-9 && c.v[i] > 0.0)
+          c.v[i] = std::pow(c.v[i], 1.0 / g);
+      }
   }
   ColorFT out;
   out.rgb = Color(c.v[0], c.v[1], c.v[2]);

@@ -322,6 +322,7 @@ SceneDesc Parser::finish_scene() {
   // POV-Ray 3.7: a scene that ends with #version < 3.7 and never set
   // assumed_gamma gets no gamma handling at all.
   if (!gamma_seen_ && version_ < 3.7 - 1e-9) scene_.globals.gamma_off = true;
+  scene_.globals.language_version = version_;
   if (!camera_seen_) scene_.camera = resolve_pov_camera(PovCameraParams{});
   scene_.default_material = default_material_;
   std::map<const MeshDesc*, int> meshes;
