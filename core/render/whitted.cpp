@@ -244,6 +244,9 @@ Color WhittedIntegrator::shadow_filter(const Vec3& origin, const LightSample& ls
   Color color = ls.color;
   Ray r{origin, ls.direction};
   double remaining = ls.distance * (1.0 - 1e-9);
+  // A point beyond a parallel light's plane: POV-Ray's search bound is
+  // negative and finds nothing, so the light is never blocked.
+  if (!(remaining > 0.0)) return color;
   if (scene_.all_opaque()) {  // nothing to filter through: any blocker will do
     ++c.shadow;
     return scene_.occluded(r, remaining, RayKind::Shadow) ? Color(0.0) : color;
