@@ -45,10 +45,19 @@ SampleColor WhittedIntegrator::trace(const Ray& ray, RayKind kind, const Path& p
     return SampleColor(0.0);
   }
   AccelHit hit;
-  if (!scene_.intersect(ray, kInfinity, kind, hit)) return background_;
-  Path next = path;
-  if (!continued) ++next.level;
-  return shade(ray, hit, next, c);
+  bool found = scene_.intersect(ray, kInfinity, kind, hit);
+  SampleColor colour;
+  if (found) {
+    Path next = path;
+    if (!continued) ++next.level;
+    colour = shade(ray, hit, next, c);
+  } else {
+    colour = sky(ray);
+  }
+  // Fog over the ray's stretch, when it travels through air or hollow interiors.
+  if (!scene_.fogs().empty() && hollow(path.interiors))
+    apply_fog(ray, found ? hit.t : kInfinity, colour);
+  return colour;
 }
 
 Vec3 WhittedIntegrator::spawn_origin(const SurfacePoint& sp, const Vec3& direction,

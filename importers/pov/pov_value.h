@@ -51,7 +51,7 @@ struct MacroDef {
 struct Value {
   enum class Kind {
     Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior,
-    Camera, Light, Array, Macro, Transform, Function, ColorMap, Normal
+    Camera, Light, Array, Macro, Transform, Function, ColorMap, Normal, SkySphere, Fog
   };
   Kind kind = Kind::Float;
   int terms = 1;  // Float 1, Vector 2-5, Color 5
@@ -64,7 +64,9 @@ struct Value {
   std::shared_ptr<NormalDesc> normal;  // shared: never modified in place
   std::shared_ptr<const InteriorDesc> interior;
   std::shared_ptr<const PovCameraParams> camera;
-  std::shared_ptr<const LightDesc> light;
+  std::shared_ptr<const LightDesc> light;  // a looks_like object rides in `object`
+  std::shared_ptr<const SkySphereDesc> sky_sphere;
+  std::shared_ptr<const FogDesc> fog;
   std::shared_ptr<PovArray> array;
   std::shared_ptr<const MacroDef> macro;
   std::shared_ptr<const Transform> transform;
