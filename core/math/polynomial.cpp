@@ -1,4 +1,4 @@
-// Real-root isolation and refinement for polynomials of degree <= 4; see
+// Real-root isolation and refinement for polynomials of degree <= 6; see
 // polynomial.h for the method and the conventions.
 #include "core/math/polynomial.h"
 

@@ -1,4 +1,4 @@
-// Real roots of polynomials up to degree 4 inside an interval, in double
+// Real roots of polynomials up to degree 6 inside an interval, in double
 // precision. Used by the torus (a quartic) and by any other algebraic shape.
 //
 // Method: the real roots of the derivative split the interval into pieces on
@@ -13,8 +13,8 @@
 
 namespace lucent {
 
-// The most coefficients solve_polynomial accepts (degree 4 plus one).
-constexpr int kMaxPolynomialDegree = 4;
+// The highest degree solve_polynomial accepts (6: a lathe of cubic splines).
+constexpr int kMaxPolynomialDegree = 6;
 
 // p(x) = c[0] + c[1] x + ... + c[degree] x^degree, by Horner's rule.
 double evaluate_polynomial(const double* c, int degree, double x);

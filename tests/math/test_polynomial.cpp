@@ -150,9 +150,9 @@ TEST(Polynomial, LeadingZerosLowerTheDegree) {
 }
 
 TEST(Polynomial, RejectsBadInput) {
-  double roots[4];
-  double c[6] = {1, 2, 3, 4, 5, 6};
-  EXPECT_EQ(solve_polynomial(c, 5, -10, 10, roots), 0);  // degree above 4
+  double roots[kMaxPolynomialDegree + 1];
+  double c[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+  EXPECT_EQ(solve_polynomial(c, 7, -10, 10, roots), 0);  // degree above 6
   double nan_c[3] = {1.0, std::nan(""), 1.0};
   EXPECT_EQ(solve_polynomial(nan_c, 2, -10, 10, roots), 0);
   double lin[2] = {-1.0, 1.0};
@@ -220,3 +220,17 @@ TEST(Polynomial, RandomPolynomialsInSubIntervals) {
 
 }  // namespace
 }  // namespace lucent
+
+TEST(Polynomial, SexticWithSixRealRoots) {
+  // (x+3)(x+2)(x+1)(x-0.5)(x-1.5)(x-4), expanded.
+  const double r[6] = {-3, -2, -1, 0.5, 1.5, 4};
+  double c[7] = {1, 0, 0, 0, 0, 0, 0};
+  for (double root : r) {
+    for (int i = 6; i >= 0; --i) c[i] = (i ? c[i - 1] : 0.0) - root * c[i];
+  }
+  double roots[kMaxPolynomialDegree];
+  ASSERT_EQ(solve_polynomial(c, 6, -10, 10, roots), 6);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(roots[i], r[i], 1e-12);
+  EXPECT_EQ(solve_polynomial(c, 6, 0.0, 1.0, roots), 1);
+  EXPECT_NEAR(roots[0], 0.5, 1e-14);
+}
