@@ -141,6 +141,31 @@ class SolidCsg final : public Solid {
   Bounds bounds_;                     // ignoring this node's own inverse
 };
 
+// POV-Ray `clipped_by { objects }`: the child's surface where it lies inside
+// every clipping solid (tested at the crossing point, no tolerance, as
+// POV-Ray's Point_In_Clip); nothing closes the cut. Membership is the child's
+// and every clip's (POV-Ray's Inside_Object). Inverting it inverts the child
+// only, as POV-Ray's Invert does: the clip still limits the surface.
+class SolidClipped final : public Solid {
+ public:
+  // Throws Error for a null child or clip, or no clips.
+  SolidClipped(std::unique_ptr<Solid> child, std::vector<std::unique_ptr<Solid>> clips);
+
+  void intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHits& out) const override;
+  bool inside(const Vec3& p) const override;
+  // The child's bounds (infinite when inverted) cut down by each clip's.
+  Bounds bounds() const override;
+
+  const Solid& child() const { return *child_; }
+
+ private:
+  bool in_clips(const Vec3& p) const;
+
+  std::unique_ptr<Solid> child_;
+  std::vector<std::unique_ptr<Solid>> clips_;
+  Bounds clip_bounds_;
+};
+
 // An interval of the ray parameter along which the point is inside a solid.
 struct Span {
   double t0;
