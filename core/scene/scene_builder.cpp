@@ -6,13 +6,18 @@
 #include <variant>
 
 #include "core/base/error.h"
+#include "core/geometry/blob.h"
 #include "core/geometry/box.h"
 #include "core/geometry/cone.h"
 #include "core/geometry/cylinder.h"
 #include "core/geometry/disc.h"
+#include "core/geometry/lathe.h"
 #include "core/geometry/plane.h"
+#include "core/geometry/polygon.h"
+#include "core/geometry/prism.h"
 #include "core/geometry/smooth_triangle.h"
 #include "core/geometry/sphere.h"
+#include "core/geometry/superellipsoid.h"
 #include "core/geometry/torus.h"
 #include "core/geometry/triangle.h"
 #include "core/scene/scene.h"
@@ -154,6 +159,27 @@ class SceneBuilder {
       return std::make_unique<Triangle>(s->p[0], s->p[1], s->p[2]);
     if (const auto* s = std::get_if<SmoothTriangleDesc>(&shape))
       return std::make_unique<SmoothTriangle>(s->p[0], s->n[0], s->p[1], s->n[1], s->p[2], s->n[2]);
+    if (const auto* s = std::get_if<PolygonDesc>(&shape)) {
+      for (const Vec3& p : s->points)
+        if (!is_finite(p)) throw Error(loc, "polygon point is not finite");
+      return std::make_unique<Polygon>(s->points);
+    }
+    if (const auto* s = std::get_if<PrismDesc>(&shape))
+      return std::make_unique<Prism>(s->spline, s->conic, s->height1, s->height2, s->points, s->open);
+    if (const auto* s = std::get_if<LatheDesc>(&shape))
+      return std::make_unique<Lathe>(s->spline, s->points);
+    if (const auto* s = std::get_if<SorDesc>(&shape)) return std::make_unique<Sor>(s->points, s->open);
+    if (const auto* s = std::get_if<SuperellipsoidDesc>(&shape))
+      return std::make_unique<Superellipsoid>(s->e, s->n);
+    if (const auto* s = std::get_if<BlobDesc>(&shape)) {
+      std::vector<BlobComponent> parts;
+      for (const BlobComponentDesc& c : s->components) {
+        if (!is_finite(c.a) || !is_finite(c.b) || !std::isfinite(c.radius) || !std::isfinite(c.strength))
+          throw Error(loc, "blob component is not finite");
+        parts.push_back({c.cylinder, c.a, c.b, c.radius, c.strength});
+      }
+      return std::make_unique<Blob>(parts, s->threshold);
+    }
     throw Error(loc, "internal: unhandled shape kind");
   }
 
@@ -189,6 +215,15 @@ class SceneBuilder {
       solid = std::make_unique<SolidLeaf>(std::move(shape), to_world, material, object);
     }
     if (o.inverse) solid->set_inverted(true);
+    if (!o.clipped_by.empty()) {
+      std::vector<std::unique_ptr<Solid>> clips;
+      for (const ObjectDesc& c : o.clipped_by) {
+        if (std::holds_alternative<MeshRefDesc>(c.shape))
+          throw Error(c.loc, "meshes in clipped_by are not supported");
+        clips.push_back(build_solid(c, parent_to_world, material, object));
+      }
+      solid = std::make_unique<SolidClipped>(std::move(solid), std::move(clips));
+    }
     return solid;
   }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/base/source_loc.h"
+#include "core/geometry/spline2d.h"
 #include "core/math/transform.h"
 #include "core/math/types.h"
 #include "core/scene/material_desc.h"
@@ -59,6 +60,33 @@ struct DiscDesc { Vec3 center{0.0}; Vec3 normal{0.0, 1.0, 0.0}; double radius = 
 struct TorusDesc { double major = 1.0; double minor = 0.25; };
 struct TriangleDesc { Vec3 p[3]; };
 struct SmoothTriangleDesc { Vec3 p[3]; Vec3 n[3]; };
+// POV-Ray polygon: its points with every sub-polygon closed by an exact copy
+// of its first point (the importer closes an open one, as POV-Ray does).
+struct PolygonDesc { std::vector<Vec3> points; };
+// POV-Ray prism: outline points (x, z) in POV-Ray's order for the spline kind.
+struct PrismDesc {
+  SplineKind spline = SplineKind::Linear;
+  bool conic = false;
+  double height1 = 0.0, height2 = 1.0;
+  std::vector<Vec2> points;
+  bool open = false;
+};
+// POV-Ray lathe: profile points (r, y).
+struct LatheDesc { SplineKind spline = SplineKind::Linear; std::vector<Vec2> points; };
+// POV-Ray sor: profile points (r, y), heights increasing.
+struct SorDesc { std::vector<Vec2> points; bool open = false; };
+// POV-Ray superellipsoid { <e, n> }: (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1.
+struct SuperellipsoidDesc { double e = 1.0; double n = 1.0; };
+// POV-Ray blob: spherical and cylindrical components whose fields
+// strength * (1 - (d / radius)^2)^2 add up; the surface is where the sum
+// equals the threshold.
+struct BlobComponentDesc {
+  bool cylinder = false;
+  Vec3 a{0.0}, b{0.0};  // sphere: centre a; cylinder: axis from a to b
+  double radius = 1.0;
+  double strength = 1.0;
+};
+struct BlobDesc { double threshold = 1.0; std::vector<BlobComponentDesc> components; };
 // A reference to SceneDesc::meshes; many objects may place one mesh (instancing).
 struct MeshRefDesc { int mesh = -1; };
 
@@ -70,7 +98,9 @@ struct CsgDesc {
 };
 
 using ShapeDesc = std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc,
-                               TorusDesc, TriangleDesc, SmoothTriangleDesc, MeshRefDesc, CsgDesc>;
+                               TorusDesc, TriangleDesc, SmoothTriangleDesc, MeshRefDesc, CsgDesc,
+                               PolygonDesc, PrismDesc, LatheDesc, SorDesc, SuperellipsoidDesc,
+                               BlobDesc>;
 
 struct ObjectFlags {
   bool no_shadow = false;
@@ -87,6 +117,10 @@ struct ObjectDesc {
   int material = -1;    // index into SceneDesc::materials; -1 = inherit (top level: default)
   bool inverse = false;
   ObjectFlags flags;
+  // POV-Ray clipped_by: the object's surface is kept only inside all of
+  // these. Each is placed like the object itself (its transform is to the
+  // object's parent), so transforms after clipped_by move both.
+  std::vector<ObjectDesc> clipped_by;
   SourceLoc loc;
 };
 

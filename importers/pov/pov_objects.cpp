@@ -14,9 +14,9 @@ namespace {
 
 const std::set<std::string>& unsupported_shapes() {
   static const std::set<std::string> k = {
-      "bicubic_patch", "blob", "cubic", "height_field", "isosurface", "julia_fractal", "lathe",
-      "lemon", "ovus", "parametric", "poly", "polynomial", "polygon", "prism", "quadric",
-      "quartic", "sor", "sphere_sweep", "superellipsoid", "text", "light_group"};
+      "bicubic_patch", "cubic", "height_field", "isosurface", "julia_fractal", "lemon", "ovus",
+      "parametric", "poly", "polynomial", "quadric", "quartic", "sphere_sweep", "text",
+      "light_group"};
   return k;
 }
 
@@ -24,7 +24,7 @@ const std::set<std::string>& supported_shapes() {
   static const std::set<std::string> k = {
       "sphere", "plane",   "box",   "cylinder",     "cone",  "disc",  "torus",
       "triangle", "smooth_triangle", "mesh", "mesh2", "union", "merge", "intersection",
-      "difference", "object"};
+      "difference", "object", "polygon", "prism", "lathe", "sor", "superellipsoid", "blob"};
   return k;
 }
 
@@ -64,6 +64,8 @@ void Parser::apply_transform(PovObject& o, const Transform& t) {
     for (PovObject& c : n.children) follow(c);
   };
   follow(o);
+  for (PovObject& c : o.clip) apply_transform(c, t);
+  for (PovObject& c : o.bound) apply_transform(c, t);
 }
 
 PovObject Parser::parse_object(const Token& kw) {
@@ -151,6 +153,18 @@ PovObject Parser::parse_object(const Token& kw) {
       t.n[i] = unit_or(parse_vector(), Vec3(0, 1, 0));
     }
     o.desc.shape = t;
+  } else if (k == "polygon") {
+    parse_polygon_body(o);
+  } else if (k == "prism") {
+    parse_prism_body(o);
+  } else if (k == "lathe") {
+    parse_lathe_body(o);
+  } else if (k == "sor") {
+    parse_sor_body(o);
+  } else if (k == "superellipsoid") {
+    parse_superellipsoid_body(o);
+  } else if (k == "blob") {
+    parse_blob_body(o);
   } else if (k == "mesh") {
     parse_mesh_body(o);
   } else if (k == "mesh2") {
@@ -242,10 +256,7 @@ bool Parser::try_object_modifier(PovObject& o, const Token& t) {
     unsupported(t.loc, k);
     skip_block_after(t);
   } else if (k == "bounded_by" || k == "clipped_by") {
-    unsupported(t.loc, k);
-    Token n = next();
-    if (!n.sym("{")) fail(n.loc, "expected '{' after " + k);
-    skip_braced();
+    parse_clip_or_bound(o, t);
   } else if (k == "inverse") {
     o.desc.inverse = !o.desc.inverse;
   } else if (k == "no_shadow") {
@@ -265,7 +276,9 @@ bool Parser::try_object_modifier(PovObject& o, const Token& t) {
   } else if (k == "open") {
     if (auto* c = std::get_if<CylinderDesc>(&o.desc.shape)) c->open = true;
     else if (auto* c2 = std::get_if<ConeDesc>(&o.desc.shape)) c2->open = true;
-    else fail(t.loc, "'open' applies only to cylinders and cones");
+    else if (auto* c3 = std::get_if<PrismDesc>(&o.desc.shape)) c3->open = true;
+    else if (auto* c4 = std::get_if<SorDesc>(&o.desc.shape)) c4->open = true;
+    else fail(t.loc, "'open' applies only to cylinders, cones, prisms and sors");
   } else if (k == "inside_vector") {
     parse_vector();
   } else {

@@ -327,6 +327,17 @@ ObjectDesc Parser::flatten(const PovObject& o, std::map<const MeshDesc*, int>& m
     csg->children.clear();
     for (const PovObject& c : o.children) csg->children.push_back(flatten(c, meshes));
   }
+  if (!o.clip.empty() && o.mesh) {
+    unsupported(o.desc.loc, "clipped_by on a mesh");
+  } else {
+    for (const PovObject& c : o.clip) {
+      if (c.mesh) {
+        unsupported(c.desc.loc, "a mesh in clipped_by");
+        continue;
+      }
+      d.clipped_by.push_back(flatten(c, meshes));
+    }
+  }
   return d;
 }
 

@@ -31,6 +31,11 @@ struct PovObject {
   // interior for refraction) and each transform is applied to it once.
   std::vector<std::shared_ptr<MaterialDesc>> triangle_materials;
   bool skipped = false;  // an unsupported shape, parsed and left out
+  // clipped_by and bounded_by objects, placed in the object's parent frame
+  // (later transforms of the object move them too). bounded_by is kept only
+  // for clipped_by { bounded_by }: otherwise POV-Ray uses it to speed up.
+  std::vector<PovObject> clip;
+  std::vector<PovObject> bound;
 };
 
 struct Value;
