@@ -66,7 +66,10 @@ void Prism::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossin
   }
 
   // Sides: a cubic in the spline parameter per segment.
-  if (std::abs(d.x) <= kEpsilon && std::abs(d.z) <= kEpsilon) return;
+  if (std::abs(d.x) <= kEpsilon && std::abs(d.z) <= kEpsilon) {
+    if (out.size() == first + 2 && out[first].t > out[first + 1].t) std::swap(out[first], out[first + 1]);
+    return;
+  }
   // Conic sweep: (x/y, z/y) on the curve eliminates the ray parameter as
   // X(s) k1 + Z(s) k2 + k3 = 0.
   const double k1 = p.z * d.y - p.y * d.z, k2 = p.y * d.x - p.x * d.y, k3 = p.x * d.z - p.z * d.x;

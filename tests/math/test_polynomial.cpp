@@ -216,10 +216,8 @@ TEST(Polynomial, RandomPolynomialsInSubIntervals) {
     ASSERT_EQ(found.size(), expected.size()) << "trial " << trial;
     for (size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(found[i], expected[i], 1e-8);
   }
-}
 
-}  // namespace
-}  // namespace lucent
+}
 
 TEST(Polynomial, SexticWithSixRealRoots) {
   // (x+3)(x+2)(x+1)(x-0.5)(x-1.5)(x-4), expanded.
@@ -234,3 +232,6 @@ TEST(Polynomial, SexticWithSixRealRoots) {
   EXPECT_EQ(solve_polynomial(c, 6, 0.0, 1.0, roots), 1);
   EXPECT_NEAR(roots[0], 0.5, 1e-14);
 }
+
+}  // namespace
+}  // namespace lucent
