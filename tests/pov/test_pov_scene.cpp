@@ -155,18 +155,18 @@ TEST(PovScene, DeclaredMeshTexturesFollowEachCopysTransformOnly) {
 
 TEST(PovScene, UnsupportedFeaturesWarnOnceAndStrictRefuses) {
   Parsed p("sphere { 0, 1 normal { bumps 0.5 } }\nsphere { 0, 2 normal { bumps 0.5 } }\n"
-           "blob { threshold 0.5 sphere { 0, 1, 1 } }\nglobal_settings { radiosity { } }\n");
+           "sphere_sweep { linear_spline 2, <0,0,0>, 0.1, <1,0,0>, 0.1 }\nglobal_settings { radiosity { } }\n");
   int normals = 0, blobs = 0, radiosity = 0;
   for (const PovWarning& w : p.warnings) {
     normals += w.message.find("normal") != std::string::npos;
-    blobs += w.message.find("blob") != std::string::npos;
+    blobs += w.message.find("sphere_sweep") != std::string::npos;
     radiosity += w.message.find("radiosity") != std::string::npos;
   }
   EXPECT_EQ(normals, 1);
   EXPECT_EQ(blobs, 1);
   EXPECT_EQ(radiosity, 1);
   EXPECT_EQ(p.warnings[0].loc.line, 1);
-  EXPECT_EQ(p.scene.objects.size(), 2u);  // the blob is left out
+  EXPECT_EQ(p.scene.objects.size(), 2u);  // the sphere_sweep is left out
   PovOptions strict;
   strict.strict = true;
   EXPECT_NE(parse_error("sphere { 0, 1 normal { bumps 0.5 } }", strict).find(":1:15: normal is not supported"),
