@@ -11,6 +11,7 @@
 #include "core/geometry/cone.h"
 #include "core/geometry/cylinder.h"
 #include "core/geometry/disc.h"
+#include "core/geometry/height_field.h"
 #include "core/geometry/lathe.h"
 #include "core/geometry/plane.h"
 #include "core/geometry/polygon.h"
@@ -180,6 +181,8 @@ class SceneBuilder {
       }
       return std::make_unique<Blob>(parts, s->threshold);
     }
+    if (const auto* s = std::get_if<HeightFieldDesc>(&shape))
+      return std::make_unique<HeightField>(s->width, s->depth, s->heights, s->smooth, s->water_level);
     throw Error(loc, "internal: unhandled shape kind");
   }
 

@@ -87,6 +87,14 @@ struct BlobComponentDesc {
   double strength = 1.0;
 };
 struct BlobDesc { double threshold = 1.0; std::vector<BlobComponentDesc> components; };
+// POV-Ray height_field: heights in POV-Ray's 0..65535 units, width x depth,
+// row-major from the image's top row; the field fills <0,0,0> .. <1,1,1>.
+struct HeightFieldDesc {
+  int width = 0, depth = 0;
+  std::vector<double> heights;
+  bool smooth = false;
+  double water_level = 0.0;  // 0..1
+};
 // A reference to SceneDesc::meshes; many objects may place one mesh (instancing).
 struct MeshRefDesc { int mesh = -1; };
 
@@ -100,7 +108,7 @@ struct CsgDesc {
 using ShapeDesc = std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc,
                                TorusDesc, TriangleDesc, SmoothTriangleDesc, MeshRefDesc, CsgDesc,
                                PolygonDesc, PrismDesc, LatheDesc, SorDesc, SuperellipsoidDesc,
-                               BlobDesc>;
+                               BlobDesc, HeightFieldDesc>;
 
 struct ObjectFlags {
   bool no_shadow = false;

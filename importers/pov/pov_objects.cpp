@@ -14,7 +14,7 @@ namespace {
 
 const std::set<std::string>& unsupported_shapes() {
   static const std::set<std::string> k = {
-      "bicubic_patch", "cubic", "height_field", "isosurface", "julia_fractal", "lemon", "ovus",
+      "bicubic_patch", "cubic", "isosurface", "julia_fractal", "lemon", "ovus",
       "parametric", "poly", "polynomial", "quadric", "quartic", "sphere_sweep", "text",
       "light_group"};
   return k;
@@ -24,7 +24,8 @@ const std::set<std::string>& supported_shapes() {
   static const std::set<std::string> k = {
       "sphere", "plane",   "box",   "cylinder",     "cone",  "disc",  "torus",
       "triangle", "smooth_triangle", "mesh", "mesh2", "union", "merge", "intersection",
-      "difference", "object", "polygon", "prism", "lathe", "sor", "superellipsoid", "blob"};
+      "difference", "object", "polygon", "prism", "lathe", "sor", "superellipsoid", "blob",
+      "height_field"};
   return k;
 }
 
@@ -165,6 +166,8 @@ PovObject Parser::parse_object(const Token& kw) {
     parse_superellipsoid_body(o);
   } else if (k == "blob") {
     parse_blob_body(o);
+  } else if (k == "height_field") {
+    parse_height_field_body(o);
   } else if (k == "mesh") {
     parse_mesh_body(o);
   } else if (k == "mesh2") {
@@ -279,6 +282,10 @@ bool Parser::try_object_modifier(PovObject& o, const Token& t) {
     else if (auto* c3 = std::get_if<PrismDesc>(&o.desc.shape)) c3->open = true;
     else if (auto* c4 = std::get_if<SorDesc>(&o.desc.shape)) c4->open = true;
     else fail(t.loc, "'open' applies only to cylinders, cones, prisms and sors");
+  } else if (k == "smooth" && std::holds_alternative<HeightFieldDesc>(o.desc.shape)) {
+    std::get<HeightFieldDesc>(o.desc.shape).smooth = true;
+  } else if (k == "water_level" && std::holds_alternative<HeightFieldDesc>(o.desc.shape)) {
+    std::get<HeightFieldDesc>(o.desc.shape).water_level = parse_float();
   } else if (k == "inside_vector") {
     parse_vector();
   } else {

@@ -153,14 +153,16 @@ class Parser {
   bool try_object_modifier(PovObject& o, const Token& t);
   void parse_mesh_body(PovObject& o);
   void parse_mesh2_body(PovObject& o);
-  // pov_shapes.cpp: the bodies of polygon, prism, lathe, sor, superellipsoid
-  // and blob (after the '{'), and the object lists of clipped_by/bounded_by.
+  // pov_shapes.cpp: the bodies of polygon, prism, lathe, sor, superellipsoid,
+  // blob and height_field (after the '{'), and the object lists of
+  // clipped_by/bounded_by.
   void parse_polygon_body(PovObject& o);
   void parse_prism_body(PovObject& o);
   void parse_lathe_body(PovObject& o);
   void parse_sor_body(PovObject& o);
   void parse_superellipsoid_body(PovObject& o);
   void parse_blob_body(PovObject& o);
+  void parse_height_field_body(PovObject& o);
   void parse_clip_or_bound(PovObject& o, const Token& keyword);
   void apply_transform(PovObject& o, const Transform& t);
   MaterialDesc& material_of(PovObject& o);

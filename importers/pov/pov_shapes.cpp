@@ -1,10 +1,12 @@
 // SDL bodies of the curved and flat shapes beyond the quadrics: polygon,
-// prism, lathe, sor, superellipsoid and blob, with POV-Ray 3.7's parser
+// prism, lathe, sor, superellipsoid, blob and height_field (from an image
+// file), with POV-Ray 3.7's parser
 // checks (point counts, closing sub-polygons and outlines), and the object
 // lists of clipped_by and bounded_by.
 #include <cmath>
 
 #include "core/base/error.h"
+#include "core/image/height_map.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
@@ -267,6 +269,50 @@ void Parser::parse_blob_body(PovObject& o) {
     o.skipped = true;
   }
   o.desc.shape = b;
+}
+
+void Parser::parse_height_field_body(PovObject& o) {
+  static const char* const kTypes[] = {"png", "tga", "pgm", "ppm", "gif", "jpeg", "tiff", "exr",
+                                       "hdr", "iff", "pot", "sys"};
+  Token t = peek();
+  for (const char* k : kTypes)
+    if (t.ident(k)) {
+      next();
+      if (t.text == "gif" || t.text == "pot" || t.text == "iff" || t.text == "sys")
+        unsupported(t.loc, "height_field image type '" + t.text + "'");
+      break;
+    }
+  Token at = peek();
+  if (at.ident("function")) fail(at.loc, "height_field from a function is not supported");
+  Value name = parse_expression();
+  if (name.kind != Value::Kind::String) fail(at.loc, "expected the height_field's image file name");
+  std::string path;
+  try {
+    path = resolve_include(name.str, at.loc);
+  } catch (const Error&) {
+    fail(at.loc, "cannot find the height_field image '" + name.str + "'");
+  }
+  HeightMap map;
+  try {
+    map = read_height_map(path);
+  } catch (const Error& e) {
+    fail(at.loc, e.what());
+  }
+  HeightFieldDesc hf;
+  hf.width = map.width;
+  hf.depth = map.height;
+  hf.heights = std::move(map.values);
+  for (;;) {
+    Token k = next();
+    if (k.ident("smooth")) hf.smooth = true;
+    else if (k.ident("water_level")) hf.water_level = parse_float();
+    else if (k.ident("hierarchy")) parse_bool_optional(true);
+    else {
+      unget(k);
+      break;
+    }
+  }
+  o.desc.shape = std::move(hf);
 }
 
 void Parser::parse_clip_or_bound(PovObject& o, const Token& kw) {

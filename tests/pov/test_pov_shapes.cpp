@@ -1,9 +1,10 @@
 // The SDL importer's polygon, prism, lathe, sor, superellipsoid and blob
 // (POV-Ray's point counts, closing rules and warnings), and clipped_by /
 // bounded_by (clip objects follow later transforms, clipped_by { bounded_by }).
-#include "tests/pov/pov_test_util.h"
+#include <fstream>
 
 #include "core/scene/scene.h"
+#include "tests/pov/pov_test_util.h"
 
 namespace lucent::pov {
 namespace {
@@ -114,6 +115,29 @@ TEST(PovShapes, BoundedByIsIgnoredUnlessClippedByBoundedBy) {
   EXPECT_EQ(c.scene.objects.at(0).clipped_by.size(), 1u);
   EXPECT_NE(parse_error("sphere { 0, 1 clipped_by { 42 } }").find("expected an object in clipped_by"),
             std::string::npos);
+}
+
+TEST(PovShapes, HeightFieldFromAGreyImage) {
+  // A 3 x 2 8-bit PGM next to the (in-memory) scene's path, /tmp.
+  {
+    std::ofstream f("/tmp/lucent_hf_test.pgm", std::ios::binary);
+    f << "P5\n3 2\n255\n";
+    const unsigned char px[6] = {0, 51, 255, 10, 20, 30};
+    f.write(reinterpret_cast<const char*>(px), 6);
+  }
+  Parsed p("height_field { pgm \"lucent_hf_test.pgm\" smooth water_level 0.25 scale 2 }");
+  const auto& hf = std::get<HeightFieldDesc>(p.scene.objects.at(0).shape);
+  EXPECT_EQ(hf.width, 3);
+  EXPECT_EQ(hf.depth, 2);
+  ASSERT_EQ(hf.heights.size(), 6u);
+  EXPECT_DOUBLE_EQ(hf.heights[0], 0.0);
+  EXPECT_DOUBLE_EQ(hf.heights[1], std::floor(51.0f / 255.0f * 65535.0f));
+  EXPECT_DOUBLE_EQ(hf.heights[2], 65535.0);
+  EXPECT_TRUE(hf.smooth);
+  EXPECT_DOUBLE_EQ(hf.water_level, 0.25);
+  EXPECT_TRUE(Scene::build(p.scene));
+  std::string e = parse_error("height_field { png \"no_such_heights.png\" }");
+  EXPECT_NE(e.find(":1:20: cannot find the height_field image 'no_such_heights.png'"), std::string::npos) << e;
 }
 
 }  // namespace

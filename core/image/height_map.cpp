@@ -1,0 +1,67 @@
+// Reading an image as POV-Ray height_field heights; see height_map.h.
+#include "core/image/height_map.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+
+#include "core/base/error.h"
+
+namespace lucent {
+
+HeightMap read_height_map(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error("cannot read " + path + ": no such file");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    std::string reason = OIIO::geterror();
+    throw Error("cannot read " + path + ": " + (reason.empty() ? "unknown format" : reason));
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  int w = spec.width, h = spec.height, nch = spec.nchannels;
+  if (w < 2 || h < 2 || nch <= 0 || spec.depth > 1)
+    throw Error("cannot read " + path + ": a height field needs an image of at least 2x2 pixels");
+  // Integer images are read as stored and turned into floats the way
+  // POV-Ray's image classes do (value / max in single precision), so the
+  // truncated heights come out the same to the unit.
+  const bool u8 = spec.format == OIIO::TypeDesc::UINT8, u16 = spec.format == OIIO::TypeDesc::UINT16;
+  const size_t count = size_t(w) * size_t(h) * size_t(nch);
+  std::vector<float> buf(count);
+  bool ok;
+  if (u8 || u16) {
+    std::vector<uint16_t> raw(count);
+    ok = in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT16, raw.data());
+    // Read as 16 bits, an 8-bit value v comes back as v * 257.
+    const float max = u8 ? 255.0f : 65535.0f;
+    for (size_t i = 0; i < count; ++i) buf[i] = float(u8 ? raw[i] / 257 : raw[i]) / max;
+  } else {
+    ok = in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, buf.data());
+  }
+  if (!ok) {
+    std::string reason = in->geterror();
+    throw Error("cannot read " + path + ": " + (reason.empty() ? "read failed" : reason));
+  }
+  const bool gray = nch <= 2;
+  const bool deep_bits = !u8;  // more than 8 bits per channel
+  HeightMap m;
+  m.width = w;
+  m.height = h;
+  m.values.resize(size_t(w) * size_t(h));
+  for (size_t i = 0; i < m.values.size(); ++i) {
+    const float* p = buf.data() + i * size_t(nch);
+    float v;
+    if (gray) {
+      v = p[0] * 65535.0f;
+    } else if (deep_bits) {
+      v = (0.297f * p[0] + 0.589f * p[1] + 0.114f * p[2]) * 65535.0f;  // POV-Ray's GREY_SCALE3
+    } else {
+      v = float((double(p[0]) * 256.0 + double(p[1])) * 255.0);
+    }
+    m.values[i] = std::floor(std::max(0.0f, std::min(v, 65535.0f)));
+  }
+  return m;
+}
+
+}  // namespace lucent
