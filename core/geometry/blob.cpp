@@ -111,8 +111,10 @@ void Blob::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossing
         if (dz != 0.0) {
           double s = -vz / dz;  // where the ray crosses the hemisphere's flat side
           bool forward_in = (q.side == 1) == (dz > 0.0);
-          if (forward_in) s0 = s;
-          else s1 = s;
+          if (forward_in)
+            s0 = s;
+          else
+            s1 = s;
         } else if ((q.side == 1) != (vz >= 0.0)) {
           continue;
         }
@@ -168,7 +170,9 @@ void Blob::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossing
   }
 }
 
-bool Blob::inside(const Vec3& p) const { return field(p) > threshold_ - 1e-6; }
+bool Blob::inside(const Vec3& p) const {
+  return field(p) > threshold_ - 1e-6;
+}
 
 Vec3 Blob::normal(const Vec3& p, const LocalCrossing& /*c*/) const {
   Vec3 g(0.0);
@@ -184,6 +188,8 @@ Vec3 Blob::normal(const Vec3& p, const LocalCrossing& /*c*/) const {
   return l > 0.0 ? -g / l : Vec3(0.0, 1.0, 0.0);
 }
 
-Bounds Blob::bounds() const { return bounds_; }
+Bounds Blob::bounds() const {
+  return bounds_;
+}
 
 }  // namespace lucent

@@ -37,12 +37,12 @@ class Blob : public Shape {
 
  private:
   struct Piece {
-    int kind;   // 0 sphere / hemisphere around `centre`, 1 cylinder body
-    Vec3 centre;  // sphere centre; body: axis start
-    Vec3 axis;    // unit axis (body and hemispheres)
+    int kind;       // 0 sphere / hemisphere around `centre`, 1 cylinder body
+    Vec3 centre;    // sphere centre; body: axis start
+    Vec3 axis;      // unit axis (body and hemispheres)
     double length;  // body length
-    int side;       // hemispheres: -1 base (behind the start), +1 apex (past the end), 0 whole sphere
-    double r2;      // radius^2
+    int side;   // hemispheres: -1 base (behind the start), +1 apex (past the end), 0 whole sphere
+    double r2;  // radius^2
     double c0, c1, c2;  // field = (c0 d^2 + c1) d^2 + c2
   };
   // d^2 at p for the piece, or a negative value outside its domain.

@@ -38,7 +38,8 @@ HeightField::HeightField(int width, int depth, const std::vector<double>& height
   if (smooth_) {
     normals_.resize(map_.size());
     for (int z = 0; z < h_; ++z)
-      for (int x = 0; x < w_; ++x) normals_[size_t(z) * size_t(w_) + size_t(x)] = vertex_normal(x, z);
+      for (int x = 0; x < w_; ++x)
+        normals_[size_t(z) * size_t(w_) + size_t(x)] = vertex_normal(x, z);
   }
 }
 
@@ -50,7 +51,8 @@ Vec3 HeightField::vertex_normal(int x, int z) const {
   Vec3 sum(0.0);
   for (const auto& k : nb) {
     int x1 = x + k[0], z1 = z + k[1], x2 = x + k[2], z2 = z + k[3];
-    if (x1 < 0 || z1 < 0 || x2 < 0 || z2 < 0 || x1 >= w_ || z1 >= h_ || x2 >= w_ || z2 >= h_) continue;
+    if (x1 < 0 || z1 < 0 || x2 < 0 || z2 < 0 || x1 >= w_ || z1 >= h_ || x2 >= w_ || z2 >= h_)
+      continue;
     Vec3 v0(x, at(x, z), z), v1(x1, at(x1, z1), z1), v2(x2, at(x2, z2), z2);
     Vec3 n = glm::cross(v2 - v0, v1 - v0);
     double l = glm::length(n);
@@ -92,7 +94,8 @@ void HeightField::cell_crossings(int x, int z, const Vec3& o, const Vec3& d, dou
     tri(Vec3(x + 1, y4, z + 1), Vec3(y3 - y4, 1.0, y2 - y4), false, 1);
 }
 
-void HeightField::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossings& out) const {
+void HeightField::intersect_all(const Ray& ray, double tmin, double tmax,
+                                LocalCrossings& out) const {
   // Into cell space: x in 0..w-1, y in height units, z in 0..h-1 (t unchanged).
   const Vec3 scale(w_ - 1, kYScale, h_ - 1);
   const Vec3 o = ray.origin * scale, d = ray.direction * scale;
@@ -112,7 +115,8 @@ void HeightField::intersect_all(const Ray& ray, double tmin, double tmax, LocalC
   const size_t first = out.size();
   // Walk the cells from s0 to s1 (Amanatides and Woo's traversal in x-z).
   Vec3 p = o + s0 * d;
-  int cx = std::clamp(int(std::floor(p.x)), 0, w_ - 2), cz = std::clamp(int(std::floor(p.z)), 0, h_ - 2);
+  int cx = std::clamp(int(std::floor(p.x)), 0, w_ - 2),
+      cz = std::clamp(int(std::floor(p.z)), 0, h_ - 2);
   const int stepx = d.x > 0 ? 1 : -1, stepz = d.z > 0 ? 1 : -1;
   auto next_boundary = [&](int c, int step, double oc, double dc) {
     if (dc == 0.0) return kInfinity;

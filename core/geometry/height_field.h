@@ -32,14 +32,14 @@ class HeightField : public Shape {
  private:
   // The crossings of the cell's two triangles within the ray's stretch s0..s1
   // over the cell (and the caller's tmin..tmax).
-  void cell_crossings(int x, int z, const Vec3& o, const Vec3& d, double s0, double s1,
-                      double tmin, double tmax, LocalCrossings& out) const;
+  void cell_crossings(int x, int z, const Vec3& o, const Vec3& d, double s0, double s1, double tmin,
+                      double tmax, LocalCrossings& out) const;
   Vec3 vertex_normal(int x, int z) const;
 
-  int w_, h_;                 // vertices along x and z
-  std::vector<double> map_;   // [z][x]
+  int w_, h_;                  // vertices along x and z
+  std::vector<double> map_;    // [z][x]
   std::vector<Vec3> normals_;  // smooth: per vertex, quantised as POV-Ray's
-  double ylo_, yhi_;          // the bounding slab, in height units
+  double ylo_, yhi_;           // the bounding slab, in height units
   double water_;
   bool smooth_;
 };

@@ -152,7 +152,9 @@ Vec3 Lathe::normal(const Vec3& p, const LocalCrossing& c) const {
   return l > 0.0 ? n / l : Vec3(0.0, 1.0, 0.0);
 }
 
-Bounds Lathe::bounds() const { return {Vec3(-r2_, h1_, -r2_), Vec3(r2_, h2_, r2_)}; }
+Bounds Lathe::bounds() const {
+  return {Vec3(-r2_, h1_, -r2_), Vec3(r2_, h2_, r2_)};
+}
 
 // ---- Sor ------------------------------------------------------------------
 
@@ -167,8 +169,7 @@ Sor::Sor(const std::vector<Vec2>& pts, bool open) : open_(open) {
       throw Error("incorrect point in surface of revolution (equal heights)");
     // r^2 through (y1, r1^2) and (y2, r2^2) with the slopes of the squared
     // radius from the neighbouring points.
-    double k[4] = {p1->x * p1->x, p2->x * p2->x,
-                   2.0 * p1->x * (p2->x - p0->x) / (p2->y - p0->y),
+    double k[4] = {p1->x * p1->x, p2->x * p2->x, 2.0 * p1->x * (p2->x - p0->x) / (p2->y - p0->y),
                    2.0 * p2->x * (p3->x - p1->x) / (p3->y - p1->y)};
     double m[4][4];
     for (int row = 0; row < 2; ++row) {
@@ -283,6 +284,8 @@ Vec3 Sor::normal(const Vec3& p, const LocalCrossing& c) const {
   return l > 0.0 ? n / l : Vec3(0.0, 1.0, 0.0);
 }
 
-Bounds Sor::bounds() const { return {Vec3(-r2_, h1_, -r2_), Vec3(r2_, h2_, r2_)}; }
+Bounds Sor::bounds() const {
+  return {Vec3(-r2_, h1_, -r2_), Vec3(r2_, h2_, r2_)};
+}
 
 }  // namespace lucent

@@ -10,7 +10,9 @@ namespace {
 
 constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON and ZERO_TOLERANCE
 
-double length2(const Vec3& v) { return glm::dot(v, v); }
+double length2(const Vec3& v) {
+  return glm::dot(v, v);
+}
 
 }  // namespace
 
@@ -94,10 +96,16 @@ bool Polygon::contains_2d(double tx, double ty) const {
   return inside;
 }
 
-bool Polygon::inside(const Vec3& /*p*/) const { return false; }
+bool Polygon::inside(const Vec3& /*p*/) const {
+  return false;
+}
 
-Vec3 Polygon::normal(const Vec3& /*p*/, const LocalCrossing& /*c*/) const { return w_; }
+Vec3 Polygon::normal(const Vec3& /*p*/, const LocalCrossing& /*c*/) const {
+  return w_;
+}
 
-Bounds Polygon::bounds() const { return bounds_; }
+Bounds Polygon::bounds() const {
+  return bounds_;
+}
 
 }  // namespace lucent

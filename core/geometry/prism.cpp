@@ -67,7 +67,8 @@ void Prism::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossin
 
   // Sides: a cubic in the spline parameter per segment.
   if (std::abs(d.x) <= kEpsilon && std::abs(d.z) <= kEpsilon) {
-    if (out.size() == first + 2 && out[first].t > out[first + 1].t) std::swap(out[first], out[first + 1]);
+    if (out.size() == first + 2 && out[first].t > out[first + 1].t)
+      std::swap(out[first], out[first + 1]);
     return;
   }
   // Conic sweep: (x/y, z/y) on the curve eliminates the ray parameter as

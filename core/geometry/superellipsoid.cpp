@@ -11,9 +11,9 @@ namespace lucent {
 
 namespace {
 
-constexpr double kBox = 1.01;           // POV-Ray's MIN_VALUE / MAX_VALUE
+constexpr double kBox = 1.01;  // POV-Ray's MIN_VALUE / MAX_VALUE
 constexpr double kZeroTolerance = 1e-10;
-constexpr int kSamplesPerPiece = 6;     // catches a piece entered and left again
+constexpr int kSamplesPerPiece = 6;  // catches a piece entered and left again
 
 // (x^e + y^e)^(1/e) for x, y >= 0, written to avoid overflow (POV-Ray's evaluate_g).
 double combine(double x, double y, double e) {
@@ -43,7 +43,8 @@ double Superellipsoid::evaluate(const Vec3& p) const {
   return combine(combine(std::abs(p.x), std::abs(p.y), ex_), std::abs(p.z), ez_) - 1.0;
 }
 
-void Superellipsoid::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossings& out) const {
+void Superellipsoid::intersect_all(const Ray& ray, double tmin, double tmax,
+                                   LocalCrossings& out) const {
   double len = glm::length(ray.direction);
   if (!(len > 0.0) || !std::isfinite(len)) return;
   const Vec3 o = ray.origin;
@@ -105,7 +106,8 @@ void Superellipsoid::intersect_all(const Ray& ray, double tmin, double tmax, Loc
         if (side == 1) fa *= 0.5;
         side = 1;
       }
-      if (b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b)))
+      if (b - a <=
+          4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b)))
         break;
     }
     return 0.5 * (a + b);
@@ -130,7 +132,9 @@ void Superellipsoid::intersect_all(const Ray& ray, double tmin, double tmax, Loc
   }
 }
 
-bool Superellipsoid::inside(const Vec3& p) const { return evaluate(p) < 1e-10; }
+bool Superellipsoid::inside(const Vec3& p) const {
+  return evaluate(p) < 1e-10;
+}
 
 Vec3 Superellipsoid::normal(const Vec3& p, const LocalCrossing& /*c*/) const {
   Vec3 n = p;
@@ -153,6 +157,8 @@ Vec3 Superellipsoid::normal(const Vec3& p, const LocalCrossing& /*c*/) const {
   return l > 0.0 && std::isfinite(l) ? n / l : Vec3(0.0, 1.0, 0.0);
 }
 
-Bounds Superellipsoid::bounds() const { return {Vec3(-1.0), Vec3(1.0)}; }
+Bounds Superellipsoid::bounds() const {
+  return {Vec3(-1.0), Vec3(1.0)};
+}
 
 }  // namespace lucent

@@ -13,7 +13,8 @@ namespace lucent {
 
 HeightMap read_height_map(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error("cannot read " + path + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error("cannot read " + path + ": no such file");
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
     std::string reason = OIIO::geterror();

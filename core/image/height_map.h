@@ -18,7 +18,8 @@ struct HeightMap {
 // value * 65535; 8-bit RGB images: red as the high byte and green as the low
 // byte, (r * 256 + g) * 255 with r, g in 0..1. Values are truncated to
 // integers as POV-Ray's are. A palette image comes out of OpenImageIO as RGB,
-// so its heights follow the RGB rule, not POV-Ray's index * 256. Throws lucent::Error ("cannot read <path>: ...").
+// so its heights follow the RGB rule, not POV-Ray's index * 256. Throws lucent::Error ("cannot read
+// <path>: ...").
 HeightMap read_height_map(const std::string& path);
 
 }  // namespace lucent

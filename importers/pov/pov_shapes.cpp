@@ -21,11 +21,16 @@ bool near2(const Vec2& a, const Vec2& b) {
 
 // The spline keywords shared by prism and lathe.
 bool spline_keyword(const Token& t, SplineKind& kind) {
-  if (t.ident("linear_spline")) kind = SplineKind::Linear;
-  else if (t.ident("quadratic_spline")) kind = SplineKind::Quadratic;
-  else if (t.ident("cubic_spline")) kind = SplineKind::Cubic;
-  else if (t.ident("bezier_spline")) kind = SplineKind::Bezier;
-  else return false;
+  if (t.ident("linear_spline"))
+    kind = SplineKind::Linear;
+  else if (t.ident("quadratic_spline"))
+    kind = SplineKind::Quadratic;
+  else if (t.ident("cubic_spline"))
+    kind = SplineKind::Cubic;
+  else if (t.ident("bezier_spline"))
+    kind = SplineKind::Bezier;
+  else
+    return false;
   return true;
 }
 
@@ -66,8 +71,10 @@ void Parser::parse_prism_body(PovObject& o) {
   for (;;) {
     Token t = next();
     if (spline_keyword(t, p.spline)) continue;
-    if (t.ident("linear_sweep")) p.conic = false;
-    else if (t.ident("conic_sweep")) p.conic = true;
+    if (t.ident("linear_sweep"))
+      p.conic = false;
+    else if (t.ident("conic_sweep"))
+      p.conic = true;
     else {
       unget(t);
       break;
@@ -92,7 +99,8 @@ void Parser::parse_prism_body(PovObject& o) {
       if (n < 6) fail(at.loc, "prism with cubic splines must have at least six points");
       break;
     case SplineKind::Bezier:
-      if (n < 4 || n % 4 != 0) fail(at.loc, "prism with Bezier splines must have four points per segment");
+      if (n < 4 || n % 4 != 0)
+        fail(at.loc, "prism with Bezier splines must have four points per segment");
       break;
   }
   for (long i = 0; i < n; ++i) {
@@ -159,7 +167,8 @@ void Parser::parse_lathe_body(PovObject& o) {
       if (n < 4) fail(at.loc, "lathe with cubic splines must have at least four points");
       break;
     case SplineKind::Bezier:
-      if (n < 4 || n % 4 != 0) fail(at.loc, "lathe with Bezier splines must have four points per segment");
+      if (n < 4 || n % 4 != 0)
+        fail(at.loc, "lathe with Bezier splines must have four points per segment");
       break;
   }
   for (long i = 0; i < n; ++i) {
@@ -183,7 +192,8 @@ void Parser::parse_sor_body(PovObject& o) {
     Token pt = peek();
     Vec3 v = parse_vector();
     if (v.x < 0.0 || (i > 1 && i < n - 1 && v.y <= s.points.back().y))
-      fail(pt.loc, "incorrect point in surface of revolution (negative radius or height not increasing)");
+      fail(pt.loc,
+           "incorrect point in surface of revolution (negative radius or height not increasing)");
     s.points.push_back({v.x, v.y});
   }
   if (accept_ident("open")) s.open = true;
@@ -231,7 +241,8 @@ void Parser::parse_blob_body(PovObject& o) {
         if (m.kind == TokenKind::End) fail(t.loc, "blob component has no closing '}'");
         Transform step;
         if (try_transform(m, step)) {
-          Vec3 x = step.vector(Vec3(1, 0, 0)), y = step.vector(Vec3(0, 1, 0)), z = step.vector(Vec3(0, 0, 1));
+          Vec3 x = step.vector(Vec3(1, 0, 0)), y = step.vector(Vec3(0, 1, 0)),
+               z = step.vector(Vec3(0, 0, 1));
           double s = glm::length(x);
           if (std::abs(glm::length(y) - s) > 1e-9 * s || std::abs(glm::length(z) - s) > 1e-9 * s ||
               std::abs(glm::dot(x, y)) > 1e-9 * s * s || std::abs(glm::dot(x, z)) > 1e-9 * s * s)
@@ -272,8 +283,8 @@ void Parser::parse_blob_body(PovObject& o) {
 }
 
 void Parser::parse_height_field_body(PovObject& o) {
-  static const char* const kTypes[] = {"png", "tga", "pgm", "ppm", "gif", "jpeg", "tiff", "exr",
-                                       "hdr", "iff", "pot", "sys"};
+  static const char* const kTypes[] = {"png",  "tga", "pgm", "ppm", "gif", "jpeg",
+                                       "tiff", "exr", "hdr", "iff", "pot", "sys"};
   Token t = peek();
   for (const char* k : kTypes)
     if (t.ident(k)) {
@@ -304,9 +315,12 @@ void Parser::parse_height_field_body(PovObject& o) {
   hf.heights = std::move(map.values);
   for (;;) {
     Token k = next();
-    if (k.ident("smooth")) hf.smooth = true;
-    else if (k.ident("water_level")) hf.water_level = parse_float();
-    else if (k.ident("hierarchy")) parse_bool_optional(true);
+    if (k.ident("smooth"))
+      hf.smooth = true;
+    else if (k.ident("water_level"))
+      hf.water_level = parse_float();
+    else if (k.ident("hierarchy"))
+      parse_bool_optional(true);
     else {
       unget(k);
       break;
@@ -332,7 +346,8 @@ void Parser::parse_clip_or_bound(PovObject& o, const Token& kw) {
       for (const PovObject& c : o.clip) o.bound.push_back(c);
       continue;
     }
-    if (!is_object_start(t)) fail(t.loc, "expected an object in " + kw.text + ", found '" + t.text + "'");
+    if (!is_object_start(t))
+      fail(t.loc, "expected an object in " + kw.text + ", found '" + t.text + "'");
     PovObject child = parse_object(t);
     if (child.skipped) continue;
     list.push_back(std::move(child));

@@ -50,7 +50,7 @@ TEST(HeightField, WaterLevelHidesTheLowPartAndSmoothNormalsBlend) {
   HeightField dry(3, 3, h, false, 0.0);
   HeightField wet(3, 3, h, false, 0.5);
   EXPECT_EQ(crossings(dry, {0.1, 5.0, 0.1}, {0, -1, 0}).size(), 1u);
-  EXPECT_TRUE(crossings(wet, {0.1, 5.0, 0.1}, {0, -1, 0}).empty());  // below the water
+  EXPECT_TRUE(crossings(wet, {0.1, 5.0, 0.1}, {0, -1, 0}).empty());   // below the water
   EXPECT_EQ(crossings(wet, {0.5, 5.0, 0.5}, {0, -1, 0}).size(), 1u);  // the spike's top
   EXPECT_TRUE(wet.inside({0.1, 0.3, 0.1}));  // under water counts as inside
   HeightField smooth(3, 3, h, true, 0.0);

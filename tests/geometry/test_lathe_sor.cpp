@@ -41,7 +41,8 @@ TEST(Lathe, EverySplineKindCrossingsAgreeWithInside) {
   std::vector<std::pair<SplineKind, std::vector<Vec2>>> cases = {
       {SplineKind::Quadratic, {{0, -0.5}, {0, 0}, {0.9, 0.6}, {0.3, 1.4}, {0, 2}}},
       {SplineKind::Cubic, {{0, -0.2}, {0, 0}, {0.8, 0.4}, {0.9, 1.2}, {0, 2}, {0, 2.2}}},
-      {SplineKind::Bezier, {{0, 0}, {1.2, 0}, {0.6, 1.8}, {0, 1.8}, {0, 1.8}, {0, 1.2}, {0, 0.6}, {0, 0}}}};
+      {SplineKind::Bezier,
+       {{0, 0}, {1.2, 0}, {0.6, 1.8}, {0, 1.8}, {0, 1.8}, {0, 1.2}, {0, 0.6}, {0, 0}}}};
   unsigned seed = 7;
   for (const auto& [kind, pts] : cases) {
     Lathe l(kind, pts);
@@ -55,13 +56,15 @@ TEST(Lathe, EverySplineKindCrossingsAgreeWithInside) {
       Vec3 o = a - 3.0 * (e - a);
       LocalCrossings c = crossings(l, o, e - a);
       for (size_t i = 0; i < c.size(); ++i) {
-        double gb = i ? c[i].t - c[i - 1].t : 1.0, ga = i + 1 < c.size() ? c[i + 1].t - c[i].t : 1.0;
+        double gb = i ? c[i].t - c[i - 1].t : 1.0,
+               ga = i + 1 < c.size() ? c[i + 1].t - c[i].t : 1.0;
         double h = 1e-4 * std::min(gb, ga);
         if (h < 1e-9) continue;
         Ray ray{o, e - a};
         EXPECT_NE(l.inside(ray.at(c[i].t - h)), l.inside(ray.at(c[i].t + h)))
-            << "kind " << int(kind) << " o=" << o.x << "," << o.y << "," << o.z << " d=" << (e - a).x
-            << "," << (e - a).y << "," << (e - a).z << " i=" << i << " of " << c.size() << " t=" << c[i].t;
+            << "kind " << int(kind) << " o=" << o.x << "," << o.y << "," << o.z
+            << " d=" << (e - a).x << "," << (e - a).y << "," << (e - a).z << " i=" << i << " of "
+            << c.size() << " t=" << c[i].t;
         ++checked;
       }
     }

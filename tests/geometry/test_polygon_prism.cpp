@@ -19,7 +19,8 @@ using test::expect_vec_near;
 
 // For random rays through the box, inside() flips across every crossing of a
 // closed solid (tested a little before and after it).
-void expect_crossings_flip_inside(const Shape& s, const Bounds& box, unsigned seed, int rays = 400) {
+void expect_crossings_flip_inside(const Shape& s, const Bounds& box, unsigned seed,
+                                  int rays = 400) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int checked = 0;
@@ -44,9 +45,10 @@ void expect_crossings_flip_inside(const Shape& s, const Bounds& box, unsigned se
 
 TEST(Polygon, SquareWithHoleAndIslandByEvenOdd) {
   // Outer square, inner hole, island in the hole; each closed by its first point.
-  std::vector<Vec3> pts = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}, {-2, -2, 0},
-                           {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, {-1, -1, 0},
-                           {-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0.5, 0.5, 0}, {-0.5, 0.5, 0}, {-0.5, -0.5, 0}};
+  std::vector<Vec3> pts = {{-2, -2, 0},   {2, -2, 0},     {2, 2, 0},       {-2, 2, 0},
+                           {-2, -2, 0},   {-1, -1, 0},    {1, -1, 0},      {1, 1, 0},
+                           {-1, 1, 0},    {-1, -1, 0},    {-0.5, -0.5, 0}, {0.5, -0.5, 0},
+                           {0.5, 0.5, 0}, {-0.5, 0.5, 0}, {-0.5, -0.5, 0}};
   Polygon p(pts);
   ASSERT_FALSE(p.degenerate());
   auto hit_at = [&](double x, double y) { return crossings(p, {x, y, -5}, {0, 0, 1}).size(); };
@@ -59,7 +61,7 @@ TEST(Polygon, SquareWithHoleAndIslandByEvenOdd) {
   EXPECT_DOUBLE_EQ(c[0].t, 2.5);
   Vec3 n = p.normal({1.5, 0, 0}, c[0]);
   EXPECT_NEAR(std::abs(n.z), 1.0, 1e-15);
-  EXPECT_FALSE(p.inside({0, 0, 0}));  // POV-Ray: no inside
+  EXPECT_FALSE(p.inside({0, 0, 0}));                         // POV-Ray: no inside
   EXPECT_EQ(crossings(p, {0, 0, 0}, {1, 0, 0}).size(), 0u);  // in its plane
 }
 
@@ -118,15 +120,16 @@ TEST(Prism, LinearSweepSquareCapsSidesAndInside) {
   EXPECT_NEAR(c[1].t, 6.0, 1e-14);
   expect_vec_near(glm::abs(p.normal({-1, 0.5, 0.25}, c[0])), {1, 0, 0}, 1e-15);
   EXPECT_TRUE(p.inside({0, 0, 0}));
-  EXPECT_TRUE(p.inside({0, -1, 0}));   // h1 <= y
-  EXPECT_FALSE(p.inside({0, 2, 0}));   // y < h2
+  EXPECT_TRUE(p.inside({0, -1, 0}));  // h1 <= y
+  EXPECT_FALSE(p.inside({0, 2, 0}));  // y < h2
   EXPECT_FALSE(p.inside({1.5, 0, 0}));
   Prism open(SplineKind::Linear, false, -1.0, 2.0, sq, true);
   EXPECT_EQ(crossings(open, {0.2, 5, 0.3}, {0, -1, 0}).size(), 0u);
 }
 
 TEST(Prism, CurvedOutlinesAgreeWithInside) {
-  std::vector<Vec2> quad = {{0.8, 0}, {1, 0.5}, {0, 1}, {-1, 0.3}, {-0.5, -0.9}, {0.8, -0.6}, {1, 0.5}};
+  std::vector<Vec2> quad = {{0.8, 0},     {1, 0.5},    {0, 1},  {-1, 0.3},
+                            {-0.5, -0.9}, {0.8, -0.6}, {1, 0.5}};
   std::vector<Vec2> cubic = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 0}, {0, 1}, {-1, 0}};
   std::vector<Vec2> bez = {{-1, 0}, {-1, 1}, {1, 1}, {1, 0}, {1, 0}, {1, -1}, {-1, -1}, {-1, 0}};
   Prism a(SplineKind::Quadratic, false, 0, 1, quad, false);

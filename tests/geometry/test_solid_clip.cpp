@@ -34,7 +34,8 @@ TEST(SolidClipped, SphereCutByPlaneKeepsTheLowerCrossings) {
 
 TEST(SolidClipped, BoundsShrinkToTheClipAndTransformsApply) {
   std::vector<std::unique_ptr<Solid>> clips;
-  clips.push_back(leaf(std::make_unique<Box>(Vec3(-0.5), Vec3(0.5)), Transform::translate({3, 0, 0})));
+  clips.push_back(
+      leaf(std::make_unique<Box>(Vec3(-0.5), Vec3(0.5)), Transform::translate({3, 0, 0})));
   SolidClipped s(leaf(std::make_unique<Sphere>(Vec3(0), 1.0), Transform::translate({3, 0, 0})),
                  std::move(clips));
   Bounds b = s.bounds();
@@ -57,7 +58,7 @@ TEST(SolidClipped, InvertedInADifferenceTheClipStillLimits) {
   kids.push_back(std::make_unique<SolidClipped>(leaf(std::make_unique<Sphere>(Vec3(0), 1.0)),
                                                 std::move(clips)));
   SolidCsg d(SolidCsg::Op::Difference, std::move(kids));
-  EXPECT_FALSE(d.inside({0, 0, -0.5}));  // in the clipped sphere: subtracted
+  EXPECT_FALSE(d.inside({0, 0, -0.5}));   // in the clipped sphere: subtracted
   EXPECT_TRUE(d.inside({1.5, 0, -1.5}));  // in the box, in the clip, outside the sphere
   EXPECT_FALSE(d.inside({1.5, 0, 1.5}));  // beyond the clip
   SurfaceHits hits;

@@ -35,8 +35,8 @@ void expect_flips_by(const Shape& s, unsigned seed, Side side) {
       if (h < 1e-9) continue;
       Ray ray{o, e - a};
       EXPECT_NE(side(ray.at(c[i].t - h)), side(ray.at(c[i].t + h)))
-          << "o=" << o.x << "," << o.y << "," << o.z << " d=" << (e - a).x << "," << (e - a).y << ","
-          << (e - a).z << " i=" << i << " of " << c.size() << " t=" << c[i].t;
+          << "o=" << o.x << "," << o.y << "," << o.z << " d=" << (e - a).x << "," << (e - a).y
+          << "," << (e - a).z << " i=" << i << " of " << c.size() << " t=" << c[i].t;
       ++checked;
     }
   }
@@ -112,8 +112,10 @@ TEST(Blob, CylinderIsACapsuleAndNegativeStrengthCarves) {
   EXPECT_TRUE(carved.inside({-0.5, 0, 0}));
   EXPECT_FALSE(carved.inside({0.9, 0, 0}));
   expect_field_flips(carved, 0.3, 22);
-  Blob pair({{false, {-0.5, 0, 0}, {}, 1.0, 1.0}, {false, {0.6, 0.2, 0}, {}, 0.8, 1.0},
-             {true, {0, -1, 0}, {0.3, 1, 0.2}, 0.5, 2.0}}, 0.5);
+  Blob pair({{false, {-0.5, 0, 0}, {}, 1.0, 1.0},
+             {false, {0.6, 0.2, 0}, {}, 0.8, 1.0},
+             {true, {0, -1, 0}, {0.3, 1, 0.2}, 0.5, 2.0}},
+            0.5);
   expect_field_flips(pair, 0.5, 23);
 }
 

@@ -9,8 +9,8 @@
 namespace lucent::pov {
 namespace {
 
-using test::Parsed;
 using test::parse_error;
+using test::Parsed;
 
 bool has_warning(const Parsed& p, const std::string& text) {
   for (const PovWarning& w : p.warnings)
@@ -19,8 +19,10 @@ bool has_warning(const Parsed& p, const std::string& text) {
 }
 
 TEST(PovShapes, PolygonClosesSubPolygonsAndWarnsWhenOpen) {
-  Parsed p("polygon { 10, <0,0>, <1,0>, <1,1>, <0,1>, <0,0>, <0.2,0.2>, <0.8,0.2>, <0.8,0.8>, <0.2,0.8>, <0.2,0.2> }\n"
-           "polygon { 3, <0,0,0>, <1,0,0>, <0,1,0> }");
+  Parsed p(
+      "polygon { 10, <0,0>, <1,0>, <1,1>, <0,1>, <0,0>, <0.2,0.2>, <0.8,0.2>, <0.8,0.8>, "
+      "<0.2,0.8>, <0.2,0.2> }\n"
+      "polygon { 3, <0,0,0>, <1,0,0>, <0,1,0> }");
   ASSERT_EQ(p.scene.objects.size(), 2u);
   const auto& a = std::get<PolygonDesc>(p.scene.objects[0].shape);
   EXPECT_EQ(a.points.size(), 10u);
@@ -29,11 +31,14 @@ TEST(PovShapes, PolygonClosesSubPolygonsAndWarnsWhenOpen) {
   ASSERT_EQ(b.points.size(), 4u);  // closed by the parser
   EXPECT_EQ(b.points[3], b.points[0]);
   EXPECT_TRUE(has_warning(p, "polygon not closed"));
-  EXPECT_NE(parse_error("polygon { 2, <0,0>, <1,0> }").find("at least three points"), std::string::npos);
+  EXPECT_NE(parse_error("polygon { 2, <0,0>, <1,0> }").find("at least three points"),
+            std::string::npos);
 }
 
 TEST(PovShapes, PrismKeywordsHeightsAndChecks) {
-  Parsed p("prism { conic_sweep cubic_spline 1, -0.5, 6, <0,-1>, <1,0>, <0,1>, <-1,0>, <0,-1>, <1,0> open sturm }");
+  Parsed p(
+      "prism { conic_sweep cubic_spline 1, -0.5, 6, <0,-1>, <1,0>, <0,1>, <-1,0>, <0,-1>, <1,0> "
+      "open sturm }");
   const auto& pr = std::get<PrismDesc>(p.scene.objects.at(0).shape);
   EXPECT_EQ(pr.spline, SplineKind::Cubic);
   EXPECT_TRUE(pr.conic);
@@ -47,15 +52,18 @@ TEST(PovShapes, PrismKeywordsHeightsAndChecks) {
   Parsed open_bez("prism { bezier_spline 0, 1, 4, <0,0>, <1,0>, <1,1>, <0,1> }");
   EXPECT_TRUE(open_bez.scene.objects.empty());  // not closed: POV-Ray ignores it
   EXPECT_TRUE(has_warning(open_bez, "prism not closed"));
-  EXPECT_NE(parse_error("prism { quadratic_spline 0, 1, 4, <0,0>, <1,0>, <1,1>, <0,1> }").find("at least five"),
+  EXPECT_NE(parse_error("prism { quadratic_spline 0, 1, 4, <0,0>, <1,0>, <1,1>, <0,1> }")
+                .find("at least five"),
             std::string::npos);
-  EXPECT_NE(parse_error("prism { bezier_spline 0, 1, 5, <0,0>, <1,0>, <1,1>, <0,1>, <0,0> }").find("four points"),
+  EXPECT_NE(parse_error("prism { bezier_spline 0, 1, 5, <0,0>, <1,0>, <1,1>, <0,1>, <0,0> }")
+                .find("four points"),
             std::string::npos);
 }
 
 TEST(PovShapes, LatheAndSor) {
-  Parsed p("lathe { bezier_spline 4, <0,0>, <1,0>, <1,1>, <0,1> }\n"
-           "sor { 5, <0,0>, <1,0.1>, <0.5,0.5>, <0.8,1>, <0.8,1.2> open }");
+  Parsed p(
+      "lathe { bezier_spline 4, <0,0>, <1,0>, <1,1>, <0,1> }\n"
+      "sor { 5, <0,0>, <1,0.1>, <0.5,0.5>, <0.8,1>, <0.8,1.2> open }");
   const auto& l = std::get<LatheDesc>(p.scene.objects.at(0).shape);
   EXPECT_EQ(l.spline, SplineKind::Bezier);
   EXPECT_EQ(l.points.size(), 4u);
@@ -71,9 +79,11 @@ TEST(PovShapes, LatheAndSor) {
 }
 
 TEST(PovShapes, SuperellipsoidAndBlob) {
-  Parsed p("superellipsoid { <0.25, 1.5> scale 2 }\n"
-           "blob { threshold 0.4 sphere { <1,0,0>, 2, 1.5 } sphere { 0, 1, strength -1 translate y }"
-           " cylinder { 0, <0,2,0>, 0.5, 1 pigment { rgb 1 } } component 2, 0.7, <0,0,1> sturm pigment { rgb x } }");
+  Parsed p(
+      "superellipsoid { <0.25, 1.5> scale 2 }\n"
+      "blob { threshold 0.4 sphere { <1,0,0>, 2, 1.5 } sphere { 0, 1, strength -1 translate y }"
+      " cylinder { 0, <0,2,0>, 0.5, 1 pigment { rgb 1 } } component 2, 0.7, <0,0,1> sturm pigment "
+      "{ rgb x } }");
   const auto& se = std::get<SuperellipsoidDesc>(p.scene.objects.at(0).shape);
   EXPECT_DOUBLE_EQ(se.e, 0.25);
   EXPECT_DOUBLE_EQ(se.n, 1.5);
@@ -113,8 +123,9 @@ TEST(PovShapes, BoundedByIsIgnoredUnlessClippedByBoundedBy) {
   EXPECT_TRUE(std::holds_alternative<BoxDesc>(b.scene.objects[0].clipped_by[0].shape));
   Parsed c("sphere { 0, 1 clipped_by { plane { y, 0 } } bounded_by { clipped_by } }");
   EXPECT_EQ(c.scene.objects.at(0).clipped_by.size(), 1u);
-  EXPECT_NE(parse_error("sphere { 0, 1 clipped_by { 42 } }").find("expected an object in clipped_by"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_error("sphere { 0, 1 clipped_by { 42 } }").find("expected an object in clipped_by"),
+      std::string::npos);
 }
 
 TEST(PovShapes, HeightFieldFromAGreyImage) {
@@ -137,7 +148,9 @@ TEST(PovShapes, HeightFieldFromAGreyImage) {
   EXPECT_DOUBLE_EQ(hf.water_level, 0.25);
   EXPECT_TRUE(Scene::build(p.scene));
   std::string e = parse_error("height_field { png \"no_such_heights.png\" }");
-  EXPECT_NE(e.find(":1:20: cannot find the height_field image 'no_such_heights.png'"), std::string::npos) << e;
+  EXPECT_NE(e.find(":1:20: cannot find the height_field image 'no_such_heights.png'"),
+            std::string::npos)
+      << e;
 }
 
 }  // namespace
