@@ -32,6 +32,11 @@ struct PovObject {
   std::vector<std::shared_ptr<MaterialDesc>> triangle_materials;
   bool skipped = false;  // an unsupported shape, parsed and left out
   bool textured = false;  // a texture, pigment, normal, finish or material was given
+  // clipped_by and bounded_by objects, placed in the object's parent frame
+  // (later transforms of the object move them too). bounded_by is kept only
+  // for clipped_by { bounded_by }: otherwise POV-Ray uses it to speed up.
+  std::vector<PovObject> clip;
+  std::vector<PovObject> bound;
 };
 
 struct Value;
