@@ -34,6 +34,8 @@ const char* kRenderUsage =
     "  --aa-threshold T      adaptive threshold, as POV-Ray +A<T> (default 0.3)\n"
     "  --aa-depth D          adaptive depth, as POV-Ray +R<D> (default 3)\n"
     "  --jitter              jitter adaptive samples (POV-Ray +J)\n"
+    "  --jitter-amount A     jitter amount, as POV-Ray +J<A> (default 1)\n"
+    "  --aa-gamma G          gamma of the adaptive colour test, as POV-Ray +AG<G> (default 2.5)\n"
     "  --spp N               N stratified samples per pixel (implies --aa stratified)\n"
     "  --max-depth N         override the scene's max_trace_level\n"
     "  --threads N           worker threads (default: all cores)\n"
@@ -42,6 +44,10 @@ const char* kRenderUsage =
     "  --stats-json FILE     write the statistics as JSON\n"
     "  --quiet               no progress and no statistics on stdout\n"
     "  --declare NAME=VALUE  declare NAME before a .pov scene is read (POV-Ray Declare=)\n"
+    "  --clock T             the scene's clock value for a still image (POV-Ray +K<T>)\n"
+    "  --frame N --frames I:F --clock-range A:B\n"
+    "                        frame N of an animation of frames I..F with clock A..B: sets\n"
+    "                        clock, clock_delta, clock_on, frame_number, ... as POV-Ray does\n"
     "  -L PATH               also search PATH for #include files\n"
     "  --strict              unsupported POV-Ray features are errors, not warnings\n"
     "  --list-builtins       list the built-in scenes\n";
@@ -122,10 +128,43 @@ nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o) {
           {"mrays_per_second", s.mrays_per_second()}};
 }
 
+// "A:B" for --frames (integers) and --clock-range.
+std::pair<double, double> range(OptionParser& p, bool integers) {
+  std::string option = p.arg();
+  std::string text = p.value();
+  size_t colon = text.find(':');
+  char* end1 = nullptr;
+  char* end2 = nullptr;
+  double a = colon == std::string::npos ? 0.0 : std::strtod(text.substr(0, colon).c_str(), &end1);
+  double b = colon == std::string::npos ? 0.0 : std::strtod(text.c_str() + colon + 1, &end2);
+  bool ok = colon != std::string::npos && colon > 0 && end1 && *end1 == '\0' && end2 && *end2 == '\0' &&
+            std::isfinite(a) && std::isfinite(b);
+  if (ok && integers) ok = a == std::floor(a) && b == std::floor(b);
+  if (!ok) p.fail(option + " takes " + (integers ? "FIRST:LAST frames" : "START:END") + ", not '" + text + "'");
+  return {a, b};
+}
+
+// POV-Ray's frame arithmetic (source/frontend/animationprocessing.cpp): the
+// clock of frame N and the values declared for the scene.
+void set_animation(PovOptions& pov, int frame, std::pair<double, double> frames,
+                   std::pair<double, double> clocks) {
+  pov.clock_on = true;
+  pov.initial_frame = frames.first;
+  pov.final_frame = frames.second;
+  pov.initial_clock = clocks.first;
+  pov.final_clock = clocks.second;
+  pov.frame_number = frame;
+  double span = frames.second - frames.first;
+  pov.clock_delta = span != 0.0 ? (clocks.second - clocks.first) / span : 0.0;
+  pov.clock = clocks.first + pov.clock_delta * (frame - frames.first);
+}
+
 RenderOptions parse(const Args& args, bool& list_only, bool& help) {
   RenderOptions o;
   AaSettings& aa = o.settings.aa;
   OptionParser p("lucent render", args);
+  std::optional<int> frame;
+  std::optional<std::pair<double, double>> frames, clocks;
   while (p.next()) {
     const std::string& a = p.arg();
     if (a == "--help" || a == "-h") help = true;
@@ -144,6 +183,12 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
     } else if (a == "--aa-threshold") aa.threshold = p.double_value(0.0, 3.0);
     else if (a == "--aa-depth") aa.depth = p.int_value(1, 9);
     else if (a == "--jitter") aa.jitter = true;
+    else if (a == "--jitter-amount") aa.jitter_amount = p.double_value(0.0, 1.0);
+    else if (a == "--aa-gamma") aa.gamma = p.double_value(0.0, 100.0);
+    else if (a == "--clock") o.pov.clock = p.double_value(-1e300, 1e300);
+    else if (a == "--frame") frame = p.int_value(-1000000000, 1000000000);
+    else if (a == "--frames") frames = range(p, true);
+    else if (a == "--clock-range") clocks = range(p, false);
     else if (a == "--spp") {
       aa.spp = p.int_value(1, 65536);
       aa.mode = AaSettings::Mode::Stratified;
@@ -166,6 +211,12 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
     else if (o.scene.empty()) o.scene = a;
     else p.fail("more than one scene given ('" + o.scene + "' and '" + a + "')");
   }
+  if (frame || frames || clocks) {
+    if (!frame || !frames) p.fail("--frame and --frames go together (and optionally --clock-range)");
+    set_animation(o.pov, *frame, *frames, clocks.value_or(std::pair<double, double>(0.0, 1.0)));
+  }
+  o.pov.image_width = o.settings.width;
+  o.pov.image_height = o.settings.height;
   return o;
 }
 

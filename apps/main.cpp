@@ -15,8 +15,11 @@ void print_usage() {
   std::fputs(
       "usage: lucent <command> [options]\n"
       "  render SCENE -o OUT.png [options]   render a scene (SCENE may be --demo or --builtin NAME)\n"
-      "  SCENE.pov [+W.. +H.. +A[t] -J …]   render with POV-Ray's switches (+I +O +W +H +A -A +AM1\n"
-      "                                      +R +J -J +L +WT +FN[16] +FE Declare=N=V)\n"
+      "  SCENE.pov|FILE.ini[SECTION] [+W.. +H.. +A[t] -J Key=Value …]\n"
+      "                                      render as povray would: its switches (+I +O +W +H +A\n"
+      "                                      +AM +R +J +L +WT +FN[16] +FE +K +KI +KF +KFI +KFF +SF\n"
+      "                                      +Q), INI files and INI options (Width=, Declare=, ...);\n"
+      "                                      later ones win\n"
       "  diff A B [--json] [--heatmap OUT.png] [--fail-psnr DB] [--fail-fraction F --fail-threshold T]\n"
       "                                      compare two images\n"
       "Run 'lucent <command> --help' for a command's options.\n",

@@ -21,8 +21,13 @@ std::string source_line(const std::string& file, int line) {
 
 std::string format_pov_diagnostic(const SourceLoc& loc, const std::string& message,
                                   const std::string& severity) {
+  // A message may carry its call chain ("\n  in macro ...") after its first
+  // line; it goes after the source line and caret.
+  size_t nl = message.find('\n');
+  std::string first = message.substr(0, nl);
+  std::string chain = nl == std::string::npos ? std::string() : message.substr(nl) + "\n";
   std::string out = loc.known() ? loc.str() + ": " : std::string();
-  out += severity + ": " + message + "\n";
+  out += severity + ": " + first + "\n";
   std::string text = source_line(loc.file, loc.line);
   if (!text.empty()) {
     out += text + "\n";
@@ -31,6 +36,7 @@ std::string format_pov_diagnostic(const SourceLoc& loc, const std::string& messa
       pad += text[size_t(i - 1)] == '\t' ? '\t' : ' ';
     out += pad + "^\n";
   }
+  if (!chain.empty()) out += chain.substr(1);
   return out;
 }
 

@@ -193,8 +193,9 @@ void Parser::directive_end(const Token& t) {
   Control c = controls_.back();
   auto count = [&](const TokenList* list) {
     long& n = loop_counts_[{list, c.loop_pos}];
-    if (++n > kMaxLoopIterations)
-      fail(c.loc, "loop ran more than " + std::to_string(kMaxLoopIterations) + " times");
+    if (++n > opts_.max_loop_iterations)
+      fail(c.loc, "loop ran more than " + std::to_string(opts_.max_loop_iterations) +
+                      " times (PovOptions::max_loop_iterations)");
   };
   Source& s = sources_.back();
   switch (c.kind) {

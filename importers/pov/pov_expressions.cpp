@@ -80,7 +80,9 @@ Vec3 Parser::parse_vector() {
 bool Parser::starts_float(const Token& t) const {
   if (t.kind == TokenKind::Number || t.sym("(") || t.sym("-") || t.sym("+") || t.sym("!")) return true;
   if (t.kind != TokenKind::Ident) return false;
-  static const std::set<std::string> k = {"on", "off", "true", "false", "yes", "no", "pi", "clock",
+  static const std::set<std::string> k = {"on", "off", "true", "false", "yes", "no", "pi", "clock", "clock_delta", "clock_on",
+                                          "frame_number", "initial_clock", "final_clock", "initial_frame",
+                                          "final_frame", "image_width", "image_height",
                                           "abs", "int", "min", "max", "sqrt", "pow", "select", "mod",
                                           "div", "rand", "floor", "ceil", "sin", "cos", "version"};
   if (k.count(t.text)) return true;
@@ -303,11 +305,16 @@ Value Parser::parse_primary() {
   if (s == "true" || s == "yes" || s == "on") return Value::number(1.0);
   if (s == "false" || s == "no" || s == "off") return Value::number(0.0);
   if (s == "clock") return Value::number(opts_.clock);
-  if (s == "clock_delta" || s == "initial_frame" || s == "final_frame") return Value::number(s == "clock_delta" ? 0.0 : 1.0);
-  if (s == "initial_clock" || s == "final_clock" || s == "clock_on" || s == "frame_number") return Value::number(0.0);
+  if (s == "clock_delta") return Value::number(opts_.clock_delta);
+  if (s == "clock_on") return Value::number(opts_.clock_on ? 1.0 : 0.0);
+  if (s == "frame_number") return Value::number(opts_.frame_number);
+  if (s == "initial_frame") return Value::number(opts_.initial_frame);
+  if (s == "final_frame") return Value::number(opts_.final_frame);
+  if (s == "initial_clock") return Value::number(opts_.initial_clock);
+  if (s == "final_clock") return Value::number(opts_.final_clock);
   if (s == "version") return Value::number(version_);
-  if (s == "image_width") return Value::number(320.0);
-  if (s == "image_height") return Value::number(240.0);
+  if (s == "image_width") return Value::number(double(opts_.image_width));
+  if (s == "image_height") return Value::number(double(opts_.image_height));
   if (s == "trace" || s == "min_extent" || s == "max_extent" || s == "inside" || s == "vturbulence") {
     // Functions of objects and noise: parsed, warned about, and answered with zero.
     expect_sym("(", ("after " + s).c_str());
@@ -434,14 +441,19 @@ Value Parser::parse_array_decl(const SourceLoc& loc) {
     next();
     double n = parse_float();
     expect_sym("]");
-    if (n < 1 || n > 1e7) fail(loc, "array size must be between 1 and 10,000,000");
+    if (!(n >= 1) || n > double(opts_.max_array_elements))
+      fail(loc, "array size must be between 1 and " + std::to_string(opts_.max_array_elements) +
+                    " (PovOptions::max_array_elements), not " + std::to_string(long(n)));
     arr->dims.push_back(int(n));
   }
   if (arr->dims.empty()) fail(loc, "array needs a size, as array[N]");
-  size_t total = 1;
-  for (int d : arr->dims) total *= size_t(d);
-  if (total > 10000000) fail(loc, "array too large");
-  arr->items.resize(total);
+  double total = 1;
+  for (int d : arr->dims) total *= double(d);
+  if (total > double(opts_.max_array_elements))
+    fail(loc, "array of " + std::to_string(uint64_t(total)) + " elements is larger than " +
+                  std::to_string(opts_.max_array_elements) + " (PovOptions::max_array_elements)");
+  account(uint64_t(total) * (sizeof(std::shared_ptr<Value>) + sizeof(Value)), loc);
+  arr->items.resize(size_t(total));
   if (peek_raw().sym("{")) {
     // Nested braces per dimension; elements fill in row-major order.
     size_t filled = 0;

@@ -34,11 +34,14 @@
 // normals, unsupported patterns and shapes, ...) give one warning per feature
 // and kind of statement; with PovOptions::strict they are errors instead.
 //
-// Limits, so that bad input cannot hang or crash the parser: 32 nested
-// include files, 200 nested macro calls, 1,000,000 iterations per loop,
-// 400 nested expressions or blocks, 50,000,000 tokens read in all.
+// Limits, so that bad input cannot hang or crash the parser (PovOptions, with
+// these defaults): 32 nested include files, 200 nested macro calls,
+// 1,000,000 iterations per loop, 10,000,000 elements per array, 50,000,000
+// tokens read in all, about 4 GiB of scene data (arrays, objects, meshes);
+// and 400 nested expressions or blocks (fixed: it guards the C++ stack).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
@@ -64,7 +67,23 @@ struct PovOptions {
   // NAME=VALUE pairs declared before the scene is read (POV-Ray's Declare=).
   // VALUE is a float, or a string when it is not a number.
   std::vector<std::pair<std::string, std::string>> declares;
+  // The animation values the scene sees, as POV-Ray declares them: for a
+  // still image clock is Clock= (+K) and the others are 0 (clock_on false);
+  // for frame N of an animation they follow POV-Ray's frame arithmetic.
   double clock = 0.0;
+  double clock_delta = 0.0;
+  bool clock_on = false;
+  double frame_number = 0.0, initial_frame = 0.0, final_frame = 0.0;
+  double initial_clock = 0.0, final_clock = 0.0;
+  // image_width and image_height as the scene sees them (the render's size).
+  int image_width = 320, image_height = 240;
+  // Limits (see the top of this file); each error names its option.
+  int max_include_depth = 32;
+  int max_macro_depth = 200;
+  long max_loop_iterations = 1000000;
+  long max_array_elements = 10000000;
+  uint64_t max_tokens = 50000000;
+  uint64_t max_scene_bytes = uint64_t(4) << 30;
   // Unsupported features become errors instead of warnings.
   bool strict = false;
   // Receives warnings and #debug/#warning text; null: printed to stderr.

@@ -71,6 +71,7 @@ PovObject Parser::parse_object(const Token& kw) {
   PovObject o;
   o.desc.loc = kw.loc;
   o.desc.name = kw.text;
+  account(sizeof(PovObject) + sizeof(MaterialDesc), kw.loc);
   const std::string& k = kw.text;
   if (unsupported_shapes().count(k)) {
     unsupported(kw.loc, "shape '" + k + "'");
@@ -151,10 +152,13 @@ PovObject Parser::parse_object(const Token& kw) {
       t.n[i] = unit_or(parse_vector(), Vec3(0, 1, 0));
     }
     o.desc.shape = t;
-  } else if (k == "mesh") {
-    parse_mesh_body(o);
-  } else if (k == "mesh2") {
-    parse_mesh2_body(o);
+  } else if (k == "mesh" || k == "mesh2") {
+    if (k == "mesh") parse_mesh_body(o);
+    else parse_mesh2_body(o);
+    if (o.mesh)
+      account(o.mesh->positions.size() * sizeof(Vec3) * 2 + o.mesh->indices.size() * sizeof(uint32_t) * 2 +
+                  o.mesh->uvs.size() * sizeof(Vec2),
+              kw.loc);
   } else if (k == "union" || k == "merge" || k == "intersection" || k == "difference") {
     CsgDesc c;
     c.op = k == "union"          ? CsgDesc::Op::Union

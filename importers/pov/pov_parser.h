@@ -19,11 +19,7 @@
 
 namespace lucent::pov {
 
-inline constexpr int kMaxIncludeDepth = 32;
-inline constexpr int kMaxMacroDepth = 200;
-inline constexpr long kMaxLoopIterations = 1000000;
 inline constexpr int kMaxNesting = 400;
-inline constexpr uint64_t kMaxTokens = 50000000;
 
 class Parser {
  public:
@@ -91,6 +87,9 @@ class Parser {
     bool macro = false;
     bool pops_scope = false;
     std::string file;  // for #include searches
+    // For error messages: "macro Foo called from" / "file b.inc included from" `from`.
+    std::string what;
+    SourceLoc from;
   };
   struct Control {
     enum class Kind { If, While, For, Switch };
@@ -105,9 +104,16 @@ class Parser {
 
   Token raw_next();  // the next token of the innermost source, popping finished ones
   void push_file(const std::string& path, const SourceLoc& from);
-  void push_text(const std::string& text, const std::string& name);
+  void push_text(const std::string& text, const std::string& name, const SourceLoc& from = {});
   std::string resolve_include(const std::string& name, const SourceLoc& loc) const;
   void pop_source();
+  // Counts `bytes` of scene data against PovOptions::max_scene_bytes.
+  void account(uint64_t bytes, const SourceLoc& loc);
+  // "\n  in macro Foo called from a.pov:12:3" lines, innermost first, for the
+  // sources open now (and `extra`, a source being opened, when given).
+  std::string call_chain(const Source* extra = nullptr) const;
+  // `e` with `chain` appended to its message (the location kept).
+  static Error with_chain(const Error& e, const std::string& chain);
   void rewind_pushback();  // tokens read ahead go back to their source
   Token skip_inactive(const SourceLoc& from, bool stop_at_else, bool stop_at_case);
   void call_macro(const MacroDef& m, const SourceLoc& loc);
@@ -169,8 +175,10 @@ class Parser {
   std::set<std::string> warned_;
   std::vector<uint32_t> rand_streams_;
   int macro_depth_ = 0;
+  bool chain_added_ = false;
   int nesting_ = 0;
   uint64_t tokens_read_ = 0;
+  uint64_t scene_bytes_ = 0;  // scene data held (arrays, objects, meshes), roughly
   Token last_;  // the last token read (for end-of-input errors)
 
   SceneDesc scene_;

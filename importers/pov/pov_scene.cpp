@@ -351,10 +351,17 @@ SceneDesc Parser::parse_text(const std::string& text, const std::string& name) {
     declare(key, number ? Value::number(x) : Value::string(value), false, SourceLoc{"<declare>", 0, 0});
   }
   push_text(text, name);
-  for (;;) {
-    Token t = next();
-    if (t.kind == TokenKind::End) break;
-    parse_statement(t);
+  try {
+    for (;;) {
+      Token t = next();
+      if (t.kind == TokenKind::End) break;
+      parse_statement(t);
+    }
+  } catch (const Error& e) {
+    // Name the macro calls and #includes that led to the error.
+    if (chain_added_ || sources_.size() < 2) throw;
+    chain_added_ = true;
+    throw with_chain(e, call_chain());
   }
   return finish_scene();
 }

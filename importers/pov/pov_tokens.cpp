@@ -67,11 +67,22 @@ void Parser::unsupported(const SourceLoc& loc, const std::string& feature) {
 
 // ---- sources -------------------------------------------------------------
 
-void Parser::push_text(const std::string& text, const std::string& name) {
-  if (sources_.size() >= size_t(kMaxIncludeDepth) + size_t(macro_depth_))
-    fail(last_.loc, "include files nested too deep (more than " + std::to_string(kMaxIncludeDepth) + ")");
+void Parser::push_text(const std::string& text, const std::string& name, const SourceLoc& from) {
+  if (sources_.size() >= size_t(opts_.max_include_depth) + size_t(macro_depth_))
+    fail(from.known() ? from : last_.loc,
+         "include files nested too deep (more than " + std::to_string(opts_.max_include_depth) +
+             "; PovOptions::max_include_depth)");
   Source s;
-  s.tokens = lex_pov(text, name);
+  s.file = name;
+  s.from = from;
+  s.what = "file " + name + " included from";
+  try {
+    s.tokens = lex_pov(text, name);
+  } catch (const Error& e) {
+    if (sources_.empty()) throw;
+    chain_added_ = true;
+    throw with_chain(e, call_chain(&s));
+  }
   s.end = s.tokens->size() - 1;  // before the End token
   s.file = name;
   s.pops_scope = !sources_.empty();
@@ -87,7 +98,31 @@ void Parser::push_file(const std::string& path, const SourceLoc& from) {
   if (!in) fail(from, "cannot open '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
-  push_text(ss.str(), path);
+  push_text(ss.str(), path, from);
+}
+
+void Parser::account(uint64_t bytes, const SourceLoc& loc) {
+  scene_bytes_ += bytes;
+  if (scene_bytes_ > opts_.max_scene_bytes)
+    fail(loc, "the scene needs more than " + std::to_string(opts_.max_scene_bytes >> 20) +
+                  " MiB (PovOptions::max_scene_bytes)");
+}
+
+Error Parser::with_chain(const Error& e, const std::string& chain) {
+  std::string message = e.what();
+  std::string prefix = e.loc().known() ? e.loc().str() + ": " : std::string();
+  if (!prefix.empty() && message.compare(0, prefix.size(), prefix) == 0) message = message.substr(prefix.size());
+  return e.loc().known() ? Error(e.loc(), message + chain) : Error(message + chain);
+}
+
+std::string Parser::call_chain(const Source* extra) const {
+  std::string out;
+  auto add = [&out](const Source& s) {
+    if (!s.what.empty()) out += "\n  in " + s.what + " " + s.from.str();
+  };
+  if (extra) add(*extra);
+  for (size_t i = sources_.size(); i-- > 1;) add(sources_[i]);
+  return out;
 }
 
 std::string Parser::resolve_include(const std::string& name, const SourceLoc& loc) const {
@@ -144,7 +179,9 @@ Token Parser::raw_next() {
   while (!sources_.empty()) {
     Source& s = sources_.back();
     if (s.pos < s.end) {
-      if (++tokens_read_ > kMaxTokens) fail((*s.tokens)[s.pos].loc, "too many tokens read (a runaway loop?)");
+      if (++tokens_read_ > opts_.max_tokens)
+        fail((*s.tokens)[s.pos].loc, "more than " + std::to_string(opts_.max_tokens) +
+                                         " tokens read (a runaway loop? PovOptions::max_tokens)");
       last_ = (*s.tokens)[s.pos++];
       return last_;
     }
@@ -273,8 +310,9 @@ Token Parser::skip_inactive(const SourceLoc& from, bool stop_at_else, bool stop_
 }
 
 void Parser::call_macro(const MacroDef& m, const SourceLoc& loc) {
-  if (macro_depth_ >= kMaxMacroDepth)
-    fail(loc, "macro calls nested too deep (more than " + std::to_string(kMaxMacroDepth) + ")");
+  if (macro_depth_ >= opts_.max_macro_depth)
+    fail(loc, "macro calls nested too deep (more than " + std::to_string(opts_.max_macro_depth) +
+                  "; runaway recursion? PovOptions::max_macro_depth)");
   Token open = next();
   if (!open.sym("(")) fail(open.loc, "expected '(' after macro name " + m.name);
   std::map<std::string, Value> locals;
@@ -307,6 +345,8 @@ void Parser::call_macro(const MacroDef& m, const SourceLoc& loc) {
   s.macro = true;
   s.pops_scope = true;
   s.file = m.loc.file;
+  s.what = "macro " + m.name + " called from";
+  s.from = loc;
   scopes_.push_back(std::move(locals));
   scope_refs_.push_back(std::move(refs));
   sources_.push_back(std::move(s));

@@ -47,7 +47,7 @@ TEST_F(PovSwitches, DefaultOutputIsTheScenesNameAndDeclaresWork) {
 }
 
 TEST_F(PovSwitches, UnknownSwitchesAreRefused) {
-  EXPECT_EQ(run(test::shell_quote(kLucent), test::shell_quote(kScenes + "/object_flags.pov") + " +AM2"), 2);
+  EXPECT_EQ(run(test::shell_quote(kLucent), test::shell_quote(kScenes + "/object_flags.pov") + " +AM3"), 2);
   EXPECT_EQ(run(test::shell_quote(kLucent), test::shell_quote(kScenes + "/object_flags.pov") + " +Zfoo"), 2);
   EXPECT_EQ(run(test::shell_quote(kLucent), "+W10 +H10"), 2);  // no scene
   EXPECT_TRUE(dir_.entries() == (std::vector<std::string>{"err.txt", "out.txt"}));
