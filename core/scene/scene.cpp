@@ -47,4 +47,15 @@ bool Scene::inside_object(int object, const Vec3& p) const {
   return solid && solid->inside(p);
 }
 
+Bounds Scene::object_bounds(int object) const {
+  const auto& solid = solids_[size_t(object)];
+  if (solid) return solid->bounds();
+  Bounds b;
+  for (const Instance& in : instances_) {
+    if (in.object != object) continue;
+    for (const Vec3& p : meshes_[size_t(in.mesh)].positions) b.extend(in.to_world.point(p));
+  }
+  return b;
+}
+
 }  // namespace lucent

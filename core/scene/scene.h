@@ -50,6 +50,8 @@ class Scene {
   bool all_opaque() const { return all_opaque_; }
   // True when p is inside the solid of object `object` (false for meshes).
   bool inside_object(int object, const Vec3& p) const;
+  // World bounds of object `object` (infinite for unbounded solids).
+  Bounds object_bounds(int object) const;
 
   const CameraDesc& camera() const { return camera_; }
   const GlobalSettings& globals() const { return globals_; }

@@ -308,9 +308,16 @@ void Parser::directive_macro(const Token& t) {
   Token p = raw_next();
   if (!p.sym(")")) {
     for (;;) {
-      if (p.ident("optional")) p = raw_next();
+      bool optional = false;
+      if (p.ident("optional")) {
+        optional = true;
+        p = raw_next();
+      }
       if (p.kind != TokenKind::Ident) fail(p.loc, "expected a parameter name");
+      for (const std::string& q : m->params)
+        if (q == p.text) fail(p.loc, "macro " + name.text + " has two parameters named '" + p.text + "'");
       m->params.push_back(p.text);
+      m->optional.push_back(optional);
       p = raw_next();
       if (p.sym(")")) break;
       if (p.kind == TokenKind::Ident) continue;  // POV-Ray lets the comma be left out

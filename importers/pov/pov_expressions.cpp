@@ -87,7 +87,8 @@ bool Parser::starts_float(const Token& t) const {
                                           "div", "rand", "floor", "ceil", "sin", "cos", "version"};
   if (k.count(t.text)) return true;
   const Value* v = lookup(t.text);
-  return v && (v->kind == Value::Kind::Float || v->kind == Value::Kind::Macro);
+  return v && (v->kind == Value::Kind::Float || v->kind == Value::Kind::Macro ||
+               v->kind == Value::Kind::Function);
 }
 
 bool Parser::parse_bool_optional(bool dflt) {
@@ -315,18 +316,8 @@ Value Parser::parse_primary() {
   if (s == "version") return Value::number(version_);
   if (s == "image_width") return Value::number(double(opts_.image_width));
   if (s == "image_height") return Value::number(double(opts_.image_height));
-  if (s == "trace" || s == "min_extent" || s == "max_extent" || s == "inside" || s == "vturbulence") {
-    // Functions of objects and noise: parsed, warned about, and answered with zero.
-    expect_sym("(", ("after " + s).c_str());
-    for (int depth = 1; depth > 0;) {
-      Token a = next();
-      if (a.kind == TokenKind::End) fail(t.loc, s + "( is not closed");
-      if (a.sym("(")) ++depth;
-      if (a.sym(")")) --depth;
-    }
-    unsupported(t.loc, s + "()");
-    return s == "inside" ? Value::number(0.0) : Value::vector(Vec3(0.0));
-  }
+  Value q;
+  if (try_object_query(t, q)) return q;
   Value f;
   if (try_function(t, f)) return f;
   return parse_identifier_value(t);
@@ -340,16 +331,12 @@ Value Parser::parse_identifier_value(const Token& t) {
   }
   Value v = *found;
   if (v.kind == Value::Kind::Function) {
-    if (peek_raw().sym("(")) {
-      next();
-      if (!accept_sym(")")) {
-        do parse_expression();
-        while (accept_sym(","));
-        expect_sym(")", "after the function arguments");
-      }
-    }
-    unsupported(t.loc, "user-defined functions");
-    return Value::number(0.0);
+    if (!peek_raw().sym("(")) return v;  // the function itself (passed to a macro, say)
+    return call_function(t, *v.function);
+  }
+  if (v.kind == Value::Kind::Spline) {
+    if (!peek_raw().sym("(")) return v;
+    return call_spline(t, *v.spline);
   }
   while (v.kind == Value::Kind::Array && peek_raw().sym("[")) {
     std::vector<int> index;

@@ -19,6 +19,8 @@
 
 namespace lucent::pov {
 
+struct ObjectProbe;  // pov_object_queries.cpp
+
 inline constexpr int kMaxNesting = 400;
 
 class Parser {
@@ -26,6 +28,11 @@ class Parser {
   explicit Parser(const PovOptions& opts);
   SceneDesc parse_file(const std::string& path);
   SceneDesc parse_text(const std::string& text, const std::string& name);
+
+  struct FnScope {
+    std::vector<std::string> vars;  // frame slots by name: parameters, then sum()/prod() variables
+    int frame_size = 0;
+  };
 
   // ---- token stream (pov_tokens.cpp) ----
   Token next();  // the next token after directives and macro calls
@@ -147,6 +154,23 @@ class Parser {
   Value parse_identifier_value(const Token& t);
   Value parse_array_decl(const SourceLoc& loc);
   bool try_function(const Token& t, Value& out);
+  // ---- user functions and splines (pov_function_parse.cpp) ----
+  Value parse_function_decl(const Token& kw);
+  FnNode parse_fn_expr(FnScope& sc);
+  FnNode parse_fn_or(FnScope& sc);
+  FnNode parse_fn_and(FnScope& sc);
+  FnNode parse_fn_relation(FnScope& sc);
+  FnNode parse_fn_sum(FnScope& sc);
+  FnNode parse_fn_product(FnScope& sc);
+  FnNode parse_fn_unary(FnScope& sc);
+  FnNode parse_fn_primary(FnScope& sc);
+  Value call_function(const Token& name, const FunctionDef& f);
+  Value parse_spline_decl(const Token& kw);
+  Value call_spline(const Token& name, const SplineDef& s);
+  // ---- object queries (pov_object_queries.cpp) ----
+  // trace(), inside(), min_extent(), max_extent(), vturbulence().
+  bool try_object_query(const Token& t, Value& out);
+  const ObjectProbe& probe_for(const std::shared_ptr<const PovObject>& o, const SourceLoc& loc);
   Value numeric(const Value& v, const SourceLoc& loc) const;
   Value to_string_value(const Value& v, const SourceLoc& loc) const;
   double next_rand(int stream, const SourceLoc& loc);
@@ -161,7 +185,7 @@ class Parser {
   void parse_mesh2_body(PovObject& o);
   void apply_transform(PovObject& o, const Transform& t);
   MaterialDesc& material_of(PovObject& o);
-  ObjectDesc flatten(const PovObject& o, std::map<const MeshDesc*, int>& meshes);
+  ObjectDesc flatten(const PovObject& o, std::map<const MeshDesc*, int>& meshes, SceneDesc& into);
   SceneDesc finish_scene();
 
   PovOptions opts_;
@@ -172,6 +196,8 @@ class Parser {
   // Per scope: macro parameters passed a bare identifier, by reference (name -> caller's name).
   std::vector<std::map<std::string, std::string>> scope_refs_;
   std::map<std::pair<const TokenList*, size_t>, long> loop_counts_;
+  // Render-ready copies of objects that trace()/inside() asked about.
+  std::map<const PovObject*, std::pair<std::shared_ptr<const PovObject>, std::shared_ptr<ObjectProbe>>> probes_;
   std::set<std::string> warned_;
   std::vector<uint32_t> rand_streams_;
   int macro_depth_ = 0;

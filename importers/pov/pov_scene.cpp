@@ -64,23 +64,10 @@ Value Parser::parse_rvalue() {
     v = parse_array_decl(t.loc);
   } else if (k == "function") {
     next();
-    unsupported(t.loc, "user-defined functions");
-    if (accept_sym("(")) {
-      int depth = 1;
-      while (depth > 0) {
-        Token a = next();
-        if (a.kind == TokenKind::End) fail(t.loc, "function parameters not closed");
-        if (a.sym("(")) ++depth;
-        if (a.sym(")")) --depth;
-      }
-    }
-    Token open = next();
-    if (open.kind == TokenKind::Ident) {  // function { pattern ... } forms keep a braced body
-      open = next();
-    }
-    if (!open.sym("{")) fail(open.loc, "expected '{' after function");
-    skip_braced();
-    v.kind = Value::Kind::Function;
+    v = parse_function_decl(t);
+  } else if (k == "spline") {
+    next();
+    v = parse_spline_decl(t);
   } else if (k == "color_map" || k == "colour_map") {
     next();
     auto holder = std::make_shared<PigmentDesc>();
@@ -89,7 +76,7 @@ Value Parser::parse_rvalue() {
     v.pigment = holder;
   } else if (k == "normal" || k == "pigment_map" ||
              k == "normal_map" || k == "slope_map" || k == "texture_map" || k == "density_map" ||
-             k == "density" || k == "media" || k == "spline" || k == "fog" || k == "rainbow" ||
+             k == "density" || k == "media" || k == "fog" || k == "rainbow" ||
              k == "sky_sphere" || k == "photons" || k == "radiosity" || k == "material_map") {
     next();
     unsupported(t.loc, "declared " + k);
@@ -287,9 +274,9 @@ void Parser::parse_statement(const Token& t) {
   }
 }
 
-ObjectDesc Parser::flatten(const PovObject& o, std::map<const MeshDesc*, int>& meshes) {
+ObjectDesc Parser::flatten(const PovObject& o, std::map<const MeshDesc*, int>& meshes, SceneDesc& into) {
   ObjectDesc d = o.desc;
-  d.material = o.material ? scene_.add_material(*o.material) : -1;
+  d.material = o.material ? into.add_material(*o.material) : -1;
   if (o.mesh) {
     auto it = meshes.find(o.mesh.get());
     int index;
@@ -312,12 +299,12 @@ ObjectDesc Parser::flatten(const PovObject& o, std::map<const MeshDesc*, int>& m
           if (fresh) {
             MaterialDesc with_interior = *tm;
             with_interior.interior = interior;
-            at->second = scene_.add_material(std::move(with_interior));
+            at->second = into.add_material(std::move(with_interior));
           }
           m.triangle_materials.push_back(at->second);
         }
-      scene_.meshes.push_back(std::move(m));
-      index = int(scene_.meshes.size()) - 1;
+      into.meshes.push_back(std::move(m));
+      index = int(into.meshes.size()) - 1;
       meshes[o.mesh.get()] = index;
     } else {
       index = it->second;
@@ -325,7 +312,7 @@ ObjectDesc Parser::flatten(const PovObject& o, std::map<const MeshDesc*, int>& m
     d.shape = MeshRefDesc{index};
   } else if (auto* csg = std::get_if<CsgDesc>(&d.shape)) {
     csg->children.clear();
-    for (const PovObject& c : o.children) csg->children.push_back(flatten(c, meshes));
+    for (const PovObject& c : o.children) csg->children.push_back(flatten(c, meshes, into));
   }
   return d;
 }
@@ -334,7 +321,7 @@ SceneDesc Parser::finish_scene() {
   if (!camera_seen_) scene_.camera = resolve_pov_camera(PovCameraParams{});
   scene_.default_material = default_material_;
   std::map<const MeshDesc*, int> meshes;
-  for (const PovObject& o : objects_) scene_.objects.push_back(flatten(o, meshes));
+  for (const PovObject& o : objects_) scene_.objects.push_back(flatten(o, meshes, scene_));
   if (number_of_waves_ != 10) {
     for (MaterialDesc& m : scene_.materials) set_number_of_waves(m, number_of_waves_);
     set_number_of_waves(scene_.default_material, number_of_waves_);

@@ -38,6 +38,7 @@ const char* kind_name(Value::Kind k) {
     case Value::Kind::Transform: return "transform";
     case Value::Kind::Function: return "function";
     case Value::Kind::ColorMap: return "color_map";
+    case Value::Kind::Spline: return "spline";
   }
   return "value";
 }
@@ -317,25 +318,37 @@ void Parser::call_macro(const MacroDef& m, const SourceLoc& loc) {
   if (!open.sym("(")) fail(open.loc, "expected '(' after macro name " + m.name);
   std::map<std::string, Value> locals;
   std::map<std::string, std::string> refs;
+  auto is_optional = [&](size_t k) { return k < m.optional.size() && m.optional[k]; };
   size_t i = 0;
   if (!accept_sym(")")) {
-    do {
+    for (;;) {
       Token at = peek();
-      Value v = parse_rvalue();
-      // A bare identifier is passed by reference: #declare of the parameter
-      // inside the macro changes the caller's identifier (POV-Ray semantics).
-      bool bare = at.kind == TokenKind::Ident && lookup(at.text) && last_.loc.line == at.loc.line &&
-                  last_.loc.column == at.loc.column && last_.loc.file == at.loc.file;
-      if (bare && i < m.params.size()) refs[m.params[i]] = at.text;
       if (i >= m.params.size())
-        fail(loc, "too many arguments for macro " + m.name + " (takes " + std::to_string(m.params.size()) + ")");
-      locals[m.params[i++]] = v;
-    } while (accept_sym(","));
-    expect_sym(")", "after the macro arguments");
+        fail(at.loc, "too many arguments for macro " + m.name + " (takes " + std::to_string(m.params.size()) + ")");
+      if (at.sym(",") || at.sym(")")) {
+        // Left out: allowed for an `optional` parameter, which stays undefined.
+        if (!is_optional(i))
+          fail(at.loc, "macro " + m.name + ": argument " + std::to_string(i + 1) + " (" + m.params[i] +
+                           ") is missing and not optional");
+      } else {
+        Value v = parse_rvalue();
+        // A bare identifier is passed by reference: #declare of the parameter
+        // inside the macro changes the caller's identifier (POV-Ray semantics).
+        bool bare = at.kind == TokenKind::Ident && lookup(at.text) && last_.loc.line == at.loc.line &&
+                    last_.loc.column == at.loc.column && last_.loc.file == at.loc.file;
+        if (bare) refs[m.params[i]] = at.text;
+        locals[m.params[i]] = v;
+      }
+      ++i;
+      if (accept_sym(",")) continue;
+      expect_sym(")", "after the macro arguments");
+      break;
+    }
   }
-  if (i != m.params.size())
-    fail(loc, "macro " + m.name + " takes " + std::to_string(m.params.size()) + " arguments, given " +
-                  std::to_string(i));
+  for (size_t k = i; k < m.params.size(); ++k)
+    if (!is_optional(k))
+      fail(loc, "macro " + m.name + " takes " + std::to_string(m.params.size()) + " arguments, given " +
+                    std::to_string(i) + " (" + m.params[k] + " is not optional)");
   // Tokens already read ahead belong after the macro's expansion.
   rewind_pushback();
   Source s;

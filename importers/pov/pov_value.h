@@ -13,6 +13,7 @@
 
 #include "core/scene/pov_camera.h"
 #include "core/scene/scene_desc.h"
+#include "importers/pov/pov_function.h"
 #include "importers/pov/pov_lexer.h"
 
 namespace lucent::pov {
@@ -42,6 +43,7 @@ struct PovArray {
 struct MacroDef {
   std::string name;
   std::vector<std::string> params;
+  std::vector<bool> optional;  // per parameter: declared `optional` (may be left out)
   std::shared_ptr<const TokenList> tokens;
   size_t body_begin = 0, body_end = 0;  // body tokens, up to the #end
   SourceLoc loc;
@@ -50,7 +52,7 @@ struct MacroDef {
 struct Value {
   enum class Kind {
     Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior,
-    Camera, Light, Array, Macro, Transform, Function, ColorMap
+    Camera, Light, Array, Macro, Transform, Function, ColorMap, Spline
   };
   Kind kind = Kind::Float;
   int terms = 1;  // Float 1, Vector 2-5, Color 5
@@ -66,6 +68,8 @@ struct Value {
   std::shared_ptr<PovArray> array;
   std::shared_ptr<const MacroDef> macro;
   std::shared_ptr<const Transform> transform;
+  std::shared_ptr<const FunctionDef> function;
+  std::shared_ptr<const SplineDef> spline;
 
   bool numeric() const { return kind == Kind::Float || kind == Kind::Vector || kind == Kind::Color; }
   // A number, or an array of numbers (whose elements start expressions).
