@@ -119,11 +119,20 @@ void Parser::directive_declare(const Token& t, bool local) {
     eq = next();
   }
   if (!eq.sym("=")) fail(eq.loc, "expected '=' after #" + t.text + " " + name.text);
+  // #local belongs to the scope the directive is in, not to that of a macro
+  // called for the value (`#local V = Macro(...)` leaves the macro's scope
+  // open until the statement ends).
+  size_t scope = scopes_.size() - 1;
   Value v = parse_rvalue();
   // Store first, then take an optional ';' that is really next: looking past
   // the value may end a macro body (and its scope) or reach a directive.
   if (index.empty()) {
-    declare(name.text, v, local, name.loc);
+    if (local && scopes_.size() - 1 > scope) {
+      if (is_keyword(name.text)) fail(name.loc, "'" + name.text + "' is a reserved word and cannot be declared");
+      scopes_[scope][name.text] = v;
+    } else {
+      declare(name.text, v, local, name.loc);
+    }
     if (peek_raw().sym(";")) next();
     return;
   }

@@ -37,7 +37,9 @@ class Lexer {
       } else if (c == '#') {
         advance();
         while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\t')) advance();
-        if (i_ >= s_.size() || !(std::isalpha(uc(s_[i_])) || s_[i_] == '_'))
+        // A '#' alone at the end of a line is ignored, as POV-Ray does.
+        if (i_ >= s_.size() || s_[i_] == '\n' || s_[i_] == '\r') continue;
+        if (!(std::isalpha(uc(s_[i_])) || s_[i_] == '_'))
           throw Error(t.loc, "expected a directive name after '#'");
         t.kind = TokenKind::Directive;
         t.text = word();
