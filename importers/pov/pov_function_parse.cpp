@@ -58,7 +58,7 @@ Value Parser::parse_function_decl(const Token& kw) {
   if (!open.sym("{")) fail(open.loc, "expected '{' after function");
   Token first = peek();
   if (def->opaque || first.ident("pattern") || first.ident("pigment") || first.ident("spline")) {
-    unsupported(first.loc, "pattern, pigment and spline functions");
+    // Declaring one is harmless (functions.inc does); calling it warns.
     def->opaque = true;
     skip_braced();
   } else if (first.ident("internal")) {
