@@ -33,6 +33,7 @@ const char* kRenderUsage =
     "  --aa none|adaptive|stratified   antialiasing (default none: one sample per pixel centre)\n"
     "  --aa-threshold T      adaptive threshold, as POV-Ray +A<T> (default 0.3)\n"
     "  --aa-depth D          adaptive depth, as POV-Ray +R<D> (default 3)\n"
+    "  --aa-method 1|2       adaptive method, as POV-Ray +AM<n> (default 1)\n"
     "  --jitter              jitter adaptive samples (POV-Ray +J)\n"
     "  --jitter-amount A     jitter amount, as POV-Ray +J<A> (default 1)\n"
     "  --aa-gamma G          gamma of the adaptive colour test, as POV-Ray +AG<G> (default 2.5)\n"
@@ -183,6 +184,7 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
     } else if (a == "--aa-threshold") aa.threshold = p.double_value(0.0, 3.0);
     else if (a == "--aa-depth") aa.depth = p.int_value(1, 9);
     else if (a == "--jitter") aa.jitter = true;
+    else if (a == "--aa-method") aa.method = p.int_value(1, 2);
     else if (a == "--jitter-amount") aa.jitter_amount = p.double_value(0.0, 1.0);
     else if (a == "--aa-gamma") aa.gamma = p.double_value(0.0, 100.0);
     else if (a == "--clock") o.pov.clock = p.double_value(-1e300, 1e300);

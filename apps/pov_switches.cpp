@@ -188,9 +188,7 @@ Args translate_pov_switches(const Args& args) {
     result.push_back("--jitter");
     result.insert(result.end(), {"--jitter-amount", std::to_string(std::min(std::max(s.jitter_amount, 0.0), 1.0))});
   }
-  if (s.aa && s.method == 2) {
-    s.warn("AM2", "antialiasing method 2 is not implemented; Lucent uses method 1 (+AM1)");
-  }
+  if (s.aa && s.method == 2) result.insert(result.end(), {"--aa-method", "2"});
   if (s.threads) result.insert(result.end(), {"--threads", std::to_string(*s.threads)});
   for (const std::string& p : s.include_paths) result.insert(result.end(), {"-L", p});
   if (s.aa_gamma) result.insert(result.end(), {"--aa-gamma", std::to_string(*s.aa_gamma)});

@@ -1,5 +1,6 @@
 // Pixel sampling for one render block: centre samples (POV-Ray -A), POV-Ray
-// 3.7's adaptive supersampling method 1, and stratified jittered sampling.
+// 3.7's adaptive supersampling methods 1 and 2, and stratified jittered
+// sampling.
 //
 // Facts about POV-Ray 3.7 method 1 (read from its tracetask.cpp, tracepixel.cpp,
 // view.cpp and colourspace.*; written here in our own words):
@@ -51,6 +52,18 @@
 //
 // Statistics. POV-Ray's "Pixels" counts every centre trace, frame included;
 //   "Samples" counts the grid samples; "Smpls/Pxl" is Samples / Pixels.
+//
+// Method 2 (+AM2). Every pixel corner (px - 0.5, py - 0.5) is traced once per
+//   block, the block's last row and column of corners included. A pixel's
+//   square, centred on (px, py) with half-size d = 0.5, is split while levels
+//   remain (depth - 1 of them; depth 1 never splits) and any two of its four
+//   corner colours are >= threshold apart (the distance above): the midpoints
+//   of its left, top, right and bottom edges and its centre are traced, in
+//   that order, unless this pixel already has them, and the four quarters are
+//   treated alike. A square that is not split is the float average of its four
+//   corners; a split one the average of its quarters. Jitter moves each such
+//   sample (not the corners) by POV-Ray's hash jitter of its unjittered
+//   position times amount / (2^depth + 1).
 //
 // Lucent's own modes. None traces each pixel centre (x + 0.5, y + 0.5), which
 //   is exactly POV-Ray's -A. Stratified rounds spp up to n x n, puts one
@@ -219,6 +232,116 @@ class AdaptiveBlock {
   std::vector<uint8_t> marked_;
 };
 
+// One block of POV-Ray method 2. Every pixel corner is traced first (the
+// block's (w+1) x (h+1) corners, shared by neighbouring pixels); each pixel
+// then subdivides its square recursively while any two of a square's four
+// corners differ, down to depth - 1 levels, tracing the edge midpoints and
+// the centre it still lacks. Sub-samples are kept per pixel only.
+class AdaptiveBlockM2 {
+ public:
+  AdaptiveBlockM2(const AaSettings& s, const BlockRect& b, const TraceSampleFn& trace,
+                  SamplerCounts& counts)
+      : block_(b),
+        trace_(trace),
+        counts_(counts),
+        curve_(s.gamma),
+        threshold_(double(std::clamp(static_cast<float>(s.threshold), 0.0f, 1.0f))),
+        depth_(std::clamp(s.depth, 1, 9)),
+        sub_(1 << depth_),
+        stride_(b.x1 - b.x0 + 1),
+        corners_(size_t(stride_) * size_t(b.y1 - b.y0 + 1)),
+        buffer_(size_t(sub_ + 1) * size_t(sub_ + 1)),
+        sampled_(buffer_.size(), 0) {
+    const float amount =
+        s.jitter ? std::clamp(static_cast<float>(s.jitter_amount), 0.0f, 1.0f) : 0.0f;
+    jitter_scale_ = double(amount) / double(sub_ + 1);
+  }
+
+  void render(Film& film) {
+    for (int y = block_.y0; y <= block_.y1; ++y)
+      for (int x = block_.x0; x <= block_.x1; ++x) corner(x, y) = trace_at(x - 0.5, y - 0.5);
+    for (int y = block_.y0; y < block_.y1; ++y) {
+      for (int x = block_.x0; x < block_.x1; ++x) {
+        std::fill(sampled_.begin(), sampled_.end(), uint8_t(0));
+        set(0, 0, corner(x, y));
+        set(0, sub_, corner(x, y + 1));
+        set(sub_, 0, corner(x + 1, y));
+        set(sub_, sub_, corner(x + 1, y + 1));
+        const uint64_t before = counts_.aa_samples;
+        glm::vec4 c = subdivide(x, y, 0.5, 0, 0, sub_, depth_ - 1);
+        if (counts_.aa_samples != before) ++counts_.supersampled_pixels;
+        film.set(x, y, film_pixel(c));
+      }
+    }
+  }
+
+ private:
+  glm::vec4& corner(int x, int y) {
+    return corners_[size_t(y - block_.y0) * size_t(stride_) + size_t(x - block_.x0)];
+  }
+  size_t at(int bx, int by) const { return size_t(by) * size_t(sub_ + 1) + size_t(bx); }
+  void set(int bx, int by, const glm::vec4& c) {
+    buffer_[at(bx, by)] = c;
+    sampled_[at(bx, by)] = 1;
+  }
+
+  glm::vec4 trace_at(double px, double py) {
+    ++counts_.camera_samples;
+    return to_float(trace_(px + 0.5, py + 0.5));
+  }
+
+  // Traces buffer point (bx, by) at POV-Ray position (px, py) unless it has it.
+  void fill(int bx, int by, double px, double py) {
+    if (sampled_[at(bx, by)]) return;
+    glm::vec4 c;
+    if (jitter_scale_ > 0.0) {
+      const Vec2 j = pov_jitter_2d(px, py);
+      c = trace_at(px + j.x * jitter_scale_, py + j.y * jitter_scale_);
+    } else {
+      c = trace_at(px, py);
+    }
+    ++counts_.aa_samples;
+    set(bx, by, c);
+  }
+
+  // The square centred on (x, y) with half-size d, whose corners are buffer
+  // points (bx, by) .. (bx + step, by + step).
+  glm::vec4 subdivide(double x, double y, double d, int bx, int by, int step, int level) {
+    const glm::vec4 c00 = buffer_[at(bx, by)], c02 = buffer_[at(bx, by + step)];
+    const glm::vec4 c20 = buffer_[at(bx + step, by)], c22 = buffer_[at(bx + step, by + step)];
+    const glm::vec4 g00 = curve_.encode(c00), g02 = curve_.encode(c02);
+    const glm::vec4 g20 = curve_.encode(c20), g22 = curve_.encode(c22);
+    const bool differ = colour_distance(g00, g02) >= threshold_ || colour_distance(g00, g20) >= threshold_ ||
+                        colour_distance(g00, g22) >= threshold_ || colour_distance(g02, g20) >= threshold_ ||
+                        colour_distance(g02, g22) >= threshold_ || colour_distance(g20, g22) >= threshold_;
+    if (level <= 0 || !differ) return glm::vec4(glm::dvec4(c00 + c02 + c20 + c22) / 4.0);
+    const int half = step / 2;
+    fill(bx, by + half, x - d, y);
+    fill(bx + half, by, x, y - d);
+    fill(bx + step, by + half, x + d, y);
+    fill(bx + half, by + step, x, y + d);
+    fill(bx + half, by + half, x, y);
+    const double d2 = d * 0.5;
+    const glm::vec4 a = subdivide(x - d2, y - d2, d2, bx, by, half, level - 1);
+    const glm::vec4 b = subdivide(x - d2, y + d2, d2, bx, by + half, half, level - 1);
+    const glm::vec4 c = subdivide(x + d2, y - d2, d2, bx + half, by, half, level - 1);
+    const glm::vec4 e = subdivide(x + d2, y + d2, d2, bx + half, by + half, half, level - 1);
+    return glm::vec4(glm::dvec4(a + b + c + e) / 4.0);
+  }
+
+  BlockRect block_;
+  const TraceSampleFn& trace_;
+  SamplerCounts& counts_;
+  AaGammaCurve curve_;
+  double threshold_;
+  int depth_, sub_;
+  double jitter_scale_ = 0.0;
+  int stride_;
+  std::vector<glm::vec4> corners_;
+  std::vector<glm::vec4> buffer_;
+  std::vector<uint8_t> sampled_;
+};
+
 // Counter-based hashing for stratified jitter: every sample's offsets are a
 // pure function of (seed, pixel, sample index), so no RNG state is shared.
 uint64_t mix64(uint64_t z) {
@@ -287,7 +410,8 @@ void render_block(const AaSettings& settings, const BlockRect& block, const Trac
       render_centres(block, trace, film, counts);
       break;
     case AaSettings::Mode::Adaptive:
-      AdaptiveBlock(settings, block, trace, counts).render(film);
+      if (settings.method == 2) AdaptiveBlockM2(settings, block, trace, counts).render(film);
+      else AdaptiveBlock(settings, block, trace, counts).render(film);
       break;
     case AaSettings::Mode::Stratified:
       render_stratified(settings, block, trace, film, counts);

@@ -18,6 +18,7 @@ namespace lucent {
 struct AaSettings {
   enum class Mode { None, Adaptive, Stratified };
   Mode mode = Mode::None;
+  int method = 1;          // Adaptive: POV-Ray +AM1 or +AM2
   double threshold = 0.3;  // POV-Ray +A<t>, clipped to 0..1
   int depth = 3;           // POV-Ray +R<n>, clipped to 1..9: an n x n grid per supersampled pixel
   bool jitter = false;     // POV-Ray +J / -J (Adaptive only)

@@ -116,7 +116,7 @@ TEST_F(PovIni, WarningsForUnknownKeysAndUnsupportedSettings) {
   EXPECT_EQ(err_.find("Bogus_Key", err_.find("Bogus_Key") + 1), std::string::npos) << "warned twice: " << err_;
   EXPECT_FALSE(said("Display")) << err_;  // no effect on the image: accepted quietly
   EXPECT_TRUE(said("quality 4 (+Q)")) << err_;
-  EXPECT_TRUE(said("method 2 is not implemented; Lucent uses method 1")) << err_;
+  EXPECT_FALSE(said("method 2")) << err_;  // method 2 is implemented
 }
 
 TEST_F(PovIni, BadInputNamesFileLineAndText) {

@@ -29,7 +29,8 @@ class PovSwitches : public ::testing::Test {
 TEST_F(PovSwitches, SameSwitchesSameImageAsPovRay) {
   if (!test::have_program("povray")) GTEST_SKIP() << "povray is not installed";
   const std::string scene = test::shell_quote(kScenes + "/object_flags.pov");
-  for (const std::string sw : {"-A", "+A0.3 -J +R3", "+A0.2 +J +R2"}) {
+  for (const std::string sw : {"-A", "+A0.3 -J +R3", "+A0.2 +J +R2", "+A0.3 +AM2 -J +R3", "+A0.1 +AM2 +J +R2",
+                               "+A0.05 +AM2 -J +R4", "+A0.3 +AM2 +J0.5 +R1"}) {
     ASSERT_EQ(run(test::shell_quote(kLucent), scene + " +W160 +H120 " + sw + " +Olucent.png"), 0)
         << sw << ": " << test::read_bytes(dir_.file("err.txt"));
     ASSERT_EQ(run("povray", "+I" + scene + " +W160 +H120 " + sw + " -D -V +FN8 +Opov.png"), 0) << sw;
