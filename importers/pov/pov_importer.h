@@ -24,7 +24,14 @@
 //    and the common built-ins. rand/seed follow POV-Ray's generator exactly
 //    (a 32-bit LCG: s = s * 1812433253 + 12345, value s / (2^32 - 1)).
 //    Declared objects, textures, pigments, finishes, interiors, cameras,
-//    lights, arrays and macros are values too.
+//    lights, arrays, macros, functions and splines are values too. User
+//    functions (pov_function_parse, pov_function_eval) are compiled once into
+//    expression trees (declared floats read at declaration, as POV-Ray);
+//    splines evaluate with POV-Ray's four interpolations; trace(), inside(),
+//    min_extent() and max_extent() build the object render-ready once and ask
+//    the same geometry that renders (pov_object_queries).
+//    Errors raised inside macros and included files carry their call chain
+//    ("\n  in macro M called from f.pov:3:1", innermost first).
 // 5. Scene parser (pov_scene, pov_objects, pov_materials): camera (through
 //    resolve_pov_camera), lights, global settings, background, shapes, CSG
 //    and materials, into a parse tree whose textures follow later transforms;
