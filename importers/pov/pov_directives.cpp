@@ -1,7 +1,7 @@
 // The SDL directives, executed inside the token stream: #declare/#local/
 // #undef, #if/#ifdef/#ifndef/#else/#elseif/#end, #while, #for, #switch/#case/
 // #range/#break, #macro, #include, #version, #default and #debug/#warning/
-// #error.
+// #error (file I/O directives are in pov_fileio.cpp).
 #include <cmath>
 #include <cstdio>
 
@@ -91,8 +91,7 @@ void Parser::directive(const Token& t) {
     }
     return;
   }
-  if (d == "fopen" || d == "fclose" || d == "read" || d == "write")
-    fail(t.loc, "#" + d + " (file input and output) is not supported");
+  if (d == "fopen" || d == "fclose" || d == "read" || d == "write") return directive_fileio(t);
   fail(t.loc, "unknown directive #" + d);
 }
 
@@ -154,7 +153,7 @@ bool Parser::defined_test() {
   Token name = raw_next();
   if (name.kind != TokenKind::Ident) fail(name.loc, "expected an identifier");
   const Value* v = lookup(name.text);
-  bool defined = v != nullptr;
+  bool defined = v != nullptr || is_open_file(name.text);
   std::vector<int> index;
   while (accept_sym("[")) {
     index.push_back(int(parse_float()));

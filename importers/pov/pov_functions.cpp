@@ -67,7 +67,7 @@ bool Parser::try_function(const Token& t, Value& out) {
     const Value* v = lookup(id.text);
     if (n == "defined") {
       expect_sym(")");
-      out = Value::number(v ? 1.0 : 0.0);
+      out = Value::number(v || is_open_file(id.text) ? 1.0 : 0.0);
       return true;
     }
     if (!v || v->kind != Value::Kind::Array) fail(id.loc, "'" + id.text + "' is not an array");

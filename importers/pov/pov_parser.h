@@ -20,6 +20,7 @@
 namespace lucent::pov {
 
 struct ObjectProbe;  // pov_object_queries.cpp
+struct PovFile;      // pov_fileio.cpp
 
 inline constexpr int kMaxNesting = 400;
 
@@ -137,6 +138,10 @@ class Parser {
   void directive_break(const Token& t);
   void directive_macro(const Token& t);
   void directive_default(const Token& t);
+  void directive_fileio(const Token& t);  // #fopen, #fclose, #read, #write (pov_fileio.cpp)
+  bool is_open_file(const std::string& handle) const;
+  void skip_braced_paren();  // consumes through the ')' matching a consumed '('
+
   bool defined_test();
   std::string message_text();
 
@@ -196,6 +201,7 @@ class Parser {
   // Per scope: macro parameters passed a bare identifier, by reference (name -> caller's name).
   std::vector<std::map<std::string, std::string>> scope_refs_;
   std::map<std::pair<const TokenList*, size_t>, long> loop_counts_;
+  std::map<std::string, std::shared_ptr<PovFile>> files_;  // open #fopen handles
   // Render-ready copies of objects that trace()/inside() asked about.
   std::map<const PovObject*, std::pair<std::shared_ptr<const PovObject>, std::shared_ptr<ObjectProbe>>> probes_;
   std::set<std::string> warned_;

@@ -231,5 +231,38 @@ TEST(PovLanguage, LimitsAreOptionsWithClearMessages) {
             std::string::npos);
 }
 
+TEST(PovLanguage, FileWriteThenReadBack) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / "lucent_pov_fileio";
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.pov")
+      << "#fopen F \"data.txt\" write\n#write (F, \"\\\"Testing 123\\\",\", 5, \",\", <1,2,3>, \"\\n\")\n#fclose F\n"
+         "#fopen F \"data.txt\" read\n#read (F, S, N, V)\n#declare Open = defined(F);\n"
+         "#fopen G \"data.txt\" read\n#declare Count = 0;\n"
+         "#while (defined(G)) #read (G, X) #declare Count = Count + 1; #end\n"
+         "#fopen H \"../elsewhere.txt\" write\n";
+  PovOptions o;
+  Parser p(o);
+  try {
+    p.parse_file((dir / "s.pov").string());
+    FAIL() << "writing outside the scene's folder was allowed";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s.pov:10:10: refusing to write '../elsewhere.txt'"), std::string::npos)
+        << e.what();
+  }
+  // The same text POV-Ray 3.7 writes for this #write.
+  std::ifstream in(dir / "data.txt");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "\"Testing 123\",5,<1,2,3> ");
+  EXPECT_EQ(p.lookup("S")->str, "Testing 123");
+  EXPECT_DOUBLE_EQ(p.lookup("N")->v[0], 5.0);
+  EXPECT_EQ(p.lookup("V")->vec3(), Vec3(1, 2, 3));
+  EXPECT_DOUBLE_EQ(p.lookup("Open")->v[0], 0.0);  // everything read: the handle is undefined
+  EXPECT_DOUBLE_EQ(p.lookup("Count")->v[0], 3.0);
+  EXPECT_FALSE(fs::exists(dir.parent_path() / "elsewhere.txt"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace lucent::pov
