@@ -231,6 +231,21 @@ TEST(PovLanguage, LimitsAreOptionsWithClearMessages) {
             std::string::npos);
 }
 
+TEST(PovLanguage, ArrayElementsStartBlocks) {
+  Parsed p(
+      "#declare Pig = array[2] { pigment { rgb <1,0,0> }, pigment { rgb <0,1,0> } }\n"
+      "#declare Col = array[2] { rgb <0,0,1>, rgb <1,1,0> }\n"
+      "#declare Fin = array[1] { finish { phong 0.7 } }\n"
+      "sphere { 0, 1 pigment { Pig[1] } finish { Fin[0] } }\n"
+      "sphere { 0, 1 pigment { Col[1] } }\n");
+  ASSERT_EQ(p.scene.objects.size(), 2u);
+  const MaterialDesc& a = p.scene.materials[size_t(p.scene.objects[0].material)];
+  const MaterialDesc& b = p.scene.materials[size_t(p.scene.objects[1].material)];
+  EXPECT_EQ(a.pigment.color.rgb, Color(0, 1, 0));
+  EXPECT_DOUBLE_EQ(a.finish.phong, 0.7);
+  EXPECT_EQ(b.pigment.color.rgb, Color(1, 1, 0));
+}
+
 TEST(PovLanguage, FileWriteThenReadBack) {
   namespace fs = std::filesystem;
   fs::path dir = fs::temp_directory_path() / "lucent_pov_fileio";
