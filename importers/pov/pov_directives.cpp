@@ -1,7 +1,7 @@
 // The SDL directives, executed inside the token stream: #declare/#local/
 // #undef, #if/#ifdef/#ifndef/#else/#elseif/#end, #while, #for, #switch/#case/
 // #range/#break, #macro, #include, #version, #default and #debug/#warning/
-// #error.
+// #error (file I/O directives are in pov_fileio.cpp).
 #include <cmath>
 #include <cstdio>
 
@@ -91,8 +91,7 @@ void Parser::directive(const Token& t) {
     }
     return;
   }
-  if (d == "fopen" || d == "fclose" || d == "read" || d == "write")
-    fail(t.loc, "#" + d + " (file input and output) is not supported");
+  if (d == "fopen" || d == "fclose" || d == "read" || d == "write") return directive_fileio(t);
   fail(t.loc, "unknown directive #" + d);
 }
 
@@ -119,11 +118,20 @@ void Parser::directive_declare(const Token& t, bool local) {
     eq = next();
   }
   if (!eq.sym("=")) fail(eq.loc, "expected '=' after #" + t.text + " " + name.text);
+  // #local belongs to the scope the directive is in, not to that of a macro
+  // called for the value (`#local V = Macro(...)` leaves the macro's scope
+  // open until the statement ends).
+  size_t scope = scopes_.size() - 1;
   Value v = parse_rvalue();
   // Store first, then take an optional ';' that is really next: looking past
   // the value may end a macro body (and its scope) or reach a directive.
   if (index.empty()) {
-    declare(name.text, v, local, name.loc);
+    if (local && scopes_.size() - 1 > scope) {
+      if (is_keyword(name.text)) fail(name.loc, "'" + name.text + "' is a reserved word and cannot be declared");
+      scopes_[scope][name.text] = v;
+    } else {
+      declare(name.text, v, local, name.loc);
+    }
     if (peek_raw().sym(";")) next();
     return;
   }
@@ -145,7 +153,7 @@ bool Parser::defined_test() {
   Token name = raw_next();
   if (name.kind != TokenKind::Ident) fail(name.loc, "expected an identifier");
   const Value* v = lookup(name.text);
-  bool defined = v != nullptr;
+  bool defined = v != nullptr || is_open_file(name.text);
   std::vector<int> index;
   while (accept_sym("[")) {
     index.push_back(int(parse_float()));
@@ -193,8 +201,9 @@ void Parser::directive_end(const Token& t) {
   Control c = controls_.back();
   auto count = [&](const TokenList* list) {
     long& n = loop_counts_[{list, c.loop_pos}];
-    if (++n > kMaxLoopIterations)
-      fail(c.loc, "loop ran more than " + std::to_string(kMaxLoopIterations) + " times");
+    if (++n > opts_.max_loop_iterations)
+      fail(c.loc, "loop ran more than " + std::to_string(opts_.max_loop_iterations) +
+                      " times (PovOptions::max_loop_iterations)");
   };
   Source& s = sources_.back();
   switch (c.kind) {
@@ -307,9 +316,16 @@ void Parser::directive_macro(const Token& t) {
   Token p = raw_next();
   if (!p.sym(")")) {
     for (;;) {
-      if (p.ident("optional")) p = raw_next();
+      bool optional = false;
+      if (p.ident("optional")) {
+        optional = true;
+        p = raw_next();
+      }
       if (p.kind != TokenKind::Ident) fail(p.loc, "expected a parameter name");
+      for (const std::string& q : m->params)
+        if (q == p.text) fail(p.loc, "macro " + name.text + " has two parameters named '" + p.text + "'");
       m->params.push_back(p.text);
+      m->optional.push_back(optional);
       p = raw_next();
       if (p.sym(")")) break;
       if (p.kind == TokenKind::Ident) continue;  // POV-Ray lets the comma be left out

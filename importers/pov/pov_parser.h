@@ -20,17 +20,21 @@
 
 namespace lucent::pov {
 
-inline constexpr int kMaxIncludeDepth = 32;
-inline constexpr int kMaxMacroDepth = 200;
-inline constexpr long kMaxLoopIterations = 1000000;
+struct ObjectProbe;  // pov_object_queries.cpp
+struct PovFile;      // pov_fileio.cpp
+
 inline constexpr int kMaxNesting = 400;
-inline constexpr uint64_t kMaxTokens = 50000000;
 
 class Parser {
  public:
   explicit Parser(const PovOptions& opts);
   SceneDesc parse_file(const std::string& path);
   SceneDesc parse_text(const std::string& text, const std::string& name);
+
+  struct FnScope {
+    std::vector<std::string> vars;  // frame slots by name: parameters, then sum()/prod() variables
+    int frame_size = 0;
+  };
 
   // ---- token stream (pov_tokens.cpp) ----
   Token next();  // the next token after directives and macro calls
@@ -126,6 +130,9 @@ class Parser {
     bool macro = false;
     bool pops_scope = false;
     std::string file;  // for #include searches
+    // For error messages: "macro Foo called from" / "file b.inc included from" `from`.
+    std::string what;
+    SourceLoc from;
   };
   struct Control {
     enum class Kind { If, While, For, Switch };
@@ -140,9 +147,16 @@ class Parser {
 
   Token raw_next();  // the next token of the innermost source, popping finished ones
   void push_file(const std::string& path, const SourceLoc& from);
-  void push_text(const std::string& text, const std::string& name);
+  void push_text(const std::string& text, const std::string& name, const SourceLoc& from = {});
   std::string resolve_include(const std::string& name, const SourceLoc& loc) const;
   void pop_source();
+  // Counts `bytes` of scene data against PovOptions::max_scene_bytes.
+  void account(uint64_t bytes, const SourceLoc& loc);
+  // "\n  in macro Foo called from a.pov:12:3" lines, innermost first, for the
+  // sources open now (and `extra`, a source being opened, when given).
+  std::string call_chain(const Source* extra = nullptr) const;
+  // `e` with `chain` appended to its message (the location kept).
+  static Error with_chain(const Error& e, const std::string& chain);
   void rewind_pushback();  // tokens read ahead go back to their source
   Token skip_inactive(const SourceLoc& from, bool stop_at_else, bool stop_at_case);
   void call_macro(const MacroDef& m, const SourceLoc& loc);
@@ -159,6 +173,10 @@ class Parser {
   void directive_break(const Token& t);
   void directive_macro(const Token& t);
   void directive_default(const Token& t);
+  void directive_fileio(const Token& t);  // #fopen, #fclose, #read, #write (pov_fileio.cpp)
+  bool is_open_file(const std::string& handle) const;
+  void skip_braced_paren();  // consumes through the ')' matching a consumed '('
+
   bool defined_test();
   std::string message_text();
 
@@ -176,6 +194,23 @@ class Parser {
   Value parse_identifier_value(const Token& t);
   Value parse_array_decl(const SourceLoc& loc);
   bool try_function(const Token& t, Value& out);
+  // ---- user functions and splines (pov_function_parse.cpp) ----
+  Value parse_function_decl(const Token& kw);
+  FnNode parse_fn_expr(FnScope& sc);
+  FnNode parse_fn_or(FnScope& sc);
+  FnNode parse_fn_and(FnScope& sc);
+  FnNode parse_fn_relation(FnScope& sc);
+  FnNode parse_fn_sum(FnScope& sc);
+  FnNode parse_fn_product(FnScope& sc);
+  FnNode parse_fn_unary(FnScope& sc);
+  FnNode parse_fn_primary(FnScope& sc);
+  Value call_function(const Token& name, const FunctionDef& f);
+  Value parse_spline_decl(const Token& kw);
+  Value call_spline(const Token& name, const SplineDef& s);
+  // ---- object queries (pov_object_queries.cpp) ----
+  // trace(), inside(), min_extent(), max_extent(), vturbulence().
+  bool try_object_query(const Token& t, Value& out);
+  const ObjectProbe& probe_for(const std::shared_ptr<const PovObject>& o, const SourceLoc& loc);
   Value numeric(const Value& v, const SourceLoc& loc) const;
   Value to_string_value(const Value& v, const SourceLoc& loc) const;
   double next_rand(int stream, const SourceLoc& loc);
@@ -201,7 +236,7 @@ class Parser {
   void parse_clip_or_bound(PovObject& o, const Token& keyword);
   void apply_transform(PovObject& o, const Transform& t);
   MaterialDesc& material_of(PovObject& o);
-  ObjectDesc flatten(const PovObject& o, std::map<const MeshDesc*, int>& meshes);
+  ObjectDesc flatten(const PovObject& o, std::map<const MeshDesc*, int>& meshes, SceneDesc& into);
   SceneDesc finish_scene();
 
   PovOptions opts_;
@@ -212,11 +247,16 @@ class Parser {
   // Per scope: macro parameters passed a bare identifier, by reference (name -> caller's name).
   std::vector<std::map<std::string, std::string>> scope_refs_;
   std::map<std::pair<const TokenList*, size_t>, long> loop_counts_;
+  std::map<std::string, std::shared_ptr<PovFile>> files_;  // open #fopen handles
+  // Render-ready copies of objects that trace()/inside() asked about.
+  std::map<const PovObject*, std::pair<std::shared_ptr<const PovObject>, std::shared_ptr<ObjectProbe>>> probes_;
   std::set<std::string> warned_;
   std::vector<uint32_t> rand_streams_;
   int macro_depth_ = 0;
+  bool chain_added_ = false;
   int nesting_ = 0;
   uint64_t tokens_read_ = 0;
+  uint64_t scene_bytes_ = 0;  // scene data held (arrays, objects, meshes), roughly
   Token last_;  // the last token read (for end-of-input errors)
 
   SceneDesc scene_;
