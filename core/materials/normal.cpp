@@ -92,8 +92,9 @@ Normal::Normal(const NormalDesc& desc)
   }
   if (entries_.empty())
     for (const SlopeMapEntry& s : slopes_) values_.push_back(s.value);
-  if (!std::is_sorted(values_.begin(), values_.end()))
-    throw Error(desc.loc, "normal_map and slope_map values must be in increasing order");
+  // Values need not increase: woods.inc has one map that steps back, and
+  // POV-Ray's Search_Blend_Map (search_blend_map) takes the first entry at
+  // or above the value, which stays well defined.
 }
 
 double Normal::slope_value(double v) const {

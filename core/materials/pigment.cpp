@@ -95,8 +95,9 @@ Pigment::Pigment(const PigmentDesc& desc)
     entries_.emplace_back(*e.pigment);
     opaque_ = opaque_ && entries_.back().opaque();
   }
-  if (!std::is_sorted(values_.begin(), values_.end()))
-    throw Error(desc.loc, "pigment map values must be in increasing order");
+  // Values need not increase: woods.inc has one map that steps back, and
+  // POV-Ray's Search_Blend_Map (search_blend_map) takes the first entry at
+  // or above the value, which stays well defined.
 }
 
 std::optional<double> Pigment::pattern_value(const Vec3& world_point) const {

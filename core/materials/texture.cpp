@@ -48,8 +48,9 @@ TextureNode::TextureNode(const std::vector<TextureDesc>& layers) {
     entries_.emplace_back(e.layers);
     opaque_ = opaque_ && entries_.back().opaque();
   }
-  if (!std::is_sorted(values_.begin(), values_.end()))
-    throw Error(top.loc, "texture_map values must be in increasing order");
+  // Values need not increase: woods.inc has one map that steps back, and
+  // POV-Ray's Search_Blend_Map (search_blend_map) takes the first entry at
+  // or above the value, which stays well defined.
 }
 
 TextureNode::Pick TextureNode::pick(const Vec3& p) const {

@@ -39,13 +39,13 @@ bool Parser::try_light_item(LightDesc& l, const Token& t, std::optional<PovObjec
   } else if (k == "area_light") {
     l.area = true;
     l.axis1 = parse_vector();
-    expect_sym(",", "after area_light's first axis");
+    accept_sym(",");  // optional, as POV-Ray's Parse_Comma
     l.axis2 = parse_vector();
-    expect_sym(",", "after area_light's second axis");
+    accept_sym(",");  // optional, as POV-Ray's Parse_Comma
     Token n1 = peek();
     l.size1 = int(parse_float());
     if (l.size1 < 1) fail(n1.loc, "area_light size must be greater than zero");
-    expect_sym(",", "after area_light's first size");
+    accept_sym(",");  // optional, as POV-Ray's Parse_Comma
     Token n2 = peek();
     l.size2 = int(parse_float());
     if (l.size2 < 1) fail(n2.loc, "area_light size must be greater than zero");

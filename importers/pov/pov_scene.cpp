@@ -148,9 +148,11 @@ LightDesc Parser::parse_light(const SourceLoc& loc, const LightDesc* base,
   LightDesc l = base ? *base : LightDesc{};
   l.loc = loc;
   std::optional<PovObject> ll;
+  bool declared = false;
   if (auto v = take_declared(Value::Kind::Light)) {
     l = *v->light;
     if (v->object) ll = *v->object;
+    declared = true;
   } else {
     l.position = parse_vector();
     accept_sym(",");
@@ -167,6 +169,16 @@ LightDesc Parser::parse_light(const SourceLoc& loc, const LightDesc* base,
       l.axis1 = step.vector(l.axis1);
       l.axis2 = step.vector(l.axis2);
       if (ll) apply_transform(*ll, step);
+      continue;
+    }
+    if (declared && t.kind == TokenKind::Ident &&
+        (t.text == "color" || t.text == "colour" || t.text.rfind("rgb", 0) == 0 ||
+         t.text.rfind("srgb", 0) == 0)) {
+      // POV-Ray reads a declared light's modifiers as an object's: a colour
+      // there is a "quick colour" and ignored, with a warning.
+      unget(t);
+      parse_color();
+      warn(t.loc, "a colour after a declared light_source is ignored (as POV-Ray does)");
       continue;
     }
     if (!try_light_item(l, t, ll)) fail(t.loc, "unexpected '" + t.text + "' in light_source");

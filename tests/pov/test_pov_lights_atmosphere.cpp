@@ -29,13 +29,36 @@ TEST(PovAreaLight, FieldsDefaultsAndTransformedAxes) {
   EXPECT_TRUE(p.warnings.empty());
 }
 
+TEST(PovAreaLight, CommasAreOptional) {
+  // balcony.pov writes `area_light 400*x 400*y  4,4`, quilt1.pov `<4 0 0> <0 0 4> 10 10`.
+  Parsed p("light_source { 0, 1 area_light 400*x 400*y 4,4 }\n"
+           "light_source { 0, 1 area_light <4 0 0> <0 0 4> 10 10 }");
+  ASSERT_EQ(p.scene.lights.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.scene.lights[0].axis2.y, 400.0);
+  EXPECT_EQ(p.scene.lights[0].size2, 4);
+  EXPECT_DOUBLE_EQ(p.scene.lights[1].axis2.z, 4.0);
+  EXPECT_EQ(p.scene.lights[1].size1, 10);
+}
+
+TEST(PovLights, ColourAfterADeclaredLightIsIgnoredAsPovRayDoes) {
+  Parsed p("#declare Key = light_source { <1, 2, 3> color rgb 1 }\n"
+           "light_source { Key translate x * -10 color rgb <0.3, 0.3, 0.4> }");
+  ASSERT_EQ(p.scene.lights.size(), 1u);
+  EXPECT_DOUBLE_EQ(p.scene.lights[0].color.b, 1.0);
+  EXPECT_DOUBLE_EQ(p.scene.lights[0].position.x, -9.0);
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_NE(p.warnings[0].message.find("ignored"), std::string::npos);
+}
+
 TEST(PovAreaLight, BadSizesAreErrorsWithLocations) {
   EXPECT_NE(parse_error("light_source { 0, 1 area_light x, y, 0, 2 }").find(":1:38: area_light size must be greater than zero"),
             std::string::npos);
   EXPECT_NE(parse_error("light_source { 0, 1 area_light x, y, 1, 4 circular }").find("more than 1 point"),
             std::string::npos);
-  EXPECT_NE(parse_error("light_source { 0, 1 area_light x, y 2, 2 }").find("after area_light"),
-            std::string::npos);
+  // A missing comma is not an error (POV-Ray's Parse_Comma is optional), but
+  // a missing size is.
+  EXPECT_EQ(parse_error("light_source { 0, 1 area_light x, y 2, 2 }"), "");
+  EXPECT_NE(parse_error("light_source { 0, 1 area_light x, y, 2 }"), "");
 }
 
 TEST(PovLooksLike, ObjectMovesToTheLightAndFollowsLaterTransforms) {

@@ -124,6 +124,23 @@ TEST(Patterns, MapLookupMatchesSearchBlendMap) {
   EXPECT_EQ(p.eval({0.9, 0, 0}).rgb, Color(1, 1, 1));  // above the last entry
 }
 
+TEST(Patterns, MapValuesThatStepBackAreSearchedAsPovRayDoes) {
+  // woods.inc's T_Wood32 has [0.95 ...] then [0.90 ...]: the search takes the
+  // first entry at or above the value, so 0.97 blends from 0.90 to 1.00.
+  PigmentDesc d;
+  d.pattern = PatternKind::Gradient;
+  d.map = {{0.0, solid({0, 0, 0})},
+           {0.95, solid({1, 0, 0})},
+           {0.90, solid({0, 1, 0})},
+           {1.0, solid({0, 0, 1})}};
+  Pigment p(d);
+  Color c = p.eval({0.97, 0, 0}).rgb;
+  EXPECT_NEAR(c.y, 0.3, 1e-9);
+  EXPECT_NEAR(c.z, 0.7, 1e-9);
+  c = p.eval({0.5, 0, 0}).rgb;  // between 0 and 0.95
+  EXPECT_NEAR(c.x, 0.5 / 0.95, 1e-9);
+}
+
 TEST(Patterns, FrequencyPhaseAndWrap) {
   Pigment twice(grey_ramp(PatternKind::Gradient, [](PatternParams& q) { q.frequency = 2.0; }));
   EXPECT_NEAR(twice.eval({0.3, 0, 0}).rgb.x, 0.6, 1e-12);
