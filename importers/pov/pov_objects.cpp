@@ -62,6 +62,7 @@ void Parser::apply_transform(PovObject& o, const Transform& t) {
       }
       m = at->second;
     }
+    for (LightDesc& l : n.lights) transform_light(l, t);
     for (PovObject& c : n.children) follow(c);
   };
   follow(o);
@@ -193,6 +194,10 @@ PovObject Parser::parse_object(const Token& kw) {
     }
     if (v && v->kind == Value::Kind::Object) {
       o = *v->object;
+    } else if (v && v->kind == Value::Kind::Light) {
+      // POV-Ray places a declared light with object { } too.
+      o.desc.shape = CsgDesc{};
+      o.lights.push_back(*v->light);
     } else if (is_object_start(id)) {
       o = parse_object(id);
     } else {
@@ -202,8 +207,8 @@ PovObject Parser::parse_object(const Token& kw) {
   }
   parse_object_body(o, kw);
   if (std::holds_alternative<CsgDesc>(o.desc.shape) && o.children.empty() && !o.mesh) {
-    warn(kw.loc, k + " has no supported children; left out");
-    o.skipped = true;
+    if (o.lights.empty()) warn(kw.loc, k + " has no supported children; left out");
+    o.skipped = true;  // its lights, if any, still join the scene
   }
   return o;
 }
@@ -217,11 +222,11 @@ void Parser::parse_object_body(PovObject& o, const Token& kw) {
     if (csg && is_object_start(t)) {
       PovObject child = parse_object(t);
       if (!child.skipped) o.children.push_back(std::move(child));
+      else o.lights.insert(o.lights.end(), child.lights.begin(), child.lights.end());
       continue;
     }
     if (csg && t.ident("light_source")) {
-      unsupported(t.loc, "light_source inside CSG");
-      skip_block_after(t);
+      o.lights.push_back(parse_light(t.loc, nullptr, nullptr));
       continue;
     }
     if (!try_object_modifier(o, t))

@@ -235,6 +235,8 @@ class Parser {
   void parse_height_field_body(PovObject& o);
   void parse_clip_or_bound(PovObject& o, const Token& keyword);
   void apply_transform(PovObject& o, const Transform& t);
+  // Moves the lights an object carries (and its children's) into the scene.
+  void collect_lights(PovObject& o);
   MaterialDesc& material_of(PovObject& o);
   ObjectDesc flatten(const PovObject& o, std::map<const MeshDesc*, int>& meshes, SceneDesc& into);
   SceneDesc finish_scene();
@@ -272,6 +274,9 @@ class Parser {
 
 // Pattern words and modifiers Lucent does not render yet (pov_materials.cpp).
 const std::set<std::string>& unsupported_pattern_words();
+
+// Moves a light by a transform (its axes as directions).
+void transform_light(LightDesc& l, const Transform& t);
 
 // Counts nesting of expressions and blocks; throws past kMaxNesting.
 struct NestingGuard {

@@ -142,6 +142,20 @@ PovCameraParams Parser::parse_camera(const PovCameraParams& base) {
   }
 }
 
+void transform_light(LightDesc& l, const Transform& t) {
+  // Axes move as directions (POV-Ray's Transform_Light_Source).
+  l.position = t.point(l.position);
+  l.point_at = t.point(l.point_at);
+  l.axis1 = t.vector(l.axis1);
+  l.axis2 = t.vector(l.axis2);
+}
+
+void Parser::collect_lights(PovObject& o) {
+  for (LightDesc& l : o.lights) scene_.lights.push_back(std::move(l));
+  o.lights.clear();
+  for (PovObject& c : o.children) collect_lights(c);
+}
+
 LightDesc Parser::parse_light(const SourceLoc& loc, const LightDesc* base,
                               std::optional<PovObject>* looks_like) {
   expect_sym("{", "after light_source");
@@ -163,11 +177,7 @@ LightDesc Parser::parse_light(const SourceLoc& loc, const LightDesc* base,
     if (t.sym("}")) break;
     Transform step;
     if (try_transform(t, step)) {
-      // Axes move as directions (POV-Ray's Transform_Light_Source).
-      l.position = step.point(l.position);
-      l.point_at = step.point(l.point_at);
-      l.axis1 = step.vector(l.axis1);
-      l.axis2 = step.vector(l.axis2);
+      transform_light(l, step);
       if (ll) apply_transform(*ll, step);
       continue;
     }
@@ -252,6 +262,7 @@ void Parser::parse_statement(const Token& t) {
     parse_background();
   } else if (is_object_start(t)) {
     PovObject o = parse_object(t);
+    collect_lights(o);
     if (!o.skipped) objects_.push_back(std::move(o));
   } else if (t.ident("sky_sphere")) {
     if (!scene_.sky_sphere.empty()) warn(t.loc, "only one sky_sphere allowed (the last one is used)");

@@ -36,6 +36,9 @@ struct PovObject {
   // clipped_by and bounded_by objects, placed in the object's parent frame
   // (later transforms of the object move them too). bounded_by is kept only
   // for clipped_by { bounded_by }: otherwise POV-Ray uses it to speed up.
+  // Lights carried by the object (light_source inside CSG, object { Light }):
+  // they move with its transforms and join the scene where it is placed.
+  std::vector<LightDesc> lights;
   std::vector<PovObject> clip;
   std::vector<PovObject> bound;
 };

@@ -50,6 +50,22 @@ TEST(PovLights, ColourAfterADeclaredLightIsIgnoredAsPovRayDoes) {
   EXPECT_NE(p.warnings[0].message.find("ignored"), std::string::npos);
 }
 
+TEST(PovLights, LightsInsideObjectsMoveWithThem) {
+  // desk.pov places a declared light with object { }; lamps put a
+  // light_source inside a union with its bulb.
+  Parsed p("#declare L = light_source { <0, 5, 0> color rgb 1 }\n"
+           "object { L translate x }\n"
+           "#declare Lamp = union { light_source { <0, 1, 0> rgb 0.5 } sphere { 0, 1 } }\n"
+           "object { Lamp translate z * 3 rotate y * 90 }");
+  ASSERT_EQ(p.scene.lights.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.scene.lights[0].position.x, 1.0);
+  EXPECT_DOUBLE_EQ(p.scene.lights[0].position.y, 5.0);
+  EXPECT_NEAR(p.scene.lights[1].position.x, 3.0, 1e-12);  // z * 3 turned onto +x
+  EXPECT_NEAR(p.scene.lights[1].position.y, 1.0, 1e-12);
+  EXPECT_EQ(p.scene.objects.size(), 1u);  // the sphere; the bare light adds no object
+  EXPECT_TRUE(p.warnings.empty());
+}
+
 TEST(PovAreaLight, BadSizesAreErrorsWithLocations) {
   EXPECT_NE(parse_error("light_source { 0, 1 area_light x, y, 0, 2 }").find(":1:38: area_light size must be greater than zero"),
             std::string::npos);
