@@ -14,6 +14,7 @@
 #include "core/geometry/height_field.h"
 #include "core/geometry/lathe.h"
 #include "core/geometry/plane.h"
+#include "core/geometry/quadric.h"
 #include "core/geometry/polygon.h"
 #include "core/geometry/prism.h"
 #include "core/geometry/smooth_triangle.h"
@@ -195,6 +196,13 @@ class SceneBuilder {
     }
     if (const auto* s = std::get_if<HeightFieldDesc>(&shape))
       return std::make_unique<HeightField>(s->width, s->depth, s->heights, s->smooth, s->water_level);
+    if (const auto* s = std::get_if<QuadricDesc>(&shape)) {
+      try {
+        return std::make_unique<Quadric>(s->square, s->mixed, s->linear, s->constant);
+      } catch (const Error& e) {
+        throw Error(loc, e.what());
+      }
+    }
     throw Error(loc, "internal: unhandled shape kind");
   }
 

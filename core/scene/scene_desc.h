@@ -105,6 +105,8 @@ struct HeightFieldDesc {
   bool smooth = false;
   double water_level = 0.0;  // 0..1
 };
+// POV-Ray quadric: A x^2 + B y^2 + C z^2 + D xy + E xz + F yz + G x + H y + I z + J.
+struct QuadricDesc { Vec3 square{0.0}; Vec3 mixed{0.0}; Vec3 linear{0.0}; double constant = 0.0; };
 // A reference to SceneDesc::meshes; many objects may place one mesh (instancing).
 struct MeshRefDesc { int mesh = -1; };
 
@@ -118,7 +120,7 @@ struct CsgDesc {
 using ShapeDesc = std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc,
                                TorusDesc, TriangleDesc, SmoothTriangleDesc, MeshRefDesc, CsgDesc,
                                PolygonDesc, PrismDesc, LatheDesc, SorDesc, SuperellipsoidDesc,
-                               BlobDesc, HeightFieldDesc>;
+                               BlobDesc, HeightFieldDesc, QuadricDesc>;
 
 struct ObjectFlags {
   bool no_shadow = false;

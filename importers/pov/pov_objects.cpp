@@ -15,7 +15,7 @@ namespace {
 const std::set<std::string>& unsupported_shapes() {
   static const std::set<std::string> k = {
       "bicubic_patch", "cubic", "isosurface", "julia_fractal", "lemon", "ovus",
-      "parametric", "poly", "polynomial", "quadric", "quartic", "sphere_sweep", "text",
+      "parametric", "poly", "polynomial", "quartic", "sphere_sweep", "text",
       "light_group"};
   return k;
 }
@@ -25,7 +25,7 @@ const std::set<std::string>& supported_shapes() {
       "sphere", "plane",   "box",   "cylinder",     "cone",  "disc",  "torus",
       "triangle", "smooth_triangle", "mesh", "mesh2", "union", "merge", "intersection",
       "difference", "object", "polygon", "prism", "lathe", "sor", "superellipsoid", "blob",
-      "height_field"};
+      "height_field", "quadric"};
   return k;
 }
 
@@ -98,6 +98,19 @@ PovObject Parser::parse_object(const Token& kw) {
     double len = glm::length(n);
     if (len == 0.0) fail(at.loc, "plane normal is zero");
     o.desc.shape = PlaneDesc{n / len, d / len};
+  } else if (k == "quadric") {
+    QuadricDesc q;
+    q.square = parse_vector();
+    accept_sym(",");
+    q.mixed = parse_vector();
+    accept_sym(",");
+    q.linear = parse_vector();
+    accept_sym(",");
+    Token at = peek();
+    q.constant = parse_float();
+    if (q.square == Vec3(0.0) && q.mixed == Vec3(0.0) && q.linear == Vec3(0.0))
+      fail(at.loc, "quadric has no x, y or z terms");
+    o.desc.shape = q;
   } else if (k == "box") {
     BoxDesc b;
     b.corner1 = parse_vector();
