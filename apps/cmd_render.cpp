@@ -51,6 +51,8 @@ const char* kRenderUsage =
     "                        clock, clock_delta, clock_on, frame_number, ... as POV-Ray does\n"
     "  -L PATH               also search PATH for #include files\n"
     "  --strict              unsupported POV-Ray features are errors, not warnings\n"
+    "  --pov-compat          POV-Ray 3.7's semantics and defaults (always on for .pov\n"
+    "                        scenes: Lucent's own options change an image only when given)\n"
     "  --list-builtins       list the built-in scenes\n";
 
 struct RenderOptions {
@@ -209,6 +211,8 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
       o.pov.declares.emplace_back(d.substr(0, eq), d.substr(eq + 1));
     } else if (a == "-L" || a == "--include-path") o.pov.include_paths.push_back(p.value());
     else if (a == "--strict") o.pov.strict = true;
+    else if (a == "--pov-compat") {  // the default; accepted so scripts can say so
+    }
     else if (!a.empty() && a[0] == '-') p.fail("unknown option '" + a + "'");
     else if (o.scene.empty()) o.scene = a;
     else p.fail("more than one scene given ('" + o.scene + "' and '" + a + "')");

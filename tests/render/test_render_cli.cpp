@@ -77,6 +77,18 @@ TEST_F(RenderCli, ExrIsLinearAndSpp) {
   EXPECT_GT(maxv, 0.0f);
 }
 
+TEST_F(RenderCli, PovCompatIsTheDefaultForPovScenes) {
+  test::write_bytes(dir_.file("s.pov"),
+                    "#version 3.7; global_settings { assumed_gamma 1 }\n"
+                    "camera { location -3*z look_at 0 } light_source { <2, 3, -4> rgb 1 }\n"
+                    "sphere { 0, 1 pigment { rgb <1, 0.5, 0.2> } finish { phong 0.6 } }\n");
+  ASSERT_EQ(run("render s.pov -o a.png --width 32 --height 24 --quiet").status, 0);
+  CliRun r = run("render s.pov -o b.png --width 32 --height 24 --quiet --pov-compat");
+  ASSERT_EQ(r.status, 0) << r.err;
+  Image a = read_image(dir_.file("a.png")), b = read_image(dir_.file("b.png"));
+  EXPECT_EQ(a.pixels, b.pixels);
+}
+
 TEST_F(RenderCli, BadArgumentsGiveOneLineErrors) {
   for (const char* args : {"render --demo -o x.png --width 0", "render --demo -o x.png --width abc",
                            "render --demo -o x.png --aa sometimes", "render --demo -o x.png --bogus",
