@@ -43,6 +43,15 @@ void search_blend_map(const std::vector<double>& values, double v, size_t& prev,
   if (v == values[cur]) prev = cur;
 }
 
+int block_pattern_entries(PatternKind kind) {
+  switch (kind) {
+    case PatternKind::Checker: return 2;
+    case PatternKind::Hexagon: return 3;
+    case PatternKind::Brick: return 2;
+    default: return 0;
+  }
+}
+
 bool is_block_pattern(PatternKind kind) {
   return kind == PatternKind::Checker || kind == PatternKind::Hexagon || kind == PatternKind::Brick;
 }

@@ -33,6 +33,9 @@ std::unique_ptr<Pattern> make_noise_pattern(PatternKind kind, const PatternParam
 
 // True for the patterns whose value is a map entry index.
 bool is_block_pattern(PatternKind kind);
+// How many entries a block pattern takes (checker 2, hexagon 3, brick 2); 0
+// for the others.
+int block_pattern_entries(PatternKind kind);
 
 // POV-Ray's periodic helpers: cycloidal(v) is sin(2 pi v) computed on the
 // fractional part of v (odd-symmetric for v < 0); triangle_wave(v) rises

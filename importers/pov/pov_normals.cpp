@@ -7,22 +7,10 @@
 // once and leave the surface normal as is (a normal of pattern Solid), as does
 // a normal without a pattern.
 #include "core/base/error.h"
+#include "core/materials/pattern.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
-
-namespace {
-
-int block_count(PatternKind k) {
-  switch (k) {
-    case PatternKind::Checker: return 2;
-    case PatternKind::Hexagon: return 3;
-    case PatternKind::Brick: return 2;
-    default: return 0;
-  }
-}
-
-}  // namespace
 
 std::shared_ptr<NormalDesc> Parser::parse_normal(const std::shared_ptr<NormalDesc>& current) {
   Token open = expect_sym("{", "after normal");
@@ -60,7 +48,7 @@ NormalDesc Parser::parse_normal_body(const NormalDesc& base, const char* close, 
       n.map.clear();
       n.slope_map.clear();
       if (n.pattern == PatternKind::Gradient) n.params.gradient = parse_vector();
-      int count = block_count(n.pattern);
+      int count = block_pattern_entries(n.pattern);
       if (count > 0) {
         n.accuracy = 0.02;
         for (int i = 0; i < count && peek().ident("normal"); ++i) {

@@ -10,20 +10,12 @@
 // finish given directly on an object change its top layer; texture_map
 // entries are texture bodies (`[0.5 T_Gold]`, `[0.5 pigment {..} finish {..}]`).
 #include "core/base/error.h"
+#include "core/materials/pattern.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
 
 namespace {
-
-int block_count(PatternKind k) {
-  switch (k) {
-    case PatternKind::Checker: return 2;
-    case PatternKind::Hexagon: return 3;
-    case PatternKind::Brick: return 2;
-    default: return 0;
-  }
-}
 
 // The unsupported words that modify a pattern rather than name one.
 bool is_modifier_word(const std::string& k) {
@@ -119,7 +111,7 @@ MaterialDesc Parser::parse_texture_body(const MaterialDesc& base, const char* cl
       pt.pattern = *kind;
       pt.loc = t.loc;
       if (pt.pattern == PatternKind::Gradient) pt.params.gradient = parse_vector();
-      int count = block_count(pt.pattern);
+      int count = block_pattern_entries(pt.pattern);
       for (int i = 0; i < count; ++i) {
         TextureMapEntry e{double(i), texture_layers(default_material_)};
         if (peek().ident("texture")) {
@@ -131,7 +123,7 @@ MaterialDesc Parser::parse_texture_body(const MaterialDesc& base, const char* cl
       }
       m.layers = {std::move(pt)};
     } else if (k == "texture_map") {
-      if (!patterned(m) || block_count(m.layers[0].pattern) > 0)
+      if (!patterned(m) || block_pattern_entries(m.layers[0].pattern) > 0)
         fail(t.loc, "texture_map needs a continuous pattern before it in the texture");
       expect_sym("{", "after texture_map");
       std::vector<TextureMapEntry> map;
