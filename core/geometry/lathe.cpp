@@ -31,6 +31,14 @@ double recentre(const Ray& ray, const Vec3& c, double len, Vec3& p, Vec3& d) {
   return k0;
 }
 
+// Whether the (re-centred) ray passes farther from the y axis than radius r.
+bool misses_axis_cylinder(const Vec3& p, const Vec3& d, double r) {
+  double a = d.x * d.x + d.z * d.z;
+  double axis_dist = std::abs(p.x * d.z - p.z * d.x);
+  if (a > 0.0) axis_dist /= std::sqrt(a);
+  return axis_dist > r * (1.0 + 1e-9);
+}
+
 void sort_from(LocalCrossings& out, size_t first) {
   std::sort(out.begin() + std::ptrdiff_t(first), out.end(),
             [](const LocalCrossing& a, const LocalCrossing& b) { return a.t < b.t; });
@@ -83,10 +91,8 @@ void Lathe::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossin
   Vec3 p, d;
   double k0 = recentre(ray, Vec3(0.0, 0.5 * (h1_ + h2_), 0.0), len, p, d);
   // The ray's distance from the axis must not exceed the largest radius.
-  double r = d.x * d.x + d.z * d.z;
-  double axis_dist = std::abs(p.x * d.z - p.z * d.x);
-  if (r > 0.0) axis_dist /= std::sqrt(r);
-  if (axis_dist > r2_ * (1.0 + 1e-9)) return;
+  if (misses_axis_cylinder(p, d, r2_)) return;
+  const double r = d.x * d.x + d.z * d.z;
   const double m = d.x * p.x + d.z * p.z;
   const double dy2 = d.y * d.y;
   const double p2 = p.x * p.x + p.z * p.z;
@@ -214,10 +220,8 @@ void Sor::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossings
   if (!(len > 0.0) || !std::isfinite(len)) return;
   Vec3 p, d;
   double k0 = recentre(ray, Vec3(0.0, 0.5 * (h1_ + h2_), 0.0), len, p, d);
+  if (misses_axis_cylinder(p, d, r2_)) return;
   double a = d.x * d.x + d.z * d.z;
-  double axis_dist = std::abs(p.x * d.z - p.z * d.x);
-  if (a > 0.0) axis_dist /= std::sqrt(a);
-  if (axis_dist > r2_ * (1.0 + 1e-9)) return;
   const size_t first = out.size();
   auto push = [&](double k, int face, size_t j) {
     double t = (k0 + k) / len;

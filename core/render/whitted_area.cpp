@@ -68,8 +68,11 @@ Color WhittedIntegrator::area_shadow(const SurfacePoint& sp, const Ray& ray, con
   const int n1 = light.size1(), n2 = light.size2();
   Vec3 axis1, axis2;
   light.area_axes(sp.point, axis1, axis2);
-  std::vector<Color> grid(size_t(n1) * size_t(n2));
-  std::vector<char> done(grid.size(), 0);
+  // Per-thread scratch: a shading point must not cost two heap allocations.
+  thread_local std::vector<Color> grid;
+  thread_local std::vector<char> done;
+  grid.resize(size_t(n1) * size_t(n2));
+  done.assign(grid.size(), 0);
 
   auto corner = [&](int u, int v) -> Color {
     size_t i = size_t(u) * size_t(n2) + size_t(v);
