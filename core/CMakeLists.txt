@@ -25,5 +25,6 @@ lucent_layer(lucent_geometry DIRS geometry DEPS lucent_math)
 lucent_layer(lucent_image DIRS image DEPS lucent_math PRIVATE_DEPS OpenImageIO::OpenImageIO)
 lucent_layer(lucent_sampling DIRS sampling DEPS lucent_math)
 lucent_layer(lucent_accel DIRS accel DEPS lucent_geometry PRIVATE_DEPS embree)
+lucent_layer(lucent_bsdf DIRS bsdf DEPS lucent_math)
 lucent_layer(lucent_render DIRS materials lights scene render
-             DEPS lucent_accel lucent_image lucent_sampling TBB::tbb)
+             DEPS lucent_accel lucent_image lucent_sampling lucent_bsdf TBB::tbb)

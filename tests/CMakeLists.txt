@@ -19,6 +19,7 @@ lucent_test_folder(math lucent_math)
 lucent_test_folder(geometry lucent_geometry)
 lucent_test_folder(image lucent_image)
 lucent_test_folder(sampling lucent_sampling)
+lucent_test_folder(bsdf lucent_bsdf)
 lucent_test_folder(render lucent_render)
 lucent_test_folder(pov lucent_pov lucent_reference_scenes)
 

@@ -11,6 +11,7 @@
 #include "core/base/source_loc.h"
 #include "core/math/transform.h"
 #include "core/math/types.h"
+#include "core/scene/pbr_desc.h"
 
 namespace lucent {
 
@@ -209,7 +210,9 @@ struct TextureDesc {
 // One material: a POV-Ray texture (pigment + finish + normal) and an
 // interior. When `layers` is non-empty it is the whole texture (layers bottom
 // first, or a single patterned texture) and pigment/finish/normal are unused.
-// (The glTF metallic-roughness model joins it in a later issue.)
+// A physically based material (glTF) sets `pbr`; the POV-Ray texture fields
+// are then unused by the path tracer (the Whitted integrator shades it with
+// an approximation built by the scene builder).
 struct MaterialDesc {
   std::string name;
   PigmentDesc pigment = PigmentDesc::solid(Color(0.0));  // POV-Ray's default pigment is black
@@ -217,6 +220,7 @@ struct MaterialDesc {
   std::shared_ptr<NormalDesc> normal;
   std::vector<TextureDesc> layers;
   InteriorDesc interior;
+  std::shared_ptr<const PbrMaterialDesc> pbr;
   SourceLoc loc;
 };
 

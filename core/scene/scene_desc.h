@@ -14,6 +14,7 @@
 #include "core/math/transform.h"
 #include "core/math/types.h"
 #include "core/scene/material_desc.h"
+#include "core/scene/pbr_desc.h"
 
 namespace lucent {
 
@@ -150,7 +151,10 @@ struct MeshDesc {
   std::string name;
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;     // empty, or one per position
-  std::vector<Vec2> uvs;         // empty, or one per position
+  std::vector<Vec2> uvs;         // empty, or one per position (glTF TEXCOORD_0)
+  std::vector<Vec2> uvs1;        // empty, or one per position (glTF TEXCOORD_1)
+  std::vector<Vec4> tangents;    // empty, or one per position: xyz unit, w = +-1 bitangent sign
+  std::vector<Vec4> colors;      // empty, or one per position: linear RGBA (glTF COLOR_0)
   std::vector<uint32_t> indices;  // 3 per triangle
   std::vector<int> triangle_materials;  // empty, or one per triangle
   SourceLoc loc;
@@ -207,6 +211,11 @@ struct SceneDesc {
   GlobalSettings globals;
   std::vector<SkySphereDesc> sky_sphere;  // empty or one
   std::vector<FogDesc> fogs;
+  // Physically based scenes (glTF, the C ABI): images for textures and the
+  // environment, physical lights, and the environment (none: black).
+  std::vector<ImageDesc> images;
+  std::vector<PhysicalLightDesc> physical_lights;
+  std::vector<EnvironmentDesc> environment;  // empty or one
   std::string source;  // the file it came from, or a description
 
   int add_material(MaterialDesc m) {
