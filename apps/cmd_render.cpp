@@ -16,6 +16,7 @@
 #include "core/base/error.h"
 #include "core/image/image_io.h"
 #include "core/render/renderer.h"
+#include "core/render/integrator_choice.h"
 #include "importers/pov/pov_diagnostics.h"
 #include "importers/pov/pov_importer.h"
 #include "reference/builtin_scenes.h"
@@ -37,7 +38,16 @@ const char* kRenderUsage =
     "  --jitter              jitter adaptive samples (POV-Ray +J)\n"
     "  --jitter-amount A     jitter amount, as POV-Ray +J<A> (default 1)\n"
     "  --aa-gamma G          gamma of the adaptive colour test, as POV-Ray +AG<G> (default 2.5)\n"
-    "  --spp N               N stratified samples per pixel (implies --aa stratified)\n"
+    "  --integrator whitted|path|auto   how to render (default auto: Whitted when the scene\n"
+    "                        needs only what Whitted gives, the path tracer otherwise)\n"
+    "  --explain             print which integrator was chosen and the features that decided\n"
+    "  --spp N               samples per pixel: the path tracer's (default 64); for Whitted,\n"
+    "                        N stratified samples (implies --aa stratified)\n"
+    "  --progressive         path tracer: passes of 1, 1, 2, 4, ... samples, the output file\n"
+    "                        rewritten after each pass\n"
+    "  --max-bounces N --max-diffuse N --max-glossy N --max-transmission N --max-transparent N\n"
+    "                        path depth limits (defaults as Cycles: 12, 4, 4, 12, 8)\n"
+    "  --clamp-indirect X    path tracer: clamp indirect samples to luminance X (default off)\n"
     "  --max-depth N         override the scene's max_trace_level\n"
     "  --threads N           worker threads (default: all cores)\n"
     "  --seed S              sampling seed (stratified jitter)\n"
@@ -64,6 +74,7 @@ struct RenderOptions {
   PovOptions pov;
   int bits = 8;
   bool quiet = false;
+  bool explain = false;
 };
 
 // Progress on a terminal: a bar redrawn in place; otherwise a line every few seconds.
@@ -93,6 +104,8 @@ class ProgressReporter {
 void print_stats(const RenderStats& s, const std::string& output) {
   std::printf("wrote %s\n", output.c_str());
   std::printf("  image        %dx%d, %d threads\n", s.width, s.height, s.threads);
+  if (!s.explanation.empty()) std::printf("  integrator   %s\n", s.explanation.front().c_str());
+  if (s.path_spp) std::printf("  path         %d samples per pixel\n", s.path_spp);
   std::printf("  time         %.3f s render, %.3f s scene build\n", s.seconds, s.build_seconds);
   std::printf("  rays         %llu total: %llu camera, %llu reflected, %llu refracted, %llu shadow\n",
               (unsigned long long)s.total_rays(), (unsigned long long)s.camera_rays,
@@ -128,7 +141,10 @@ nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o) {
           {"supersampled_pixels", s.supersampled_pixels},
           {"pov_pixels", s.camera_rays - s.aa_samples},
           {"pov_samples", s.aa_samples},
-          {"mrays_per_second", s.mrays_per_second()}};
+          {"mrays_per_second", s.mrays_per_second()},
+          {"integrator", s.integrator},
+          {"explanation", s.explanation},
+          {"path_spp", s.path_spp}};
 }
 
 // "A:B" for --frames (integers) and --clock-range.
@@ -194,9 +210,22 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
     else if (a == "--frames") frames = range(p, true);
     else if (a == "--clock-range") clocks = range(p, false);
     else if (a == "--spp") {
-      aa.spp = p.int_value(1, 65536);
+      o.settings.spp = aa.spp = p.int_value(1, 65536);
       aa.mode = AaSettings::Mode::Stratified;
-    } else if (a == "--max-depth") o.settings.max_depth = p.int_value(1, 256);
+    } else if (a == "--integrator") {
+      std::string m = p.value();
+      if (m == "whitted") o.settings.integrator = IntegratorKind::Whitted;
+      else if (m == "path") o.settings.integrator = IntegratorKind::Path;
+      else if (m == "auto") o.settings.integrator = IntegratorKind::Auto;
+      else p.fail("--integrator takes whitted, path or auto, not '" + m + "'");
+    } else if (a == "--explain") o.explain = true;
+    else if (a == "--progressive") o.settings.progressive = true;
+    else if (a == "--max-bounces") o.settings.path.max_bounces = p.int_value(0, 1024);
+    else if (a == "--max-diffuse") o.settings.path.max_diffuse = p.int_value(0, 1024);
+    else if (a == "--max-glossy") o.settings.path.max_glossy = p.int_value(0, 1024);
+    else if (a == "--max-transmission") o.settings.path.max_transmission = p.int_value(0, 1024);
+    else if (a == "--max-transparent") o.settings.path.max_transparent = p.int_value(0, 1024);
+    else if (a == "--clamp-indirect") o.settings.path.clamp_indirect = p.double_value(0.0, 1e30) else if (a == "--max-depth") o.settings.max_depth = p.int_value(1, 256);
     else if (a == "--threads") o.settings.threads = p.int_value(0, 1024);
     else if (a == "--seed") o.settings.seed = aa.seed = uint64_t(p.int_value(0, 2147483647));
     else if (a == "--bits") {
@@ -281,13 +310,23 @@ int cmd_render(const Args& args) {
     }
     ProgressReporter progress(!o.quiet);
     o.settings.progress = [&progress](double f) { progress(f); };
-    RenderStats stats;
-    Film film = render_scene(desc, o.settings, &stats);
-    Image image = Image::from_interleaved(film.width(), film.height(), 4,
-                                          reinterpret_cast<const float*>(film.pixels().data()));
+    IntegratorChoice choice = choose_integrator(desc, o.settings.integrator);
+    if (o.explain) {
+      std::printf("integrator: %s\n", choice.summary.c_str());
+      for (const std::string& f : choice.features) std::printf("  - %s\n", f.c_str());
+      std::fflush(stdout);
+    }
     ImageWriteOptions wo;
     wo.bits = o.bits;
-    write_image(o.output, image, wo);
+    auto write_film = [&](const Film& film) {
+      Image image = Image::from_interleaved(film.width(), film.height(), 4,
+                                            reinterpret_cast<const float*>(film.pixels().data()));
+      write_image(o.output, image, wo);
+    };
+    if (o.settings.progressive) o.settings.on_pass = [&](const Film& f, int) { write_film(f); };
+    RenderStats stats;
+    Film film = render_scene(desc, o.settings, &stats);
+    write_film(film);
     if (!o.quiet) print_stats(stats, o.output);
     if (!o.stats_json.empty()) {
       std::string tmp = o.stats_json + ".tmp";

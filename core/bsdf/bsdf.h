@@ -55,6 +55,7 @@ struct GltfBsdfParams {
   double transmission = 0.0;
   double ior = 1.5;
   bool thin = true;  // no volume: transmission does not bend rays (thin-walled)
+  double specular = 1.0;  // KHR_materials_specular: scales the dielectric Fresnel (0: none)
 };
 
 // The glTF 2.0 metallic-roughness BSDF (the specification's Appendix B):

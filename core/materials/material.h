@@ -10,8 +10,12 @@
 namespace lucent {
 
 struct Material {
+  // A physically based material keeps its description for the path tracer
+  // and gets a POV-Ray stand-in texture for the Whitted integrator.
   explicit Material(const MaterialDesc& d)
-      : texture(texture_layers(d)), interior(d.interior) {}
+      : texture(texture_layers(d.pbr ? whitted_stand_in(*d.pbr) : d)),
+        interior(d.interior),
+        pbr(d.pbr) {}
 
   // The only layer of a plain single-layer texture; null otherwise.
   const TextureLayer* single() const {
@@ -21,6 +25,7 @@ struct Material {
 
   TextureNode texture;
   InteriorDesc interior;
+  std::shared_ptr<const PbrMaterialDesc> pbr;
   // Needs surface uv coordinates (uv-mapped patterns and image maps, still to
   // come); surface() skips computing them otherwise.
   bool uses_uv = false;

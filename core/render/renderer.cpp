@@ -16,6 +16,8 @@
 
 #include "core/base/error.h"
 #include "core/render/camera.h"
+#include "core/render/integrator_choice.h"
+#include "core/render/path_render.h"
 #include "core/render/whitted.h"
 #include "core/scene/scene.h"
 
@@ -40,6 +42,12 @@ void check_settings(const RenderSettings& s) {
   if (!(s.aa.threshold >= 0.0)) throw Error("antialias threshold must be non-negative");
   if (s.max_depth > 256) throw Error("max depth must be at most 256");
   if (s.threads < 0) throw Error("thread count must be non-negative");
+  if (s.spp < 1 || s.spp > (1 << 24)) throw Error("samples per pixel must be 1 to 16777216");
+  const PathSettings& p = s.path;
+  for (int v : {p.max_bounces, p.max_diffuse, p.max_glossy, p.max_transmission, p.max_transparent,
+                p.rr_min_depth})
+    if (v < 0 || v > 1024) throw Error("path depth limits must be 0 to 1024");
+  if (!(p.clamp_indirect >= 0.0)) throw Error("the indirect clamp must be non-negative (0 = off)");
 }
 
 // POV-Ray's working gamma: with assumed_gamma G a working value v stands for
@@ -76,6 +84,25 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
   std::unique_ptr<Scene> scene = Scene::build(desc);
   double build_seconds = seconds_since(t_build);
 
+  IntegratorChoice choice = choose_integrator(desc, settings.integrator);
+  int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
+  if (choice.kind == IntegratorKind::Path) {
+    tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    RenderStats st;
+    auto t_render = Clock::now();
+    Film film = render_path(*scene, settings, threads, st);
+    st.seconds = seconds_since(t_render);
+    st.build_seconds = build_seconds;
+    st.width = settings.width;
+    st.height = settings.height;
+    st.threads = threads;
+    st.integrator = "path";
+    st.explanation = choice.features;
+    st.explanation.insert(st.explanation.begin(), choice.summary);
+    if (stats_out) *stats_out = st;
+    return film;
+  }
+
   const int w = settings.width, h = settings.height, bs = settings.aa.block_size;
   Film film(w, h);
   Camera camera(scene->camera(), w, h);
@@ -90,7 +117,6 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
   std::mutex progress_mutex;
   auto last_progress = Clock::now();
 
-  int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
   // Allow more workers than cores when asked (the determinism tests do).
   tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
   tbb::task_arena arena(threads);
@@ -139,6 +165,9 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
     st.width = w;
     st.height = h;
     st.threads = threads;
+    st.integrator = "whitted";
+    st.explanation = choice.features;
+    st.explanation.insert(st.explanation.begin(), choice.summary);
   }
   return film;
 }

@@ -2,9 +2,13 @@
 // tiles on all threads, and return the linear float film with statistics.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "core/render/path_tracer.h"
 
 #include "core/sampling/film.h"
 #include "core/sampling/pixel_sampler.h"
@@ -12,7 +16,20 @@
 
 namespace lucent {
 
+// Which integrator renders: Whitted (POV-Ray's semantics), the path tracer,
+// or the cheapest that gives the scene's image (integrator_choice.h).
+enum class IntegratorKind { Auto, Whitted, Path };
+
 struct RenderSettings {
+  IntegratorKind integrator = IntegratorKind::Auto;
+  int spp = 64;  // path tracer: samples per pixel
+  PathSettings path;
+  // Path tracer: render in passes of 1, 1, 2, 4, ... samples per pixel up to
+  // `spp`, calling on_pass with the film so far after each one.
+  bool progressive = false;
+  std::function<void(const Film& film, int samples_done)> on_pass;
+  // Set (from any thread) to stop: the render returns soon with what it has.
+  const std::atomic<bool>* cancel = nullptr;
   int width = 320;
   int height = 240;
   AaSettings aa;
@@ -37,6 +54,10 @@ struct RenderStats {
   // is camera_rays - aa_samples and its "Smpls/Pxl" their ratio.
   uint64_t aa_samples = 0;
   int width = 0, height = 0, threads = 0;
+  std::string integrator;               // "whitted" or "path"
+  std::vector<std::string> explanation;  // why it was chosen (integrator_choice.h)
+  int path_spp = 0;                      // path tracer: samples per pixel done
+  bool cancelled = false;
 
   uint64_t total_rays() const { return camera_rays + reflected_rays + refracted_rays + shadow_rays; }
   double samples_per_pixel() const { return width && height ? double(camera_rays) / (double(width) * height) : 0.0; }

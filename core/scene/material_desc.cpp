@@ -7,6 +7,8 @@
 // because its entries are evaluated at the point in that pattern's space.
 #include "core/scene/material_desc.h"
 
+#include <algorithm>
+
 namespace lucent {
 
 namespace {
@@ -75,6 +77,28 @@ void for_each_pattern_params(MaterialDesc& m, const std::function<void(PatternPa
   visit_pigment(m.pigment, f);
   visit_normal(m.normal, f);
   for (TextureDesc& l : m.layers) visit_texture(l, f);
+}
+
+}  // namespace lucent
+
+namespace lucent {
+
+MaterialDesc whitted_stand_in(const PbrMaterialDesc& p) {
+  MaterialDesc m;
+  Color base(p.base_color);
+  double metal = std::clamp(p.metallic, 0.0, 1.0);
+  double opacity = p.alpha_mode == PbrMaterialDesc::AlphaMode::Opaque ? 1.0 : p.base_color.a;
+  m.pigment = PigmentDesc::solid(base, 0.0, std::clamp(1.0 - opacity, 0.0, 1.0));
+  m.finish.ambient = Color(0.0);
+  m.finish.emission = p.emission();
+  m.finish.diffuse = (1.0 - metal) * (1.0 - p.transmission);
+  double smooth = std::clamp(1.0 - p.roughness, 0.0, 1.0);
+  Color mirror = metal * base + (1.0 - metal) * Color(0.04);
+  m.finish.reflection_min = m.finish.reflection_max = mirror * (smooth * smooth);
+  m.finish.specular = 0.5 * smooth;
+  m.finish.roughness = std::max(0.001, p.roughness * p.roughness);
+  m.loc = p.loc;
+  return m;
 }
 
 }  // namespace lucent

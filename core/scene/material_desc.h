@@ -228,6 +228,11 @@ struct MaterialDesc {
 // `layers` is empty).
 std::vector<TextureDesc> texture_layers(const MaterialDesc& m);
 
+// A POV-Ray texture that shows a physically based material under the
+// Whitted integrator: base colour as pigment, diffuse by (1 - metallic),
+// mirror reflection for smooth metals and emission; an approximation.
+MaterialDesc whitted_stand_in(const PbrMaterialDesc& p);
+
 // Moves a material's texture by `t` (applied after its current transforms):
 // pigments, normals and the patterns of patterned textures (whose entries
 // follow through the pattern space). Shared sub-descriptions are copied

@@ -64,6 +64,9 @@ struct PbrMaterialDesc {
   Color emissive{0.0};
   TextureRef emissive_tex;  // sRGB
   double emissive_strength = 1.0;
+  // KHR_materials_specular specularFactor: scales the dielectric specular
+  // layer (0: a pure Lambertian diffuse, as the analytic tests need).
+  double specular = 1.0;
   enum class AlphaMode { Opaque, Mask, Blend };
   AlphaMode alpha_mode = AlphaMode::Opaque;
   double alpha_cutoff = 0.5;

@@ -26,6 +26,12 @@ SurfacePoint Scene::surface(const Ray& ray, const AccelHit& hit) const {
   const Vec3 &p0 = mesh.positions[i0], &p1 = mesh.positions[i1], &p2 = mesh.positions[i2];
   sp.on_mesh = true;
   sp.point = inst.to_world.point(w * p0 + u * p1 + v * p2);
+  sp.instance = hit.instance;
+  sp.triangle = hit.triangle;
+  // The front face is counter-clockwise in the mesh's own space. The normal
+  // transform (inverse transpose) keeps that side under a mirroring
+  // transform, which is glTF's rule (clockwise in world space when the
+  // determinant is negative).
   sp.geometric_normal = glm::normalize(inst.to_world.normal(glm::cross(p1 - p0, p2 - p0)));
   sp.normal = sp.geometric_normal;
   if (!mesh.normals.empty()) {
@@ -35,11 +41,26 @@ SurfacePoint Scene::surface(const Ray& ray, const AccelHit& hit) const {
     if (len > 0.0) sp.normal = wn / len;
   }
   if (!mesh.uvs.empty()) sp.uv = w * mesh.uvs[i0] + u * mesh.uvs[i1] + v * mesh.uvs[i2];
+  if (!mesh.uvs1.empty()) sp.uv1 = w * mesh.uvs1[i0] + u * mesh.uvs1[i1] + v * mesh.uvs1[i2];
+  if (!mesh.colors.empty()) sp.color = w * mesh.colors[i0] + u * mesh.colors[i1] + v * mesh.colors[i2];
+  if (!mesh.tangents.empty()) {
+    Vec4 t = w * mesh.tangents[i0] + u * mesh.tangents[i1] + v * mesh.tangents[i2];
+    Vec3 wt = inst.to_world.vector(Vec3(t));
+    double len = glm::length(wt);
+    if (len > 0.0) sp.tangent = Vec4(wt / len, mesh.tangents[i0].w < 0.0 ? -1.0 : 1.0);
+  }
   int material = inst.material;
   if (!mesh.triangle_materials.empty() && mesh.triangle_materials[hit.triangle] >= 0)
     material = mesh.triangle_materials[hit.triangle];
   sp.material = &materials_[size_t(material)];
   return sp;
+}
+
+int Scene::emitter_index(int instance, uint32_t triangle) const {
+  if (instance < 0 || size_t(instance) >= instances_.size()) return -1;
+  int first = instances_[size_t(instance)].first_emitter;
+  if (first < 0) return -1;
+  return emitter_lookup_[size_t(first) + triangle];
 }
 
 bool Scene::inside_object(int object, const Vec3& p) const {

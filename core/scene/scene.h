@@ -8,7 +8,9 @@
 
 #include "core/accel/accelerator.h"
 #include "core/geometry/solid.h"
+#include "core/lights/environment.h"
 #include "core/lights/light.h"
+#include "core/lights/physical_light.h"
 #include "core/materials/material.h"
 #include "core/scene/scene_desc.h"
 
@@ -23,6 +25,26 @@ struct SurfacePoint {
   const Material* material = nullptr;
   int object = -1;
   bool on_mesh = false;  // float triangle hit (offset in float ULPs) or analytic (double)
+  // Meshes only (zero / absent otherwise): the second uv set, the vertex
+  // colour (white without COLOR_0), the world tangent (w = bitangent sign; w
+  // = 0 when the mesh has none), and which instance and triangle was hit.
+  Vec2 uv1{0.0};
+  Vec4 color{1.0};
+  Vec4 tangent{0.0};
+  int instance = -1;
+  uint32_t triangle = 0;
+};
+
+// A triangle whose material emits (glTF emissive meshes as area lights), in
+// world space.
+struct EmissiveTriangle {
+  Vec3 p0, p1, p2;
+  Vec3 normal;        // unit front-face normal (the mesh's counter-clockwise side)
+  double area = 0.0;
+  Color emission{0.0};  // factor * strength (textures modulate it where hit)
+  bool double_sided = false;
+  int instance = -1;
+  uint32_t triangle = 0;
 };
 
 // The render-ready sky_sphere (pigments outermost last, as in SkySphereDesc).
@@ -66,6 +88,19 @@ class Scene {
   const std::vector<SceneObject>& objects() const { return objects_; }
   const SkySphere* sky_sphere() const { return sky_.get(); }
   const std::vector<FogDesc>& fogs() const { return fogs_; }
+  // The physically based side (empty for POV-Ray scenes).
+  const std::vector<PhysicalLight>& physical_lights() const { return physical_lights_; }
+  const Environment* environment() const { return environment_.get(); }
+  const std::vector<EmissiveTriangle>& emitters() const { return emitters_; }
+  // Index into emitters() of a mesh triangle, or -1 when it does not emit.
+  int emitter_index(int instance, uint32_t triangle) const;
+  const std::vector<ImageDesc>& images() const { return images_; }
+  // Centre and radius of a sphere around all bounded geometry.
+  Vec3 bounds_center() const { return bounds_center_; }
+  double bounds_radius() const { return bounds_radius_; }
+  // True when some material is physically based (glTF).
+  bool has_pbr() const { return has_pbr_; }
+
   const Material& object_material(int object) const {
     return materials_[size_t(objects_[size_t(object)].material)];
   }
@@ -73,12 +108,14 @@ class Scene {
  private:
   Scene() = default;
   friend class SceneBuilder;
+  friend void build_physical_side(const SceneDesc& desc, Scene& scene);  // scene_builder_pbr.cpp
 
   struct Instance {
     int mesh;
     int object;
     int material;  // object-level material (triangle materials override)
     Transform to_world;
+    int first_emitter = -1;  // emitters of this instance: emitter_lookup_ from here
   };
 
   CameraDesc camera_;
@@ -93,6 +130,14 @@ class Scene {
   std::unique_ptr<SkySphere> sky_;
   std::vector<FogDesc> fogs_;
   bool all_opaque_ = true;
+  std::vector<PhysicalLight> physical_lights_;
+  std::unique_ptr<Environment> environment_;
+  std::vector<EmissiveTriangle> emitters_;
+  std::vector<int> emitter_lookup_;  // per instance with emitters: triangle -> emitter or -1
+  std::vector<ImageDesc> images_;
+  Vec3 bounds_center_{0.0};
+  double bounds_radius_ = 1.0;
+  bool has_pbr_ = false;
 };
 
 }  // namespace lucent

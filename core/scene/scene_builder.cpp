@@ -86,6 +86,7 @@ class SceneBuilder {
       instances.push_back({inst.mesh, inst.to_world.matrix(), inst.object, hidden_mask(o.flags)});
     }
     s.accel_ = std::make_unique<Accelerator>(std::move(solids), std::move(meshes), std::move(instances));
+    build_physical_side(desc_, s);
     return std::move(scene_);
   }
 

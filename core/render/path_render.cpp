@@ -1,0 +1,85 @@
+// The path tracer's film loop (see path_render.h).
+#include "core/render/path_render.h"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <mutex>
+
+#include "core/render/camera.h"
+
+namespace lucent {
+
+namespace {
+
+bool cancelled(const RenderSettings& s) { return s.cancel && s.cancel->load(std::memory_order_relaxed); }
+
+// Pass sizes: 1, 1, 2, 4, ... (progressive) or everything at once.
+std::vector<int> pass_sizes(int spp, bool progressive) {
+  std::vector<int> passes;
+  if (!progressive) return {spp};
+  int done = 0, next = 1;
+  while (done < spp) {
+    int n = std::min(next, spp - done);
+    passes.push_back(n);
+    done += n;
+    if (passes.size() > 1) next *= 2;
+  }
+  return passes;
+}
+
+}  // namespace
+
+Film render_path(const Scene& scene, const RenderSettings& settings, int threads, RenderStats& stats) {
+  const int w = settings.width, h = settings.height;
+  Camera camera(scene.camera(), w, h);
+  PathIntegrator integrator(scene, settings.path);
+  std::vector<glm::dvec4> sum(size_t(w) * size_t(h), glm::dvec4(0.0));
+  Film film(w, h);
+  RayCounters totals;
+  std::mutex merge;
+  int done = 0;
+  tbb::task_arena arena(threads);
+  for (int n : pass_sizes(settings.spp, settings.progressive)) {
+    if (cancelled(settings)) break;
+    const int first = done;
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range2d<int>(0, h, 16, 0, w, 16), [&](const tbb::blocked_range2d<int>& r) {
+        if (cancelled(settings)) return;
+        RayCounters counters;
+        for (int y = r.rows().begin(); y < r.rows().end(); ++y)
+          for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
+            glm::dvec4 acc(0.0);
+            for (int s = first; s < first + n; ++s) {
+              PixelSequence seq(settings.seed, x, y, uint32_t(s));
+              Vec2 jitter = seq.next_2d();
+              float alpha;
+              Color l = integrator.li(camera.ray(x + jitter.x, y + jitter.y), seq, counters, alpha);
+              acc += glm::dvec4(l, double(alpha));
+            }
+            sum[size_t(y) * size_t(w) + size_t(x)] += acc;
+          }
+        std::lock_guard<std::mutex> lock(merge);
+        totals += counters;
+      });
+    });
+    if (cancelled(settings)) break;  // a half-finished pass is not shown
+    done += n;
+    double inv = 1.0 / done;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) film.set(x, y, glm::vec4(sum[size_t(y) * size_t(w) + size_t(x)] * inv));
+    if (settings.on_pass) settings.on_pass(film, done);
+    if (settings.progress) settings.progress(double(done) / settings.spp);
+  }
+  stats.camera_rays = totals.camera;
+  stats.reflected_rays = totals.reflected;
+  stats.refracted_rays = totals.refracted;
+  stats.shadow_rays = totals.shadow;
+  stats.path_spp = done;
+  stats.cancelled = done < settings.spp;
+  return film;
+}
+
+}  // namespace lucent

@@ -1,0 +1,91 @@
+// The physically based half of the scene builder: physical lights, the
+// environment, images, emissive triangles (glTF emissive meshes become area
+// lights) and the scene's bounding sphere, which the light sampler needs to
+// weigh directional and environment light against the rest.
+#include <cmath>
+
+#include "core/base/error.h"
+#include "core/scene/scene.h"
+
+namespace lucent {
+
+namespace {
+
+Bounds scene_bounds(const Scene& s, const std::vector<std::unique_ptr<Solid>>& solids) {
+  Bounds b;
+  for (const auto& solid : solids)
+    if (solid && solid->bounds().finite()) b.extend(solid->bounds());
+  for (size_t o = 0; o < s.objects().size(); ++o)
+    if (!solids[o]) b.extend(s.object_bounds(int(o)));
+  return b;
+}
+
+}  // namespace
+
+void build_physical_side(const SceneDesc& desc, Scene& s) {
+  for (const Material& m : s.materials_) s.has_pbr_ = s.has_pbr_ || m.pbr != nullptr;
+  for (const ImageDesc& im : desc.images) {
+    if (im.width < 1 || im.height < 1 || im.channels < 1 || im.channels > 4 ||
+        im.pixels.size() != size_t(im.width) * size_t(im.height) * size_t(im.channels))
+      throw Error(im.loc, "image '" + im.name + "': its size and pixel data do not agree");
+  }
+  s.images_ = desc.images;
+  for (const PhysicalLightDesc& l : desc.physical_lights) s.physical_lights_.emplace_back(l);
+  if (!desc.environment.empty()) {
+    const EnvironmentDesc& e = desc.environment.back();
+    if (!is_finite(e.color) || !std::isfinite(e.strength) || min_component(e.color) < 0.0 || e.strength < 0.0)
+      throw Error(e.loc, "environment colour and strength must be finite and not negative");
+    const ImageDesc* image = nullptr;
+    if (e.image >= 0) {
+      if (size_t(e.image) >= s.images_.size())
+        throw Error(e.loc, "environment image " + std::to_string(e.image) + " out of range");
+      image = &s.images_[size_t(e.image)];
+    }
+    s.environment_ = std::make_unique<Environment>(e, image);
+  }
+
+  Bounds b = scene_bounds(s, s.solids_);
+  if (b.finite()) {
+    s.bounds_center_ = 0.5 * (b.lo + b.hi);
+    s.bounds_radius_ = std::max(1e-6, 0.5 * glm::length(b.hi - b.lo));
+  }
+
+  // Emissive triangles, per instance.
+  for (size_t i = 0; i < s.instances_.size(); ++i) {
+    Scene::Instance& inst = s.instances_[i];
+    const MeshDesc& mesh = s.meshes_[size_t(inst.mesh)];
+    size_t tris = mesh.indices.size() / 3;
+    int first = -1;
+    for (size_t t = 0; t < tris; ++t) {
+      int mi = inst.material;
+      if (!mesh.triangle_materials.empty() && mesh.triangle_materials[t] >= 0) mi = mesh.triangle_materials[t];
+      const Material& mat = s.materials_[size_t(mi)];
+      if (!mat.pbr || !(max_component(mat.pbr->emission()) > 0.0)) continue;
+      if (first < 0) {
+        first = int(s.emitter_lookup_.size());
+        s.emitter_lookup_.resize(s.emitter_lookup_.size() + tris, -1);
+      }
+      EmissiveTriangle e;
+      const Vec3& a = mesh.positions[mesh.indices[3 * t]];
+      const Vec3& bb = mesh.positions[mesh.indices[3 * t + 1]];
+      const Vec3& c = mesh.positions[mesh.indices[3 * t + 2]];
+      e.p0 = inst.to_world.point(a);
+      e.p1 = inst.to_world.point(bb);
+      e.p2 = inst.to_world.point(c);
+      Vec3 cr = glm::cross(e.p1 - e.p0, e.p2 - e.p0);
+      e.area = 0.5 * glm::length(cr);
+      if (!(e.area > 0.0)) continue;
+      Vec3 n = inst.to_world.normal(glm::cross(bb - a, c - a));
+      e.normal = glm::normalize(n);
+      e.emission = mat.pbr->emission();
+      e.double_sided = mat.pbr->double_sided;
+      e.instance = int(i);
+      e.triangle = uint32_t(t);
+      s.emitter_lookup_[size_t(first) + t] = int(s.emitters_.size());
+      s.emitters_.push_back(e);
+    }
+    inst.first_emitter = first;
+  }
+}
+
+}  // namespace lucent

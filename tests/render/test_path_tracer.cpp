@@ -1,0 +1,192 @@
+// Analytic tests of the path tracer: scenes whose radiance is known in
+// closed form (a white furnace, a diffuse sphere lit from its centre, the
+// Lambertian irradiance of a point light on a plane), plus determinism,
+// progressive passes and cancellation.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "core/render/integrator_choice.h"
+#include "core/render/renderer.h"
+
+namespace lucent {
+namespace {
+
+std::shared_ptr<const PbrMaterialDesc> lambert(double albedo) {
+  auto m = std::make_shared<PbrMaterialDesc>();
+  m->base_color = Vec4(albedo, albedo, albedo, 1.0);
+  m->metallic = 0.0;
+  m->roughness = 1.0;
+  m->specular = 0.0;  // no specular layer: a pure Lambertian
+  m->double_sided = true;
+  return m;
+}
+
+int add_pbr(SceneDesc& d, std::shared_ptr<const PbrMaterialDesc> p) {
+  MaterialDesc m;
+  m.pbr = std::move(p);
+  return d.add_material(m);
+}
+
+ObjectDesc sphere(double radius, int material) {
+  ObjectDesc o;
+  o.shape = SphereDesc{Vec3(0.0), radius};
+  o.material = material;
+  return o;
+}
+
+RenderSettings path_settings(int w, int h, int spp) {
+  RenderSettings s;
+  s.integrator = IntegratorKind::Path;
+  s.width = w;
+  s.height = h;
+  s.spp = spp;
+  s.threads = 2;
+  return s;
+}
+
+double mean_channel(const Film& f, int c) {
+  double sum = 0.0;
+  for (const glm::vec4& p : f.pixels()) sum += p[c];
+  return sum / double(f.pixels().size());
+}
+
+// A white (albedo 1) diffuse sphere in a uniform environment of radiance 1
+// reflects exactly what falls on it: radiance 1 everywhere.
+TEST(PathTracer, WhiteFurnace) {
+  SceneDesc d;
+  d.objects.push_back(sphere(1.0, add_pbr(d, lambert(1.0))));
+  EnvironmentDesc env;
+  env.color = Color(1.0);
+  d.environment.push_back(env);
+  d.camera.location = Vec3(0, 0, -3);
+  RenderSettings s = path_settings(32, 24, 64);
+  s.path.max_bounces = s.path.max_diffuse = 64;
+  Film f = render_scene(d, s);
+  double worst = 0.0;
+  for (const glm::vec4& p : f.pixels()) worst = std::max(worst, std::fabs(double(p.r) - 1.0));
+  EXPECT_NEAR(mean_channel(f, 0), 1.0, 0.01);
+  // Russian roulette and the truncated series add noise, not bias.
+  EXPECT_LT(worst, 0.25);
+}
+
+// pbrt-v4's test: inside a closed sphere of albedo 0.5 with a point light of
+// intensity pi at the centre, the direct radiance 0.5/pi * pi/r^2 = 0.5 plus
+// the interreflections 0.5^k sum to 1.
+TEST(PathTracer, DiffuseSphereLitFromInside) {
+  SceneDesc d;
+  d.objects.push_back(sphere(1.0, add_pbr(d, lambert(0.5))));
+  PhysicalLightDesc l;
+  l.position = Vec3(0.0);
+  l.intensity = Color(kPi);
+  d.physical_lights.push_back(l);
+  d.camera.location = Vec3(0.0, 0.0, 0.0);
+  RenderSettings s = path_settings(24, 18, 64);
+  s.path.max_bounces = s.path.max_diffuse = 100;
+  Film f = render_scene(d, s);
+  EXPECT_NEAR(mean_channel(f, 0), 1.0, 0.01);
+  EXPECT_NEAR(mean_channel(f, 2), 1.0, 0.01);
+}
+
+// A point light of intensity I at height h over a Lambertian plane of albedo
+// rho: L(x) = rho / pi * I * h / d^3, seen by an orthographic camera from above.
+TEST(PathTracer, LambertianIrradianceFromPointLight) {
+  SceneDesc d;
+  ObjectDesc plane;
+  plane.shape = PlaneDesc{Vec3(0, 1, 0), 0.0};
+  plane.material = add_pbr(d, lambert(0.8));
+  d.objects.push_back(plane);
+  PhysicalLightDesc l;
+  const double h = 1.5, I = 10.0;
+  l.position = Vec3(0.0, h, 0.0);
+  l.intensity = Color(I);
+  d.physical_lights.push_back(l);
+  d.camera.kind = CameraDesc::Kind::Orthographic;
+  d.camera.location = Vec3(0, 5, 0);
+  d.camera.direction = Vec3(0, -1, 0);
+  d.camera.right = Vec3(4, 0, 0);
+  d.camera.up = Vec3(0, 0, 4);
+  const int n = 40;
+  RenderSettings s = path_settings(n, n, 16);
+  Film f = render_scene(d, s);
+  double worst = 0.0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      // Pixel centre on the plane; the film position maps to right/up.
+      double px = ((x + 0.5) / n - 0.5) * 4.0, pz = (0.5 - (y + 0.5) / n) * 4.0;
+      double dist = std::sqrt(px * px + pz * pz + h * h);
+      double expected = 0.8 / kPi * I * h / (dist * dist * dist);
+      worst = std::max(worst, std::fabs(f.get(x, y).g - expected) / expected);
+    }
+  // The only error is the pixel footprint (the samples spread over the pixel).
+  EXPECT_LT(worst, 0.02);
+}
+
+TEST(PathTracer, RepeatsAndProgressiveEqualsOnePass) {
+  SceneDesc d;
+  d.objects.push_back(sphere(1.0, add_pbr(d, lambert(0.7))));
+  EnvironmentDesc env;
+  env.color = Color(0.5, 0.7, 1.0);
+  d.environment.push_back(env);
+  d.camera.location = Vec3(0, 0, -3);
+  RenderSettings one = path_settings(24, 16, 8);
+  Film a = render_scene(d, one);
+  one.threads = 1;
+  Film b = render_scene(d, one);
+  RenderSettings prog = path_settings(24, 16, 8);
+  prog.progressive = true;
+  std::vector<int> passes;
+  prog.on_pass = [&](const Film&, int done) { passes.push_back(done); };
+  Film c = render_scene(d, prog);
+  EXPECT_EQ(passes, (std::vector<int>{1, 2, 4, 8}));
+  for (size_t i = 0; i < a.pixels().size(); ++i) {
+    ASSERT_EQ(a.pixels()[i], b.pixels()[i]) << "pixel " << i << " differs between thread counts";
+    ASSERT_NEAR(a.pixels()[i].r, c.pixels()[i].r, 1e-5) << "pixel " << i;
+  }
+}
+
+TEST(PathTracer, CancelStopsSoon) {
+  SceneDesc d;
+  d.objects.push_back(sphere(1.0, add_pbr(d, lambert(0.9))));
+  EnvironmentDesc env;
+  d.environment.push_back(env);
+  d.camera.location = Vec3(0, 0, -3);
+  RenderSettings s = path_settings(320, 240, 1 << 20);
+  s.progressive = true;
+  std::atomic<bool> cancel{false};
+  s.cancel = &cancel;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    cancel = true;
+  });
+  auto t0 = std::chrono::steady_clock::now();
+  RenderStats st;
+  render_scene(d, s, &st);
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stopper.join();
+  EXPECT_TRUE(st.cancelled);
+  EXPECT_LT(st.path_spp, 1 << 20);
+  EXPECT_LT(seconds, 0.3 + 1.0);  // the tile in flight finishes, nothing more
+}
+
+TEST(IntegratorChoice, AutoPicksWhittedForPovAndPathForPbr) {
+  SceneDesc pov;
+  pov.objects.push_back(sphere(1.0, -1));
+  LightDesc l;
+  pov.lights.push_back(l);
+  IntegratorChoice c = choose_integrator(pov, IntegratorKind::Auto);
+  EXPECT_EQ(c.kind, IntegratorKind::Whitted);
+
+  SceneDesc pbr;
+  pbr.objects.push_back(sphere(1.0, add_pbr(pbr, lambert(0.5))));
+  c = choose_integrator(pbr, IntegratorKind::Auto);
+  EXPECT_EQ(c.kind, IntegratorKind::Path);
+  ASSERT_FALSE(c.features.empty());
+  EXPECT_NE(c.features[0].find("diffuse interreflection"), std::string::npos) << c.features[0];
+  EXPECT_EQ(choose_integrator(pbr, IntegratorKind::Whitted).kind, IntegratorKind::Whitted);
+}
+
+}  // namespace
+}  // namespace lucent
