@@ -79,7 +79,20 @@ class GltfBsdf {
   bool is_delta() const;
 
  private:
+  struct LobeProbs {
+    double refl, diff, diel;
+  };
+  LobeProbs probs(const Vec3& wo) const;
+  // The Fresnel of the reflection lobe (metal and opaque dielectric) at a
+  // microfacet cosine c.
+  Color reflection_fresnel(double c) const;
+
   GltfBsdfParams p_;  // further private members are the implementation's
+  double alpha_ = 1.0;       // GGX alpha = roughness^2
+  double f0_ = 0.04;         // dielectric reflectance at normal incidence
+  double w_metal_ = 1.0;     // metallic
+  double w_opaque_ = 0.0;    // (1 - metallic)(1 - transmission): specular over diffuse
+  double w_trans_ = 0.0;     // (1 - metallic) transmission: the dielectric interface
 };
 
 }  // namespace lucent
