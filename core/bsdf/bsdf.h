@@ -88,11 +88,11 @@ class GltfBsdf {
   Color reflection_fresnel(double c) const;
 
   GltfBsdfParams p_;  // further private members are the implementation's
-  double alpha_ = 1.0;       // GGX alpha = roughness^2
-  double f0_ = 0.04;         // dielectric reflectance at normal incidence
-  double w_metal_ = 1.0;     // metallic
-  double w_opaque_ = 0.0;    // (1 - metallic)(1 - transmission): specular over diffuse
-  double w_trans_ = 0.0;     // (1 - metallic) transmission: the dielectric interface
+  double alpha_ = 1.0;     // GGX alpha = roughness^2
+  double f0_ = 0.04;       // dielectric reflectance at normal incidence
+  double w_metal_ = 1.0;   // metallic
+  double w_opaque_ = 0.0;  // (1 - metallic)(1 - transmission): specular over diffuse
+  double w_trans_ = 0.0;   // (1 - metallic) transmission: the dielectric interface
 };
 
 }  // namespace lucent

@@ -25,7 +25,9 @@ double f0_from_ior(double ior);
 double fresnel_dielectric(double cos_i, double eta);
 
 // Mirror of w about the unit normal n (both pointing away from the surface).
-inline Vec3 reflect(const Vec3& w, const Vec3& n) { return -w + 2.0 * glm::dot(w, n) * n; }
+inline Vec3 reflect(const Vec3& w, const Vec3& n) {
+  return -w + 2.0 * glm::dot(w, n) * n;
+}
 
 // Refraction of w (pointing away from the surface, on n's side) through an
 // interface with relative ior eta = eta_t / eta_i. False on total internal

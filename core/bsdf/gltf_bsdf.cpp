@@ -24,8 +24,12 @@ namespace lucent {
 
 namespace {
 
-double average(const Color& c) { return (c.x + c.y + c.z) / 3.0; }
-double clamp01(double v) { return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0; }
+double average(const Color& c) {
+  return (c.x + c.y + c.z) / 3.0;
+}
+double clamp01(double v) {
+  return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
+}
 
 }  // namespace
 
@@ -75,8 +79,7 @@ Color GltfBsdf::eval(const Vec3& wo, const Vec3& wi) const {
       Vec3 wm = glm::normalize(o + i);
       f += reflection_fresnel(glm::dot(o, wm)) * ggx_reflection_f(ggx, o, i);
     }
-    if (w_opaque_ > 0.0)
-      f += (w_opaque_ * (1.0 - fresnel_schlick(f0_, o.z)) / kPi) * p_.base_color;
+    if (w_opaque_ > 0.0) f += (w_opaque_ * (1.0 - fresnel_schlick(f0_, o.z)) / kPi) * p_.base_color;
   }
   if (w_trans_ > 0.0)
     f += w_trans_ * DielectricLobe(alpha_, p_.ior, p_.thin, p_.base_color).eval(wo, wi);
@@ -130,8 +133,7 @@ bool GltfBsdf::sample(const Vec3& wo, double u_lobe, const Vec2& u, BsdfSample& 
     if (!(pr.diel > 0.0)) return false;
     double uc = std::min((u_lobe - pr.refl - pr.diff) / pr.diel, 1.0 - 1e-16);
     BsdfSample ds;
-    if (!DielectricLobe(alpha_, p_.ior, p_.thin, p_.base_color).sample(wo, uc, u, ds))
-      return false;
+    if (!DielectricLobe(alpha_, p_.ior, p_.thin, p_.base_color).sample(wo, uc, u, ds)) return false;
     if (ds.delta) {
       out = ds;
       out.weight = ds.weight * (w_trans_ / pr.diel);

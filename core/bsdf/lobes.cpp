@@ -10,7 +10,9 @@ namespace lucent {
 
 namespace {
 
-double side(const Vec3& wo) { return wo.z < 0.0 ? -1.0 : 1.0; }
+double side(const Vec3& wo) {
+  return wo.z < 0.0 ? -1.0 : 1.0;
+}
 
 }  // namespace
 

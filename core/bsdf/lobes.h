@@ -12,7 +12,9 @@
 namespace lucent {
 
 // Mirror a direction in the surface plane when s < 0.
-inline Vec3 flip_z(const Vec3& v, double s) { return {v.x, v.y, s < 0.0 ? -v.z : v.z}; }
+inline Vec3 flip_z(const Vec3& v, double s) {
+  return {v.x, v.y, s < 0.0 ? -v.z : v.z};
+}
 
 // f = 1/pi on wo's side; cosine-weighted sampling.
 class LambertLobe {

@@ -8,8 +8,7 @@
 
 namespace lucent {
 
-Ggx::Ggx(double alpha)
-    : alpha_(std::max(alpha, kSmoothAlpha)), smooth_(!(alpha >= kSmoothAlpha)) {}
+Ggx::Ggx(double alpha) : alpha_(std::max(alpha, kSmoothAlpha)), smooth_(!(alpha >= kSmoothAlpha)) {}
 
 double Ggx::d(const Vec3& wm) const {
   if (wm.z <= 0.0) return 0.0;

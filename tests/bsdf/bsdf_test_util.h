@@ -65,7 +65,9 @@ inline double gamma_q(double a, double x) {
 }
 
 // P(chi^2 >= stat) for `dof` degrees of freedom.
-inline double chi2_p_value(double stat, int dof) { return gamma_q(0.5 * dof, 0.5 * stat); }
+inline double chi2_p_value(double stat, int dof) {
+  return gamma_q(0.5 * dof, 0.5 * stat);
+}
 
 // Adaptive Simpson on [a, b], subdividing at least min_depth times.
 inline double simpson_rec(const std::function<double(double)>& f, double a, double b, double fa,
@@ -92,8 +94,8 @@ inline double adaptive_simpson(const std::function<double(double)>& f, double a,
 
 // The integral of density(w) over the solid angle z0 <= cos theta <= z1,
 // phi0 <= phi <= phi1 (d omega = d cos theta d phi).
-inline double integrate_bin(const std::function<double(const Vec3&)>& density, double z0,
-                            double z1, double phi0, double phi1, double eps) {
+inline double integrate_bin(const std::function<double(const Vec3&)>& density, double z0, double z1,
+                            double phi0, double phi1, double eps) {
   auto over_z = [&](double phi) {
     return adaptive_simpson([&](double z) { return density(from_z_phi(z, phi)); }, z0, z1,
                             eps / (phi1 - phi0));

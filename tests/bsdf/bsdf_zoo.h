@@ -86,8 +86,8 @@ inline std::vector<AnyBsdf> rough_bsdfs() {
   for (G g : {G{0, 0.5, 0, true}, G{1, 0.3, 0, true}, G{0.5, 0.8, 0, true}, G{0, 0.4, 1, false},
               G{0, 0.6, 0.5, true}, G{0.2, 0.3, 0.6, false}}) {
     auto b = std::make_shared<GltfBsdf>(gltf_params(Color(0.8, 0.5, 0.2), g.m, g.r, g.t, g.thin));
-    v.push_back(wrap("gltf_m" + two_digits(g.m) + "_r" + two_digits(g.r) + "_t" +
-                         two_digits(g.t) + (g.thin ? "_thin" : "_volume"),
+    v.push_back(wrap("gltf_m" + two_digits(g.m) + "_r" + two_digits(g.r) + "_t" + two_digits(g.t) +
+                         (g.thin ? "_thin" : "_volume"),
                      b, g.t == 0.0));
   }
   return v;

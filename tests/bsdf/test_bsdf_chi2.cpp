@@ -136,14 +136,15 @@ class Chi2 : public ::testing::TestWithParam<int> {};
 
 TEST_P(Chi2, SamplingMatchesPdf) {
   const Case& c = all_cases()[GetParam()];
-  test::Chi2Result r = test::chi2_test(
-      [&](double ul, const Vec2& u, Vec3& wi) { return c.sample(c.wo, ul, u, wi); },
-      [&](const Vec3& wi) { return c.pdf(c.wo, wi); });
+  test::Chi2Result r =
+      test::chi2_test([&](double ul, const Vec2& u, Vec3& wi) { return c.sample(c.wo, ul, u, wi); },
+                      [&](const Vec3& wi) { return c.pdf(c.wo, wi); });
   double threshold = test::sidak(0.01, static_cast<int>(all_cases().size()));
   double produced = static_cast<double>(r.produced) / 1e6;
-  std::printf("[chi2] %-40s stat %10.1f dof %5d p %.4f (threshold %.2e) int(pdf) %.5f "
-              "produced %.5f\n",
-              c.name.c_str(), r.stat, r.dof, r.p_value, threshold, r.pdf_integral, produced);
+  std::printf(
+      "[chi2] %-40s stat %10.1f dof %5d p %.4f (threshold %.2e) int(pdf) %.5f "
+      "produced %.5f\n",
+      c.name.c_str(), r.stat, r.dof, r.p_value, threshold, r.pdf_integral, produced);
   EXPECT_TRUE(r.error.empty()) << r.error;
   EXPECT_GT(r.p_value, threshold) << c.name;
   // The pdf integrates to the fraction of samples that produce a direction.

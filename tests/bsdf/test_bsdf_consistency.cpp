@@ -46,7 +46,9 @@ TEST(BsdfConsistency, SampleAgreesWithEvalAndPdf) {
       worst_w = std::max(worst_w, rel_diff(w, s.weight));
       worst_f = std::max(worst_f, rel_diff(b.eval(wo, s.wi), s.f));
       worst_pdf = std::max(worst_pdf, std::abs(b.pdf(wo, s.wi) - s.pdf) / s.pdf);
-      if (b.reflection_only) ASSERT_GT(s.wi.z * wo.z, 0.0) << b.name;
+      if (b.reflection_only) {
+        ASSERT_GT(s.wi.z * wo.z, 0.0) << b.name;
+      }
     }
     std::printf("[consistency] %-40s produced %5d  max rel err: weight %.1e f %.1e pdf %.1e\n",
                 b.name.c_str(), produced, worst_w, worst_f, worst_pdf);
@@ -70,7 +72,9 @@ TEST(BsdfConsistency, PdfIntegratesToAtMostOne) {
                                        2 * kPi * ip / np, 2 * kPi * (ip + 1) / np, 1e-9);
       std::printf("[pdf integral] %-40s theta %4.1f  %.6f\n", b.name.c_str(), deg, total);
       EXPECT_LE(total, 1.0 + 1e-4) << b.name;
-      if (b.name == "lambert") EXPECT_NEAR(total, 1.0, 1e-6);
+      if (b.name == "lambert") {
+        EXPECT_NEAR(total, 1.0, 1e-6);
+      }
     }
 }
 
@@ -78,11 +82,12 @@ TEST(BsdfConsistency, ReflectionIsReciprocal) {
   std::vector<AnyBsdf> v;
   v.push_back(test::wrap("lambert", std::make_shared<LambertLobe>()));
   for (double r : {0.2, 0.7})
-    v.push_back(test::wrap("conductor", std::make_shared<ConductorLobe>(r * r, Color(0.9, 0.6, 0.3))));
+    v.push_back(
+        test::wrap("conductor", std::make_shared<ConductorLobe>(r * r, Color(0.9, 0.6, 0.3))));
   v.push_back(test::wrap("dielectric_volume",
                          std::make_shared<DielectricLobe>(0.25, 1.5, false, Color(1.0))));
-  v.push_back(test::wrap("dielectric_thin",
-                         std::make_shared<DielectricLobe>(0.25, 1.5, true, Color(1.0))));
+  v.push_back(
+      test::wrap("dielectric_thin", std::make_shared<DielectricLobe>(0.25, 1.5, true, Color(1.0))));
   v.push_back(test::wrap(
       "gltf_metal",
       std::make_shared<GltfBsdf>(test::gltf_params(Color(0.9, 0.6, 0.3), 1.0, 0.5, 0.0, true)),
@@ -116,8 +121,8 @@ TEST(BsdfConsistency, DegenerateInputsGiveNothing) {
   EXPECT_EQ(max_component(b.eval(Vec3(1, 0, 0), Vec3(0, 0, 1))), 0.0);
   EXPECT_EQ(b.pdf(Vec3(0, 0, 1), Vec3(1, 0, 0)), 0.0);
   // Out-of-range parameters are clamped, not propagated as NaN.
-  GltfBsdfParams p = test::gltf_params(Color(-1.0, 2.0, std::nan("")), 3.0, -1.0, std::nan(""),
-                                       true);
+  GltfBsdfParams p =
+      test::gltf_params(Color(-1.0, 2.0, std::nan("")), 3.0, -1.0, std::nan(""), true);
   p.ior = std::nan("");
   GltfBsdf c(p);
   Color f = c.eval(Vec3(0, 0.6, 0.8), Vec3(0, -0.6, 0.8));

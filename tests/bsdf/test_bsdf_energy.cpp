@@ -73,8 +73,8 @@ TEST(BsdfEnergy, GltfAlbedoNeverExceedsOne) {
             ++cases;
             double excess = max_component(a.mean) - 1.0 - 5.0 * a.stderr_max;
             char buf[160];
-            std::snprintf(buf, sizeof buf, "m %.1f r %.2f t %.1f %s theta %5.1f: albedo %.4f",
-                          m, r, t, thin ? "thin" : "volume", deg, max_component(a.mean));
+            std::snprintf(buf, sizeof buf, "m %.1f r %.2f t %.1f %s theta %5.1f: albedo %.4f", m, r,
+                          t, thin ? "thin" : "volume", deg, max_component(a.mean));
             if (excess > worst_excess) {
               worst_excess = excess;
               worst = buf;
@@ -99,14 +99,18 @@ TEST(BsdfEnergy, WhiteMetalLosesEnergyOnlyWhenRough) {
     for (double r : {0.1, 0.3, 0.6, 1.0}) {
       GltfBsdf b(test::gltf_params(Color(1.0), 1.0, r, 0.0, true));
       Albedo a = directional_albedo(gltf_sampler(b), wo, n, 5);
-      std::printf("[energy] white metal roughness %.1f theta %4.1f: albedo %.5f +- %.5f\n", r,
-                  deg, a.mean.x, a.stderr_max);
+      std::printf("[energy] white metal roughness %.1f theta %4.1f: albedo %.5f +- %.5f\n", r, deg,
+                  a.mean.x, a.stderr_max);
       EXPECT_LT(a.mean.x, previous + 3.0 * a.stderr_max);  // monotone in roughness
       previous = a.mean.x;
-      if (r == 0.1) EXPECT_GT(a.mean.x, 0.998);
+      if (r == 0.1) {
+        EXPECT_GT(a.mean.x, 0.998);
+      }
       // At alpha = 1 and normal incidence the albedo is analytic: D = 1/pi,
       // G2 = 2 cos_i / (1 + cos_i), so E = int_0^1 c / (1 + c) dc = 1 - ln 2.
-      if (r == 1.0) EXPECT_NEAR(a.mean.x, deg == 0.0 ? 1.0 - std::log(2.0) : 0.4507, 2e-3);
+      if (r == 1.0) {
+        EXPECT_NEAR(a.mean.x, deg == 0.0 ? 1.0 - std::log(2.0) : 0.4507, 2e-3);
+      }
     }
   }
 }
@@ -167,8 +171,8 @@ TEST(BsdfEnergy, SmoothDielectricDirectionsAndEnergy) {
     }
     double fr = fresnel_dielectric(std::abs(wo.z), etap);
     double frac = static_cast<double>(reflected) / n;
-    std::printf("[delta] theta %5.1f: reflected %.4f (Fresnel %.4f), R+T energy %.12f\n", deg,
-                frac, fr, energy / n);
+    std::printf("[delta] theta %5.1f: reflected %.4f (Fresnel %.4f), R+T energy %.12f\n", deg, frac,
+                fr, energy / n);
     EXPECT_NEAR(frac, fr, 5.0 * std::sqrt(fr * (1.0 - fr) / n) + 1e-9) << deg;
     EXPECT_NEAR(energy / n, 1.0, 1e-12) << deg;
   }
@@ -184,7 +188,9 @@ TEST(BsdfEnergy, SmoothThinAndPlastic) {
   for (int k = 0; k < 10000; ++k) {
     BsdfSample s;
     ASSERT_TRUE(thin.sample(wo, uni(rng), Vec2(uni(rng), uni(rng)), s));
-    if (s.wi.z < 0.0) ASSERT_NEAR(glm::length(s.wi + wo), 0.0, 1e-12);
+    if (s.wi.z < 0.0) {
+      ASSERT_NEAR(glm::length(s.wi + wo), 0.0, 1e-12);
+    }
     energy += s.weight.x;
   }
   EXPECT_NEAR(energy / 10000, 1.0, 1e-12);
@@ -193,8 +199,8 @@ TEST(BsdfEnergy, SmoothThinAndPlastic) {
   GltfBsdf plastic(test::gltf_params(Color(1.0), 0.0, 0.0, 0.0, true));
   EXPECT_FALSE(plastic.is_delta());
   for (double deg : {0.0, 60.0, 88.0}) {
-    Albedo a = directional_albedo(gltf_sampler(plastic), test::spherical(radians(deg), 0.0),
-                                  200000, 21);
+    Albedo a =
+        directional_albedo(gltf_sampler(plastic), test::spherical(radians(deg), 0.0), 200000, 21);
     std::printf("[energy] smooth white plastic theta %4.1f: %.5f +- %.5f\n", deg, a.mean.x,
                 a.stderr_max);
     EXPECT_NEAR(a.mean.x, 1.0, 5.0 * a.stderr_max + 1e-9) << deg;

@@ -47,8 +47,8 @@ TEST(Ggx, WeakWhiteFurnace) {
       double v = hemisphere_integral([&](const Vec3& wm) {
         return ggx.g1(wo) * ggx.d(wm) * std::max(0.0, glm::dot(wo, wm)) / std::abs(wo.z);
       });
-      std::printf("[furnace] alpha %.2f theta %4.1f  int G1 D <wo,wm> / cos = %.8f\n", alpha,
-                  deg, v);
+      std::printf("[furnace] alpha %.2f theta %4.1f  int G1 D <wo,wm> / cos = %.8f\n", alpha, deg,
+                  v);
       EXPECT_NEAR(v, 1.0, 0.01) << alpha << " " << deg;
     }
 }
