@@ -225,7 +225,8 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
     else if (a == "--max-glossy") o.settings.path.max_glossy = p.int_value(0, 1024);
     else if (a == "--max-transmission") o.settings.path.max_transmission = p.int_value(0, 1024);
     else if (a == "--max-transparent") o.settings.path.max_transparent = p.int_value(0, 1024);
-    else if (a == "--clamp-indirect") o.settings.path.clamp_indirect = p.double_value(0.0, 1e30) else if (a == "--max-depth") o.settings.max_depth = p.int_value(1, 256);
+    else if (a == "--clamp-indirect") o.settings.path.clamp_indirect = p.double_value(0.0, 1e30);
+    else if (a == "--max-depth") o.settings.max_depth = p.int_value(1, 256);
     else if (a == "--threads") o.settings.threads = p.int_value(0, 1024);
     else if (a == "--seed") o.settings.seed = aa.seed = uint64_t(p.int_value(0, 2147483647));
     else if (a == "--bits") {

@@ -42,18 +42,19 @@ GltfBsdf::GltfBsdf(const GltfBsdfParams& p) : p_(p) {
   if (!(p_.ior >= 1.0) || !std::isfinite(p_.ior)) p_.ior = p_.ior < 1.0 ? 1.0 : 1.5;
   alpha_ = p_.roughness * p_.roughness;
   f0_ = f0_from_ior(p_.ior);
+  p_.specular = clamp01(p_.specular);
   w_metal_ = p_.metallic;
   w_opaque_ = (1.0 - p_.metallic) * (1.0 - p_.transmission);
   w_trans_ = (1.0 - p_.metallic) * p_.transmission;
 }
 
 Color GltfBsdf::reflection_fresnel(double c) const {
-  return w_metal_ * fresnel_schlick(p_.base_color, c) + Color(w_opaque_ * fresnel_schlick(f0_, c));
+  return w_metal_ * fresnel_schlick(p_.base_color, c) + Color(w_opaque_ * p_.specular * fresnel_schlick(f0_, c));
 }
 
 GltfBsdf::LobeProbs GltfBsdf::probs(const Vec3& wo) const {
   double c = std::abs(wo.z);
-  double fd = std::clamp(fresnel_schlick(f0_, c), 0.02, 0.98);
+  double fd = std::clamp(p_.specular * fresnel_schlick(f0_, c), 0.02, 0.98);
   double base = average(p_.base_color);
   LobeProbs e;
   e.refl = w_metal_ * average(fresnel_schlick(p_.base_color, c)) + w_opaque_ * fd;
@@ -79,7 +80,8 @@ Color GltfBsdf::eval(const Vec3& wo, const Vec3& wi) const {
       Vec3 wm = glm::normalize(o + i);
       f += reflection_fresnel(glm::dot(o, wm)) * ggx_reflection_f(ggx, o, i);
     }
-    if (w_opaque_ > 0.0) f += (w_opaque_ * (1.0 - fresnel_schlick(f0_, o.z)) / kPi) * p_.base_color;
+    if (w_opaque_ > 0.0)
+      f += (w_opaque_ * (1.0 - p_.specular * fresnel_schlick(f0_, o.z)) / kPi) * p_.base_color;
   }
   if (w_trans_ > 0.0)
     f += w_trans_ * DielectricLobe(alpha_, p_.ior, p_.thin, p_.base_color).eval(wo, wi);
@@ -155,8 +157,10 @@ bool GltfBsdf::sample(const Vec3& wo, double u_lobe, const Vec2& u, BsdfSample& 
 }
 
 Color GltfBsdf::albedo() const {
+  double f0 = p_.specular * f0_;
+  Color opaque = Color(f0) + (1.0 - f0) * p_.base_color;
   Color dielectric = Color(f0_) + (1.0 - f0_) * p_.base_color;
-  return w_metal_ * p_.base_color + (w_opaque_ + w_trans_) * dielectric;
+  return w_metal_ * p_.base_color + w_opaque_ * opaque + w_trans_ * dielectric;
 }
 
 bool GltfBsdf::is_delta() const {
