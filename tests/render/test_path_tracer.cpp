@@ -124,6 +124,51 @@ TEST(PathTracer, LambertianIrradianceFromPointLight) {
   EXPECT_LT(worst, 0.02);
 }
 
+// A uniformly bright sphere wholly above the horizon gives a Lambertian
+// plane exactly the irradiance of a point light of the same intensity at its
+// centre; light sampling and BSDF rays that hit the sphere (MIS) must add up
+// to it.
+TEST(PathTracer, SphereLightIrradianceEqualsPointLight) {
+  SceneDesc d;
+  ObjectDesc plane;
+  plane.shape = PlaneDesc{Vec3(0, 1, 0), 0.0};
+  plane.material = add_pbr(d, lambert(0.8));
+  d.objects.push_back(plane);
+  PhysicalLightDesc l;
+  const double h = 1.0, I = 10.0;
+  l.position = Vec3(0.0, h, 0.0);
+  l.intensity = Color(I);
+  l.radius = 0.5;
+  d.physical_lights.push_back(l);
+  d.camera.kind = CameraDesc::Kind::Orthographic;
+  d.camera.location = Vec3(0, 5, 0);
+  d.camera.direction = Vec3(0, -1, 0);
+  d.camera.right = Vec3(4, 0, 0);
+  d.camera.up = Vec3(0, 0, 4);
+  const int n = 24;
+  RenderSettings s = path_settings(n, n, 256);
+  s.path.max_bounces = 1;
+  Film f = render_scene(d, s);
+  double sum_err = 0.0, worst = 0.0;
+  int count = 0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      double px = ((x + 0.5) / n - 0.5) * 4.0, pz = (0.5 - (y + 0.5) / n) * 4.0;
+      double dist = std::sqrt(px * px + pz * pz + h * h);
+      if (h / dist < 0.5 + 0.05) continue;  // the sphere dips below the horizon there
+      double expected = 0.8 / kPi * I * h / (dist * dist * dist);
+      // The sphere itself is seen from above in the middle pixels: skip those.
+      if (px * px + pz * pz < 0.6 * 0.6) continue;
+      double err = (f.get(x, y).g - expected) / expected;
+      sum_err += err;
+      worst = std::max(worst, std::fabs(err));
+      ++count;
+    }
+  ASSERT_GT(count, 50);
+  EXPECT_LT(std::fabs(sum_err / count), 0.01) << "mean relative error (bias)";
+  EXPECT_LT(worst, 0.05);
+}
+
 TEST(PathTracer, RepeatsAndProgressiveEqualsOnePass) {
   SceneDesc d;
   d.objects.push_back(sphere(1.0, add_pbr(d, lambert(0.7))));
