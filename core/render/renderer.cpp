@@ -87,6 +87,11 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
   IntegratorChoice choice = choose_integrator(desc, settings.integrator);
   int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
   if (choice.kind == IntegratorKind::Path) {
+    if (!scene->has_pbr() && scene->physical_lights().empty() && !scene->environment())
+      throw Error("the path tracer needs a physically based scene (glTF materials, physical "
+                  "lights or an environment); POV-Ray light_sources and finishes have no physical "
+                  "units: render this scene with --integrator whitted (its radiosity{} block, if "
+                  "any, gives diffuse interreflection)");
     tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
     RenderStats st;
     auto t_render = Clock::now();
