@@ -2,6 +2,7 @@
 // environment, images, emissive triangles (glTF emissive meshes become area
 // lights) and the scene's bounding sphere, which the light sampler needs to
 // weigh directional and environment light against the rest.
+#include <algorithm>
 #include <cmath>
 
 #include "core/base/error.h"
@@ -20,6 +21,36 @@ Bounds scene_bounds(const Scene& s, const std::vector<std::unique_ptr<Solid>>& s
   return b;
 }
 
+// The Whitted integrator's reading of a physical light, for the stand-in
+// materials (whitted_stand_in): a Lambertian surface of albedo a under a
+// light of intensity I at distance d reflects a / pi * I cos / d^2. POV-Ray's
+// diffuse gives a * colour * cos * attenuation, and with fade_distance 1 and
+// fade_power 2 its attenuation is 2 / (1 + d^2), so colour = I / (2 pi)
+// matches beyond a few units (and overshoots by up to 2x close in). A
+// directional light of irradiance E becomes a parallel light of colour E / pi.
+LightDesc whitted_light(const PhysicalLightDesc& p) {
+  LightDesc l;
+  l.loc = p.loc;
+  l.position = p.position;
+  l.point_at = p.position + p.direction;
+  if (p.kind == PhysicalLightDesc::Kind::Directional) {
+    l.kind = LightDesc::Kind::Parallel;
+    l.position = -p.direction * 1e6;
+    l.point_at = Vec3(0.0);
+    l.color = p.intensity / kPi;
+    return l;
+  }
+  l.color = p.intensity / (2.0 * kPi);
+  l.fade_distance = 1.0;
+  l.fade_power = 2.0;
+  if (p.kind == PhysicalLightDesc::Kind::Spot) {
+    l.kind = LightDesc::Kind::Spot;
+    l.radius = p.inner_cone * 180.0 / kPi;
+    l.falloff = std::max(p.outer_cone, p.inner_cone + 1e-6) * 180.0 / kPi;
+  }
+  return l;
+}
+
 }  // namespace
 
 void build_physical_side(const SceneDesc& desc, Scene& s) {
@@ -30,7 +61,10 @@ void build_physical_side(const SceneDesc& desc, Scene& s) {
       throw Error(im.loc, "image '" + im.name + "': its size and pixel data do not agree");
   }
   s.images_ = desc.images;
-  for (const PhysicalLightDesc& l : desc.physical_lights) s.physical_lights_.emplace_back(l);
+  for (const PhysicalLightDesc& l : desc.physical_lights) {
+    s.physical_lights_.emplace_back(l);
+    s.lights_.emplace_back(whitted_light(l));  // only the Whitted integrator reads lights()
+  }
   if (!desc.environment.empty()) {
     const EnvironmentDesc& e = desc.environment.back();
     if (!is_finite(e.color) || !std::isfinite(e.strength) || min_component(e.color) < 0.0 || e.strength < 0.0)
