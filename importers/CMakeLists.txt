@@ -4,3 +4,13 @@ file(GLOB pov_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pov/*.cpp)
 add_library(lucent_pov STATIC ${pov_sources})
 target_include_directories(lucent_pov PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lucent_pov PUBLIC lucent_render)
+
+# lucent_gltf is the glTF 2.0 importer. It links Debian's compiled
+# libtinygltf (TinyGLTF::TinyGLTF, built with stb); images are not decoded by
+# tinygltf: a loader callback keeps the encoded bytes and OpenImageIO decodes
+# them.
+find_package(TinyGLTF REQUIRED)
+file(GLOB gltf_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gltf/*.cpp)
+add_library(lucent_gltf STATIC ${gltf_sources})
+target_include_directories(lucent_gltf PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lucent_gltf PUBLIC lucent_render PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
