@@ -18,6 +18,7 @@
 #include "core/render/renderer.h"
 #include "core/render/integrator_choice.h"
 #include "importers/pov/pov_diagnostics.h"
+#include "importers/gltf/gltf_importer.h"
 #include "importers/pov/pov_importer.h"
 #include "reference/builtin_scenes.h"
 
@@ -63,7 +64,15 @@ const char* kRenderUsage =
     "  --strict              unsupported POV-Ray features are errors, not warnings\n"
     "  --pov-compat          POV-Ray 3.7's semantics and defaults (always on for .pov\n"
     "                        scenes: Lucent's own options change an image only when given)\n"
-    "  --list-builtins       list the built-in scenes\n";
+    "  --list-builtins       list the built-in scenes\n"
+    "  glTF scenes (.gltf, .glb):\n"
+    "  --gltf-scene N        render scene N of the file (default: its `scene`, else 0)\n"
+    "  --camera N            use camera N (default: the first the scene places, else one\n"
+    "                        framing the scene, looking down -Z)\n"
+    "  --env FILE            equirectangular environment image (.hdr, .exr; linear)\n"
+    "  --env-color R,G,B     constant environment colour (default 1,1,1 when there are\n"
+    "                        no lights and no --env)\n"
+    "  --env-strength S      scales the environment (default 1)\n";
 
 struct RenderOptions {
   std::string scene;    // file path
@@ -72,6 +81,7 @@ struct RenderOptions {
   std::string stats_json;
   RenderSettings settings;
   PovOptions pov;
+  GltfOptions gltf;
   int bits = 8;
   bool quiet = false;
   bool explain = false;
@@ -242,6 +252,16 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
     } else if (a == "-L" || a == "--include-path") o.pov.include_paths.push_back(p.value());
     else if (a == "--strict") o.pov.strict = true;
     else if (a == "--pov-compat") {  // the default; accepted so scripts can say so
+    } else if (a == "--gltf-scene") o.gltf.scene = p.int_value(0, 1 << 30);
+    else if (a == "--camera") o.gltf.camera = p.int_value(0, 1 << 30);
+    else if (a == "--env") o.gltf.env_file = p.value();
+    else if (a == "--env-strength") o.gltf.env_strength = p.double_value(0.0, 1e30);
+    else if (a == "--env-color") {
+      std::string v = p.value();
+      Color c;
+      if (std::sscanf(v.c_str(), "%lf,%lf,%lf", &c.x, &c.y, &c.z) != 3 || min_component(c) < 0.0)
+        p.fail("--env-color takes R,G,B (three numbers >= 0), not '" + v + "'");
+      o.gltf.env_color = c;
     }
     else if (!a.empty() && a[0] == '-') p.fail("unknown option '" + a + "'");
     else if (o.scene.empty()) o.scene = a;
@@ -253,6 +273,8 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
   }
   o.pov.image_width = o.settings.width;
   o.pov.image_height = o.settings.height;
+  o.gltf.image_width = o.settings.width;
+  o.gltf.image_height = o.settings.height;
   return o;
 }
 
@@ -299,10 +321,11 @@ int cmd_render(const Args& args) {
       if (same_file(o.scene, o.output)) throw Error("refusing to write the output over the scene file");
       std::string ext = std::filesystem::path(o.scene).extension().string();
       for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-      if (ext != ".pov")
-        throw Error("cannot load '" + o.scene + "': no importer for this file type yet "
-                    "(only POV-Ray .pov scenes; glTF is still to come); use --demo or --builtin NAME");
-      try {
+      if (is_gltf_path(o.scene)) desc = load_gltf_scene(o.scene, o.gltf);
+      else if (ext != ".pov")
+        throw Error("cannot load '" + o.scene + "': no importer for this file type "
+                    "(POV-Ray .pov and glTF .gltf/.glb scenes); use --demo or --builtin NAME");
+      else try {
         desc = load_pov_scene(o.scene, o.pov);
       } catch (const Error& e) {
         std::fputs(format_pov_diagnostic(e).c_str(), stderr);
