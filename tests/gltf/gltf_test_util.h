@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/error.h"
 #include "importers/gltf/gltf_importer.h"
 
 namespace lucent::gltf_test {
