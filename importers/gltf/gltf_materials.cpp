@@ -73,14 +73,17 @@ ImageDesc decode_image(const std::vector<unsigned char>& bytes, const std::strin
   if (ext.empty() && bytes.size() > 3 && bytes[0] == 0x89 && bytes[1] == 'P') ext = ".png";
   if (ext.empty() && bytes.size() > 2 && bytes[0] == 0xFF && bytes[1] == 0xD8) ext = ".jpg";
   OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+  OIIO::Filesystem::IOProxy* proxy_ptr = &proxy;
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open("memory" + ext, &config, &proxy);
-  if (!in) {
-    std::string reason = OIIO::geterror();
+  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_ptr);
+  std::string fake = "memory" + (ext.empty() ? std::string(".png") : ext);
+  auto in = OIIO::ImageInput::create(fake, false, &config, proxy_ptr);
+  OIIO::ImageSpec spec;
+  if (!in || !in->open(fake, spec, config)) {
+    std::string reason = in ? in->geterror() : OIIO::geterror();
     throw Error("cannot decode image " + name + ": " + (reason.empty() ? "unknown format" : reason));
   }
-  const OIIO::ImageSpec& spec = in->spec();
   ImageDesc img;
   img.name = name;
   img.width = spec.width;
