@@ -3,9 +3,12 @@
 // unsupported required extensions (Draco among them) by name, then converts
 // the chosen scene (gltf_scene.cpp).
 #include <algorithm>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "importers/gltf/gltf_internal.h"
 
@@ -60,6 +63,27 @@ bool is_glb(const std::string& path) {
   return in.gcount() == 4 && magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' && magic[3] == 'F';
 }
 
+// The file's extensionsRequired, read with a JSON parser of our own: used
+// when tinygltf refuses a file, which it does for Draco files before the
+// extension can be named (their accessors have no bufferView).
+std::vector<std::string> required_extensions(const std::string& path, bool binary) {
+  std::vector<std::string> out;
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (binary) {  // header (12 bytes), then the JSON chunk: length, type, data
+    if (text.size() < 20) return out;
+    uint32_t len = 0;
+    std::memcpy(&len, text.data() + 12, 4);
+    if (len > text.size() - 20) return out;
+    text = text.substr(20, len);
+  }
+  nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+  if (doc.is_object() && doc.contains("extensionsRequired") && doc["extensionsRequired"].is_array())
+    for (const auto& e : doc["extensionsRequired"])
+      if (e.is_string()) out.push_back(e.get<std::string>());
+  return out;
+}
+
 std::string trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
@@ -89,6 +113,10 @@ SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
                    : loader.LoadASCIIFromFile(&model, &err, &warn, path);
   SourceLoc loc{path, 0, 0};
   if (!ok) {
+    std::vector<std::string> required = gltf::required_extensions(path, binary);
+    for (size_t i = 0; i < required.size(); ++i)
+      if (!gltf::supported(required[i]))
+        throw Error(loc, gltf::at("extensionsRequired", i) + ": " + gltf::not_supported(required[i]));
     std::string msg = gltf::trim(err.empty() ? warn : err);
     throw Error(loc, "cannot load glTF: " + (msg.empty() ? std::string("tinygltf failed") : msg));
   }
