@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/base/error.h"
+#include "core/materials/image_texture.h"
 #include "core/scene/scene.h"
 #include "importers/gltf/gltf_importer.h"
 
@@ -117,6 +118,44 @@ TEST(GltfSamples, KnownContents) {
     GltfOptions o1 = o;
     o1.camera = 1;
     EXPECT_EQ(load_gltf_scene(path("Cameras/glTF/Cameras.gltf"), o1).camera.kind, CameraDesc::Kind::Orthographic);
+  }
+  // TextureTransformTest's rotation quad: the arrow's tip (the dark texel
+  // furthest down-right in Arrow.png) must show next to the "Correct"
+  // marker, not the "Error" one (rotation applied the other way).
+  if (fs::exists(path("TextureTransformTest/glTF/TextureTransformTest.gltf"))) {
+    SceneDesc s = load_gltf_scene(path("TextureTransformTest/glTF/TextureTransformTest.gltf"), o);
+    auto object = [&s](const std::string& name) -> const ObjectDesc& {
+      for (const ObjectDesc& ob : s.objects)
+        if (ob.name == name) return ob;
+      throw Error("no object " + name);
+    };
+    const ObjectDesc& quad = object("Rotation");
+    const MeshDesc& mesh = s.meshes.at(size_t(std::get<MeshRefDesc>(quad.shape).mesh));
+    const PbrMaterialDesc& m = *s.materials.at(size_t(mesh.triangle_materials.at(0))).pbr;
+    ASSERT_NE(m.base_color_tex.rotation, 0.0);
+    const ImageDesc& img = s.images.at(size_t(m.base_color_tex.image));
+    int tx = 0, ty = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x)
+        if (img.pixels[(size_t(y) * size_t(img.width) + size_t(x)) * size_t(img.channels)] < 0.2f &&
+            x + y > tx + ty) {
+          tx = x;
+          ty = y;
+        }
+    Vec2 tip((tx + 0.5) / img.width, (ty + 0.5) / img.height);
+    // The surface uv whose transformed uv is the tip (rotation only): solve
+    // on the quad's corners, whose uvs map bilinearly to positions.
+    auto to_texture = [&m](const Vec2& uv) { return ImageTexture::transform_uv(m.base_color_tex, uv); };
+    Vec2 a = to_texture(Vec2(0, 0)), du = to_texture(Vec2(1, 0)) - a, dv = to_texture(Vec2(0, 1)) - a;
+    Vec2 r = tip - a;
+    double det = du.x * dv.y - du.y * dv.x;
+    Vec2 st((r.x * dv.y - r.y * dv.x) / det, (du.x * r.y - du.y * r.x) / det);
+    // The quad's uv (0, 0) is its corner at (-0.5, 0.5), v runs down.
+    Vec3 world = quad.transform.point(Vec3(st.x - 0.5, 0.5 - st.y, 0.0));
+    double d_ok = glm::length(world - object("Rotation - Correct").transform.point(Vec3(0.0)));
+    double d_bad = glm::length(world - object("Rotation - Error").transform.point(Vec3(0.0)));
+    EXPECT_LT(d_ok, 0.2) << "tip shown at " << world.x << ", " << world.y;
+    EXPECT_GT(d_bad, 0.4);
   }
 }
 
