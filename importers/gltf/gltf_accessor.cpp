@@ -172,8 +172,11 @@ AccessorData read_accessor(const Context& ctx, int index, const std::string& pat
       }
     }
   } else {
-    if (d.count > (size_t(1) << 32))
-      ctx.fail(path, name + ": count " + std::to_string(d.count) + " is implausibly large");
+    // Only sparse values give this accessor data: its count is not bounded
+    // by any buffer, so cap it (2^26 elements) rather than allocate blindly.
+    if (d.count > (size_t(1) << 26))
+      ctx.fail(path, name + ": count " + std::to_string(d.count) +
+                         " is too large for an accessor without a bufferView");
     d.values.assign(d.count * size_t(d.components), 0.0);
   }
 

@@ -113,6 +113,38 @@ TEST(GltfErrors, SparseOutOfRange) {
   expect_error(with_buffer(doc, bin), "sparse values reads bytes 4..28 of bufferView 2 (size 24)");
 }
 
+TEST(GltfErrors, SparseOnlyAccessorCountIsCapped) {
+  Bin bin;
+  json doc = triangle_doc(bin);
+  size_t si = bin.add(std::vector<uint16_t>{1, 2});
+  size_t sv = bin.add(std::vector<float>{5, 0, 0, 7, 7, 0});
+  doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", si}, {"byteLength", 4}});
+  doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", sv}, {"byteLength", 24}});
+  doc["accessors"][0].erase("bufferView");
+  doc["accessors"][0]["count"] = 1ull << 40;
+  doc["accessors"][0]["sparse"] = {{"count", 2},
+                                   {"indices", {{"bufferView", 1}, {"componentType", 5123}}},
+                                   {"values", {{"bufferView", 2}}}};
+  expect_error(with_buffer(doc, bin), "too large for an accessor without a bufferView");
+}
+
+TEST(GltfErrors, GlbViewPastTheBinChunk) {
+  Bin bin;
+  json doc = triangle_doc(bin);
+  doc["buffers"] = json::array({{{"byteLength", bin.bytes.size()}}});
+  doc["bufferViews"][0]["byteLength"] = 400;
+  doc["accessors"][0]["count"] = 30;
+  std::filesystem::path dir = temp_dir();
+  write_file(dir / "m.glb", make_glb(doc, bin.bytes));
+  std::vector<std::string> w;
+  try {
+    load_gltf_scene((dir / "m.glb").string(), quiet_options(&w));
+    FAIL() << "loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bufferView"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GltfErrors, NodeCycle) {
   expect_error(doc_with([](json& d) {
                  d["nodes"] = json::array({{{"children", {1}}}, {{"children", {0}}}});
