@@ -13,14 +13,16 @@ namespace {
 
 int wrap_index(int i, int n, TextureWrap wrap) {
   switch (wrap) {
-    case TextureWrap::ClampToEdge: return i < 0 ? 0 : (i >= n ? n - 1 : i);
+    case TextureWrap::ClampToEdge:
+      return i < 0 ? 0 : (i >= n ? n - 1 : i);
     case TextureWrap::MirroredRepeat: {
       int period = 2 * n;
       int m = ((i % period) + period) % period;
       return m < n ? m : period - 1 - m;
     }
     case TextureWrap::Repeat:
-    default: return ((i % n) + n) % n;
+    default:
+      return ((i % n) + n) % n;
   }
 }
 
@@ -34,7 +36,8 @@ double fold(double x, int n, TextureWrap wrap) {
 
 }  // namespace
 
-ImageTexture::ImageTexture(const ImageDesc& image, bool srgb) : width_(image.width), height_(image.height) {
+ImageTexture::ImageTexture(const ImageDesc& image, bool srgb)
+    : width_(image.width), height_(image.height) {
   int c = image.channels;
   if (width_ <= 0 || height_ <= 0 || c <= 0 ||
       image.pixels.size() != size_t(width_) * size_t(height_) * size_t(c))
@@ -43,8 +46,10 @@ ImageTexture::ImageTexture(const ImageDesc& image, bool srgb) : width_(image.wid
   for (size_t i = 0; i < texels_.size(); ++i) {
     const float* p = image.pixels.data() + i * size_t(c);
     glm::vec4 t;
-    if (c < 3) t = {p[0], p[0], p[0], c == 2 ? p[1] : 1.0f};
-    else t = {p[0], p[1], p[2], c >= 4 ? p[3] : 1.0f};
+    if (c < 3)
+      t = {p[0], p[0], p[0], c == 2 ? p[1] : 1.0f};
+    else
+      t = {p[0], p[1], p[2], c >= 4 ? p[3] : 1.0f};
     if (srgb) t = {srgb_decode(t.r), srgb_decode(t.g), srgb_decode(t.b), t.a};
     texels_[i] = t;
   }
@@ -77,7 +82,8 @@ Vec4 ImageTexture::sample(const TextureRef& ref, const Vec2& uv0, const Vec2& uv
   double ax = x - fx0, ay = y - fy0;
   int x0 = int(fx0), y0 = int(fy0);
   Vec4 a = texel(x0, y0, ref.wrap_s, ref.wrap_t), b = texel(x0 + 1, y0, ref.wrap_s, ref.wrap_t);
-  Vec4 c = texel(x0, y0 + 1, ref.wrap_s, ref.wrap_t), d = texel(x0 + 1, y0 + 1, ref.wrap_s, ref.wrap_t);
+  Vec4 c = texel(x0, y0 + 1, ref.wrap_s, ref.wrap_t),
+       d = texel(x0 + 1, y0 + 1, ref.wrap_s, ref.wrap_t);
   return (a * (1.0 - ax) + b * ax) * (1.0 - ay) + (c * (1.0 - ax) + d * ax) * ay;
 }
 

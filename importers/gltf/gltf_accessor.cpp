@@ -14,26 +14,38 @@ namespace {
 int component_size(int type) {
   switch (type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
     case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
     case TINYGLTF_COMPONENT_TYPE_INT:
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0;
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    default:
+      return 0;
   }
 }
 
 int type_components(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT2:
+      return 4;
+    case TINYGLTF_TYPE_MAT3:
+      return 9;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 
@@ -46,7 +58,8 @@ double read_component(const unsigned char* p, int type, bool normalized) {
       std::memcpy(&v, p, 1);
       return normalized ? std::max(v / 127.0, -1.0) : double(v);
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[0] / 255.0 : double(p[0]);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return normalized ? p[0] / 255.0 : double(p[0]);
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
       int16_t v;
       std::memcpy(&v, p, 2);
@@ -110,8 +123,7 @@ const unsigned char* view_bytes(const Context& ctx, int view, const std::string&
 // Checks that `count` elements of `elem` bytes, `stride` apart from
 // `offset`, lie inside a view of `length` bytes.
 void check_range(const Context& ctx, const std::string& path, const std::string& what,
-                 size_t offset, size_t count, size_t stride, size_t elem, int view,
-                 size_t length) {
+                 size_t offset, size_t count, size_t stride, size_t elem, int view, size_t length) {
   if (count == 0) return;
   u128 end = u128(offset) + u128(stride) * u128(count - 1) + u128(elem);
   if (end > u128(length))
@@ -145,8 +157,8 @@ AccessorData read_accessor(const Context& ctx, int index, const std::string& pat
              : a.type == TINYGLTF_TYPE_MAT4 ? 4
                                             : 0;
   size_t column_stride = rows > 0 ? (size_t(rows * csize) + 3) / 4 * 4 : 0;
-  size_t elem = rows > 0 ? column_stride * size_t(d.components / rows)
-                         : size_t(csize) * size_t(d.components);
+  size_t elem =
+      rows > 0 ? column_stride * size_t(d.components / rows) : size_t(csize) * size_t(d.components);
 
   // With a bufferView the range check bounds the count (and so the
   // allocation) by the view's size.
@@ -197,8 +209,8 @@ AccessorData read_accessor(const Context& ctx, int index, const std::string& pat
     const unsigned char* ib = view_bytes(ctx, a.sparse.indices.bufferView, spath, ilen);
     const unsigned char* vb = view_bytes(ctx, a.sparse.values.bufferView, spath, vlen);
     size_t isize = size_t(component_size(itype));
-    check_range(ctx, spath, "sparse indices", size_t(a.sparse.indices.byteOffset), n, isize,
-                isize, a.sparse.indices.bufferView, ilen);
+    check_range(ctx, spath, "sparse indices", size_t(a.sparse.indices.byteOffset), n, isize, isize,
+                a.sparse.indices.bufferView, ilen);
     check_range(ctx, spath, "sparse values", size_t(a.sparse.values.byteOffset), n, elem, elem,
                 a.sparse.values.bufferView, vlen);
     ib += a.sparse.indices.byteOffset;
@@ -225,10 +237,9 @@ std::vector<uint32_t> read_indices(const Context& ctx, int index, const std::str
                                    size_t vertex_count) {
   AccessorData d = read_accessor(ctx, index, path);
   if (d.components != 1) ctx.fail(path, "indices must be SCALAR");
-  if (d.normalized ||
-      (d.component_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-       d.component_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-       d.component_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+  if (d.normalized || (d.component_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                       d.component_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                       d.component_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
     ctx.fail(path, "indices must be unsigned byte, short or int (not normalized)");
   std::vector<uint32_t> out(d.count);
   for (size_t i = 0; i < d.count; ++i) {

@@ -3,8 +3,8 @@
 // unsupported required extensions (Draco among them) by name, then converts
 // the chosen scene (gltf_scene.cpp).
 #include <algorithm>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -18,8 +18,10 @@ namespace gltf {
 
 void Context::warn(const std::string& message) const {
   std::string text = file + ": warning: " + message;
-  if (opts.warnings) opts.warnings->push_back(text);
-  else std::fprintf(stderr, "%s\n", text.c_str());
+  if (opts.warnings)
+    opts.warnings->push_back(text);
+  else
+    std::fprintf(stderr, "%s\n", text.c_str());
 }
 
 void Context::fail(const std::string& json_path, const std::string& message) const {
@@ -38,10 +40,10 @@ bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*,
   return true;
 }
 
-const char* const kSupported[] = {
-    "KHR_materials_transmission", "KHR_materials_ior",    "KHR_materials_volume",
-    "KHR_materials_emissive_strength", "KHR_texture_transform", "KHR_mesh_quantization",
-    "KHR_lights_punctual"};
+const char* const kSupported[] = {"KHR_materials_transmission", "KHR_materials_ior",
+                                  "KHR_materials_volume",       "KHR_materials_emissive_strength",
+                                  "KHR_texture_transform",      "KHR_mesh_quantization",
+                                  "KHR_lights_punctual"};
 
 bool supported(const std::string& ext) {
   return std::find(std::begin(kSupported), std::end(kSupported), ext) != std::end(kSupported);
@@ -60,7 +62,8 @@ bool is_glb(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char magic[4] = {0, 0, 0, 0};
   in.read(magic, 4);
-  return in.gcount() == 4 && magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' && magic[3] == 'F';
+  return in.gcount() == 4 && magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' &&
+         magic[3] == 'F';
 }
 
 // The file's extensionsRequired, read with a JSON parser of our own: used
@@ -100,9 +103,12 @@ bool is_gltf_path(const std::string& path) {
 
 SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error("cannot open glTF file '" + path + "': no such file");
-  if (std::filesystem::is_directory(path, ec)) throw Error("cannot open glTF file '" + path + "': is a directory");
-  if (opts.image_width <= 0 || opts.image_height <= 0) throw Error("load_gltf_scene: the image size must be positive");
+  if (!std::filesystem::exists(path, ec))
+    throw Error("cannot open glTF file '" + path + "': no such file");
+  if (std::filesystem::is_directory(path, ec))
+    throw Error("cannot open glTF file '" + path + "': is a directory");
+  if (opts.image_width <= 0 || opts.image_height <= 0)
+    throw Error("load_gltf_scene: the image size must be positive");
 
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
@@ -116,7 +122,8 @@ SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
     std::vector<std::string> required = gltf::required_extensions(path, binary);
     for (size_t i = 0; i < required.size(); ++i)
       if (!gltf::supported(required[i]))
-        throw Error(loc, gltf::at("extensionsRequired", i) + ": " + gltf::not_supported(required[i]));
+        throw Error(loc,
+                    gltf::at("extensionsRequired", i) + ": " + gltf::not_supported(required[i]));
     std::string msg = gltf::trim(err.empty() ? warn : err);
     throw Error(loc, "cannot load glTF: " + (msg.empty() ? std::string("tinygltf failed") : msg));
   }

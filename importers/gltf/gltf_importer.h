@@ -37,11 +37,12 @@ namespace lucent {
 constexpr double kGltfWattsToLumens = 683.0;
 
 struct GltfOptions {
-  int scene = -1;   // --gltf-scene N; -1: the file's `scene`, else scene 0
-  int camera = -1;  // --camera N (index into `cameras`); -1: the first camera a node of the scene places
-  std::string env_file;        // --env FILE: equirectangular image (linear)
+  int scene = -1;  // --gltf-scene N; -1: the file's `scene`, else scene 0
+  int camera =
+      -1;  // --camera N (index into `cameras`); -1: the first camera a node of the scene places
+  std::string env_file;            // --env FILE: equirectangular image (linear)
   std::optional<Color> env_color;  // --env-color R,G,B
-  double env_strength = 1.0;   // --env-strength S
+  double env_strength = 1.0;       // --env-strength S
   // The render's size, for a perspective camera without aspectRatio.
   int image_width = 320, image_height = 240;
   // Warnings (points/lines skipped, tinygltf's warnings, ...) are appended

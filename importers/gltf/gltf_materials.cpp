@@ -25,7 +25,8 @@ double number(const tinygltf::Value* obj, const char* key, double fallback) {
 }
 
 // A numeric array of `n` entries, or `fallback`.
-std::vector<double> numbers(const tinygltf::Value* obj, const char* key, std::vector<double> fallback) {
+std::vector<double> numbers(const tinygltf::Value* obj, const char* key,
+                            std::vector<double> fallback) {
   if (!obj || !obj->Has(key)) return fallback;
   const tinygltf::Value& v = obj->Get(key);
   if (!v.IsArray() || v.ArrayLen() != fallback.size()) return fallback;
@@ -68,7 +69,8 @@ ImageDesc decode_image(const std::vector<unsigned char>& bytes, const std::strin
     std::string lower;
     for (char c : name) lower += char(std::tolower(static_cast<unsigned char>(c)));
     size_t dot = lower.rfind('.');
-    if (dot != std::string::npos && lower.find('/', dot) == std::string::npos) ext = lower.substr(dot);
+    if (dot != std::string::npos && lower.find('/', dot) == std::string::npos)
+      ext = lower.substr(dot);
   }
   if (ext.empty() && bytes.size() > 3 && bytes[0] == 0x89 && bytes[1] == 'P') ext = ".png";
   if (ext.empty() && bytes.size() > 2 && bytes[0] == 0xFF && bytes[1] == 0xD8) ext = ".jpg";
@@ -82,7 +84,8 @@ ImageDesc decode_image(const std::vector<unsigned char>& bytes, const std::strin
   OIIO::ImageSpec spec;
   if (!in || !in->open(fake, spec, config)) {
     std::string reason = in ? in->geterror() : OIIO::geterror();
-    throw Error("cannot decode image " + name + ": " + (reason.empty() ? "unknown format" : reason));
+    throw Error("cannot decode image " + name + ": " +
+                (reason.empty() ? "unknown format" : reason));
   }
   ImageDesc img;
   img.name = name;
@@ -134,7 +137,8 @@ TextureRef MaterialTable::texture_ref(int texture, int texcoord, const tinygltf:
   const tinygltf::Texture& t = m.textures[size_t(texture)];
   std::string tpath = at("textures", size_t(texture));
   if (t.source < 0) {
-    ctx_.warn(tpath + ": no source image Lucent can read (only PNG/JPEG-style sources); texture ignored");
+    ctx_.warn(tpath +
+              ": no source image Lucent can read (only PNG/JPEG-style sources); texture ignored");
     return ref;
   }
   ref.image = image(t.source, tpath + ".source");
@@ -157,7 +161,8 @@ TextureRef MaterialTable::texture_ref(int texture, int texcoord, const tinygltf:
     if (tt->Has("texCoord")) ref.texcoord = int(number(tt, "texCoord", texcoord));
   }
   if (ref.texcoord < 0 || ref.texcoord > 1) {
-    ctx_.warn(path + ": texCoord " + std::to_string(ref.texcoord) + " is not supported (only 0 and 1); using 0");
+    ctx_.warn(path + ": texCoord " + std::to_string(ref.texcoord) +
+              " is not supported (only 0 and 1); using 0");
     ref.texcoord = 0;
   }
   return ref;
@@ -219,8 +224,10 @@ int MaterialTable::material(int index, const std::string& path) {
   if (gm.emissiveFactor.size() == 3)
     pbr->emissive = {gm.emissiveFactor[0], gm.emissiveFactor[1], gm.emissiveFactor[2]};
   pbr->emissive_tex = texture(gm.emissiveTexture, mp + ".emissiveTexture");
-  if (gm.alphaMode == "MASK") pbr->alpha_mode = PbrMaterialDesc::AlphaMode::Mask;
-  else if (gm.alphaMode == "BLEND") pbr->alpha_mode = PbrMaterialDesc::AlphaMode::Blend;
+  if (gm.alphaMode == "MASK")
+    pbr->alpha_mode = PbrMaterialDesc::AlphaMode::Mask;
+  else if (gm.alphaMode == "BLEND")
+    pbr->alpha_mode = PbrMaterialDesc::AlphaMode::Blend;
   else if (gm.alphaMode != "OPAQUE" && !gm.alphaMode.empty())
     ctx_.fail(mp + ".alphaMode", "unknown alphaMode '" + gm.alphaMode + "'");
   pbr->alpha_cutoff = gm.alphaCutoff;
@@ -234,11 +241,16 @@ int MaterialTable::material(int index, const std::string& path) {
     pbr->transmission = number(e, "transmissionFactor", 0.0);
     if (e->Has("transmissionTexture")) {
       const tinygltf::Value& t = e->Get("transmissionTexture");
-      int tex = t.Has("index") && t.Get("index").IsNumber() ? int(t.Get("index").GetNumberAsDouble()) : -1;
-      int set = t.Has("texCoord") && t.Get("texCoord").IsNumber() ? int(t.Get("texCoord").GetNumberAsDouble()) : 0;
+      int tex = t.Has("index") && t.Get("index").IsNumber()
+                    ? int(t.Get("index").GetNumberAsDouble())
+                    : -1;
+      int set = t.Has("texCoord") && t.Get("texCoord").IsNumber()
+                    ? int(t.Get("texCoord").GetNumberAsDouble())
+                    : 0;
       tinygltf::ExtensionMap text;
       if (t.Has("extensions") && t.Get("extensions").IsObject())
-        for (const std::string& k : t.Get("extensions").Keys()) text[k] = t.Get("extensions").Get(k);
+        for (const std::string& k : t.Get("extensions").Keys())
+          text[k] = t.Get("extensions").Get(k);
       pbr->transmission_tex = texture_ref(
           tex, set, text, mp + ".extensions.KHR_materials_transmission.transmissionTexture");
     }

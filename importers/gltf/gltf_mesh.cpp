@@ -23,16 +23,20 @@ struct Primitive {
   int normal_texcoord = -1;       // of the glTF material
 };
 
-bool is_triangles(int mode) { return mode == -1 || mode == 4 || mode == 5 || mode == 6; }
+bool is_triangles(int mode) {
+  return mode == -1 || mode == 4 || mode == 5 || mode == 6;
+}
 
 AccessorData attribute(const Context& ctx, const tinygltf::Primitive& p, const std::string& name,
-                       const std::string& path, std::initializer_list<int> components,
-                       size_t count, bool count_known) {
+                       const std::string& path, std::initializer_list<int> components, size_t count,
+                       bool count_known) {
   std::string apath = path + ".attributes." + name;
   AccessorData d = read_accessor(ctx, p.attributes.at(name), apath);
   bool ok = false;
   for (int c : components) ok = ok || c == d.components;
-  if (!ok) ctx.fail(apath, "accessor has " + std::to_string(d.components) + " components per element, which " + name + " cannot have");
+  if (!ok)
+    ctx.fail(apath, "accessor has " + std::to_string(d.components) +
+                        " components per element, which " + name + " cannot have");
   if (count_known && d.count != count)
     ctx.fail(apath, "has " + std::to_string(d.count) + " elements but POSITION has " +
                         std::to_string(count));
@@ -45,8 +49,10 @@ std::vector<uint32_t> triangulate(const std::vector<uint32_t>& seq, int mode) {
   size_t n = seq.size();
   if (mode == 5) {  // strip: triangle i is (i, i+1, i+2), every second one flipped
     for (size_t i = 0; i + 2 < n; ++i) {
-      if (i % 2 == 0) out.insert(out.end(), {seq[i], seq[i + 1], seq[i + 2]});
-      else out.insert(out.end(), {seq[i + 1], seq[i], seq[i + 2]});
+      if (i % 2 == 0)
+        out.insert(out.end(), {seq[i], seq[i + 1], seq[i + 2]});
+      else
+        out.insert(out.end(), {seq[i + 1], seq[i], seq[i + 2]});
     }
   } else if (mode == 6) {  // fan around the first vertex
     for (size_t i = 1; i + 1 < n; ++i) out.insert(out.end(), {seq[i], seq[i + 1], seq[0]});
@@ -118,7 +124,8 @@ void unindex_flat(Primitive& p) {
   flat.normal_texcoord = p.normal_texcoord;
   for (size_t t = 0; t + 2 < p.indices.size(); t += 3) {
     std::array<uint32_t, 3> v = {p.indices[t], p.indices[t + 1], p.indices[t + 2]};
-    Vec3 n = glm::cross(p.positions[v[1]] - p.positions[v[0]], p.positions[v[2]] - p.positions[v[0]]);
+    Vec3 n =
+        glm::cross(p.positions[v[1]] - p.positions[v[0]], p.positions[v[2]] - p.positions[v[0]]);
     double len = glm::length(n);
     n = len > 0.0 ? n / len : Vec3(0.0, 0.0, 1.0);
     for (uint32_t i : v) {
@@ -220,12 +227,16 @@ MeshDesc convert_mesh(const Context& ctx, int index, MaterialTable& materials) {
     for (int s = 0; s < 2; ++s) {
       std::vector<Vec2>& dst = s == 0 ? mesh.uvs : mesh.uvs1;
       if (!any_uv[s]) continue;
-      if (p.uvs[s].empty()) dst.resize(dst.size() + n, Vec2(0.0));
-      else dst.insert(dst.end(), p.uvs[s].begin(), p.uvs[s].end());
+      if (p.uvs[s].empty())
+        dst.resize(dst.size() + n, Vec2(0.0));
+      else
+        dst.insert(dst.end(), p.uvs[s].begin(), p.uvs[s].end());
     }
     if (any_colors) {
-      if (p.colors.empty()) mesh.colors.resize(mesh.colors.size() + n, Vec4(1.0));
-      else mesh.colors.insert(mesh.colors.end(), p.colors.begin(), p.colors.end());
+      if (p.colors.empty())
+        mesh.colors.resize(mesh.colors.size() + n, Vec4(1.0));
+      else
+        mesh.colors.insert(mesh.colors.end(), p.colors.begin(), p.colors.end());
     }
     for (uint32_t i : p.indices) mesh.indices.push_back(uint32_t(base + i));
     mesh.triangle_materials.resize(mesh.indices.size() / 3, p.material);

@@ -27,7 +27,10 @@ struct Walker {
   int light_nodes = 0;
 
   Walker(const Context& c, SceneDesc& o)
-      : ctx(c), out(o), materials(c, o), mesh_map(c.model.meshes.size(), -2),
+      : ctx(c),
+        out(o),
+        materials(c, o),
+        mesh_map(c.model.meshes.size(), -2),
         on_path(c.model.nodes.size(), false) {}
 
   int mesh(int index, const std::string& path) {
@@ -76,7 +79,8 @@ struct Walker {
       l.inner_cone = gl.spot.innerConeAngle;
       l.outer_cone = gl.spot.outerConeAngle;
       if (!(l.inner_cone >= 0.0 && l.inner_cone < l.outer_cone && l.outer_cone <= kPi / 2.0 + 1e-9))
-        ctx.fail(lpath + ".spot", "cone angles must satisfy 0 <= innerConeAngle < outerConeAngle <= pi/2");
+        ctx.fail(lpath + ".spot",
+                 "cone angles must satisfy 0 <= innerConeAngle < outerConeAngle <= pi/2");
     } else if (gl.type == "directional") {
       l.kind = PhysicalLightDesc::Kind::Directional;
     } else {
@@ -109,7 +113,8 @@ struct Walker {
           ctx.warn(npath + ": singular transform (a zero scale); its mesh is not placed");
         }
       }
-      if (n.skin >= 0) ctx.warn(npath + ": skinning is ignored (the mesh is placed in its bind pose)");
+      if (n.skin >= 0)
+        ctx.warn(npath + ": skinning is ignored (the mesh is placed in its bind pose)");
     }
     if (n.camera >= 0) {
       if (size_t(n.camera) >= ctx.model.cameras.size())
@@ -147,7 +152,8 @@ CameraDesc camera_from(const Context& ctx, const CameraUse& use) {
     d.right = right * (2.0 * std::abs(c.orthographic.xmag));
   } else if (c.type == "perspective") {
     double yfov = c.perspective.yfov;
-    if (!(yfov > 0.0 && yfov < kPi)) ctx.fail(path + ".perspective.yfov", "yfov must be in (0, pi)");
+    if (!(yfov > 0.0 && yfov < kPi))
+      ctx.fail(path + ".perspective.yfov", "yfov must be in (0, pi)");
     double aspect = c.perspective.aspectRatio > 0.0 ? c.perspective.aspectRatio : render_aspect;
     double h = 2.0 * std::tan(yfov / 2.0);
     d.up = up * h;

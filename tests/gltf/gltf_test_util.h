@@ -66,8 +66,9 @@ inline std::string data_uri(const std::vector<unsigned char>& b,
 // A fresh folder under the system temp dir, named after the running test.
 inline std::filesystem::path temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::filesystem::path d = std::filesystem::temp_directory_path() /
-                            (std::string("lucent_gltf_") + info->test_suite_name() + "_" + info->name());
+  std::filesystem::path d =
+      std::filesystem::temp_directory_path() /
+      (std::string("lucent_gltf_") + info->test_suite_name() + "_" + info->name());
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
@@ -89,7 +90,9 @@ inline json with_buffer(json doc, const Bin& bin) {
   return doc;
 }
 
-inline json base_doc() { return {{"asset", {{"version", "2.0"}}}}; }
+inline json base_doc() {
+  return {{"asset", {{"version", "2.0"}}}};
+}
 
 // Writes `doc` as name.gltf in a fresh temp folder and loads it.
 inline std::string write_gltf(const json& doc, const std::string& name = "scene.gltf") {
@@ -135,7 +138,8 @@ inline json triangle_doc(Bin& bin) {
                                    {"type", "VEC3"},
                                    {"min", {0, 0, 0}},
                                    {"max", {1, 1, 0}}}});
-  doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0}}}}})}}});
+  doc["meshes"] =
+      json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0}}}}})}}});
   doc["nodes"] = json::array({{{"mesh", 0}}});
   doc["scenes"] = json::array({{{"nodes", {0}}}});
   doc["scene"] = 0;

@@ -30,11 +30,14 @@ void expect_error(const json& doc, const std::string& part) {
   EXPECT_NE(e.find(part), std::string::npos) << "error was: '" << e << "'";
 }
 
-TEST(GltfErrors, TheValidDocumentLoads) { EXPECT_EQ(error_of(doc_with([](json&) {})), ""); }
+TEST(GltfErrors, TheValidDocumentLoads) {
+  EXPECT_EQ(error_of(doc_with([](json&) {})), "");
+}
 
 TEST(GltfErrors, AccessorPastItsBufferView) {
   expect_error(doc_with([](json& d) { d["accessors"][0]["count"] = 80; }),
-               "meshes[0].primitives[0].attributes.POSITION: accessor 0 reads bytes 0..960 of bufferView 0 (size 36)");
+               "meshes[0].primitives[0].attributes.POSITION: accessor 0 reads bytes 0..960 of "
+               "bufferView 0 (size 36)");
   expect_error(doc_with([](json& d) { d["accessors"][0]["byteOffset"] = 4; }),
                "accessor 0 reads bytes 4..40 of bufferView 0 (size 36)");
   expect_error(doc_with([](json& d) { d["bufferViews"][0]["byteStride"] = 16; }),
@@ -50,27 +53,32 @@ TEST(GltfErrors, BufferViewPastItsBuffer) {
 }
 
 TEST(GltfErrors, MissingReferences) {
-  expect_error(doc_with([](json& d) { d["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 5; }),
-               "attributes.POSITION: accessor 5 does not exist");
+  expect_error(
+      doc_with([](json& d) { d["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 5; }),
+      "attributes.POSITION: accessor 5 does not exist");
   expect_error(doc_with([](json& d) { d["accessors"][0]["bufferView"] = 3; }),
                "bufferView 3 does not exist");
-  expect_error(doc_with([](json& d) { d["nodes"][0]["mesh"] = 2; }), "nodes[0].mesh: mesh 2 does not exist");
+  expect_error(doc_with([](json& d) { d["nodes"][0]["mesh"] = 2; }),
+               "nodes[0].mesh: mesh 2 does not exist");
   expect_error(doc_with([](json& d) { d["scenes"][0]["nodes"] = {4}; }), "node 4 does not exist");
   expect_error(doc_with([](json& d) { d["meshes"][0]["primitives"][0]["material"] = 1; }),
                "primitives[0].material: material 1 does not exist");
-  expect_error(doc_with([](json& d) {
-                 d["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 3}}}}}}});
-                 d["meshes"][0]["primitives"][0]["material"] = 0;
-               }),
-               "materials[0].pbrMetallicRoughness.baseColorTexture.index: texture 3 does not exist");
+  expect_error(
+      doc_with([](json& d) {
+        d["materials"] =
+            json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 3}}}}}}});
+        d["meshes"][0]["primitives"][0]["material"] = 0;
+      }),
+      "materials[0].pbrMetallicRoughness.baseColorTexture.index: texture 3 does not exist");
   expect_error(doc_with([](json& d) {
                  d["textures"] = json::array({{{"source", 2}}});
                  d["materials"] = json::array({{{"emissiveTexture", {{"index", 0}}}}});
                  d["meshes"][0]["primitives"][0]["material"] = 0;
                }),
                "textures[0].source: image 2 does not exist");
-  expect_error(doc_with([](json& d) { d["meshes"][0]["primitives"][0]["attributes"].erase("POSITION"); }),
-               "no POSITION");
+  expect_error(
+      doc_with([](json& d) { d["meshes"][0]["primitives"][0]["attributes"].erase("POSITION"); }),
+      "no POSITION");
 }
 
 TEST(GltfErrors, IndicesOutOfRange) {
@@ -78,9 +86,11 @@ TEST(GltfErrors, IndicesOutOfRange) {
   json doc = triangle_doc(bin);
   size_t off = bin.add(std::vector<uint16_t>{0, 1, 3});
   doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", off}, {"byteLength", 6}});
-  doc["accessors"].push_back({{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
+  doc["accessors"].push_back(
+      {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
   doc["meshes"][0]["primitives"][0]["indices"] = 1;
-  expect_error(with_buffer(doc, bin), "meshes[0].primitives[0].indices: index 3 (element 2) >= the vertex count 3");
+  expect_error(with_buffer(doc, bin),
+               "meshes[0].primitives[0].indices: index 3 (element 2) >= the vertex count 3");
   doc["accessors"][1]["componentType"] = 5122;  // signed short
   expect_error(with_buffer(doc, bin), "indices must be unsigned");
 }
@@ -88,7 +98,8 @@ TEST(GltfErrors, IndicesOutOfRange) {
 TEST(GltfErrors, AttributeCountsMustMatch) {
   Bin bin;
   json doc = triangle_doc(bin);
-  doc["accessors"].push_back({{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
+  doc["accessors"].push_back(
+      {{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
   doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = 1;
   expect_error(with_buffer(doc, bin), "attributes.NORMAL: has 2 elements but POSITION has 3");
 }
@@ -157,10 +168,15 @@ TEST(GltfErrors, DracoIsNotSupported) {
     d["extensionsUsed"] = {"KHR_draco_mesh_compression"};
     d["extensionsRequired"] = {"KHR_draco_mesh_compression"};
   }));
-  EXPECT_NE(e.find("extensionsRequired[0]: extension 'KHR_draco_mesh_compression'"), std::string::npos) << e;
+  EXPECT_NE(e.find("extensionsRequired[0]: extension 'KHR_draco_mesh_compression'"),
+            std::string::npos)
+      << e;
   EXPECT_NE(e.find("not supported"), std::string::npos) << e;
-  std::string e2 = error_of(doc_with([](json& d) { d["extensionsRequired"] = {"EXT_unknown_thing"}; }));
-  EXPECT_NE(e2.find("'EXT_unknown_thing' is required by the file but not supported"), std::string::npos) << e2;
+  std::string e2 =
+      error_of(doc_with([](json& d) { d["extensionsRequired"] = {"EXT_unknown_thing"}; }));
+  EXPECT_NE(e2.find("'EXT_unknown_thing' is required by the file but not supported"),
+            std::string::npos)
+      << e2;
 }
 
 TEST(GltfErrors, MalformedFiles) {
@@ -171,7 +187,8 @@ TEST(GltfErrors, MalformedFiles) {
     load_gltf_scene((dir / "bad.gltf").string(), quiet_options(&w));
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.gltf: cannot load glTF:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.gltf: cannot load glTF:"), std::string::npos)
+        << e.what();
   }
   write_file(dir / "short.glb", std::string("glTF\x02\0\0\0", 8));
   EXPECT_THROW(load_gltf_scene((dir / "short.glb").string(), quiet_options(&w)), Error);
@@ -186,7 +203,8 @@ TEST(GltfErrors, MalformedFiles) {
 TEST(GltfErrors, BadCameraOption) {
   GltfOptions o;
   o.camera = 0;
-  EXPECT_NE(error_of(doc_with([](json&) {}), o).find("--camera 0: the file has 0 cameras"), std::string::npos);
+  EXPECT_NE(error_of(doc_with([](json&) {}), o).find("--camera 0: the file has 0 cameras"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -23,32 +23,43 @@ std::vector<unsigned char> png_bytes(const std::filesystem::path& dir) {
 json textured_doc(Bin& bin, const json& image) {
   json doc = triangle_doc(bin);
   doc["images"] = json::array({image});
-  doc["samplers"] = json::array({{{"magFilter", 9728}, {"minFilter", 9986}, {"wrapS", 33071}, {"wrapT", 33648}}});
+  doc["samplers"] =
+      json::array({{{"magFilter", 9728}, {"minFilter", 9986}, {"wrapS", 33071}, {"wrapT", 33648}}});
   doc["textures"] = json::array({{{"source", 0}, {"sampler", 0}}, {{"source", 0}}});
-  doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_transmission", "KHR_materials_ior",
-                           "KHR_materials_volume", "KHR_materials_emissive_strength"};
-  doc["materials"] = json::array({{
-      {"name", "full"},
-      {"pbrMetallicRoughness",
-       {{"baseColorFactor", {0.5, 0.25, 1, 0.75}},
-        {"metallicFactor", 0.3},
-        {"roughnessFactor", 0.6},
-        {"baseColorTexture",
-         {{"index", 0},
-          {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.25}}, {"rotation", 0.3}, {"scale", {2, 3}}, {"texCoord", 1}}}}}}},
-        {"metallicRoughnessTexture", {{"index", 1}, {"texCoord", 1}}}}},
-      {"normalTexture", {{"index", 1}, {"scale", 0.5}}},
-      {"occlusionTexture", {{"index", 1}, {"strength", 0.25}}},
-      {"emissiveTexture", {{"index", 1}}},
-      {"emissiveFactor", {1, 0.5, 0}},
-      {"alphaMode", "MASK"},
-      {"alphaCutoff", 0.3},
-      {"doubleSided", true},
-      {"extensions",
-       {{"KHR_materials_transmission", {{"transmissionFactor", 0.9}, {"transmissionTexture", {{"index", 1}}}}},
-        {"KHR_materials_ior", {{"ior", 1.33}}},
-        {"KHR_materials_volume", {{"thicknessFactor", 0.1}, {"attenuationDistance", 2.0}, {"attenuationColor", {0.9, 0.8, 0.7}}}},
-        {"KHR_materials_emissive_strength", {{"emissiveStrength", 5.0}}}}}}});
+  doc["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_transmission",
+                           "KHR_materials_ior", "KHR_materials_volume",
+                           "KHR_materials_emissive_strength"};
+  doc["materials"] =
+      json::array({{{"name", "full"},
+                    {"pbrMetallicRoughness",
+                     {{"baseColorFactor", {0.5, 0.25, 1, 0.75}},
+                      {"metallicFactor", 0.3},
+                      {"roughnessFactor", 0.6},
+                      {"baseColorTexture",
+                       {{"index", 0},
+                        {"extensions",
+                         {{"KHR_texture_transform",
+                           {{"offset", {0.5, 0.25}},
+                            {"rotation", 0.3},
+                            {"scale", {2, 3}},
+                            {"texCoord", 1}}}}}}},
+                      {"metallicRoughnessTexture", {{"index", 1}, {"texCoord", 1}}}}},
+                    {"normalTexture", {{"index", 1}, {"scale", 0.5}}},
+                    {"occlusionTexture", {{"index", 1}, {"strength", 0.25}}},
+                    {"emissiveTexture", {{"index", 1}}},
+                    {"emissiveFactor", {1, 0.5, 0}},
+                    {"alphaMode", "MASK"},
+                    {"alphaCutoff", 0.3},
+                    {"doubleSided", true},
+                    {"extensions",
+                     {{"KHR_materials_transmission",
+                       {{"transmissionFactor", 0.9}, {"transmissionTexture", {{"index", 1}}}}},
+                      {"KHR_materials_ior", {{"ior", 1.33}}},
+                      {"KHR_materials_volume",
+                       {{"thicknessFactor", 0.1},
+                        {"attenuationDistance", 2.0},
+                        {"attenuationColor", {0.9, 0.8, 0.7}}}},
+                      {"KHR_materials_emissive_strength", {{"emissiveStrength", 5.0}}}}}}});
   doc["meshes"][0]["primitives"][0]["material"] = 0;
   return doc;
 }
@@ -138,7 +149,8 @@ TEST(GltfMaterials, ImageFromGlbBufferView) {
   doc["buffers"] = json::array({{{"byteLength", bin.bytes.size()}}});
   doc["images"] = json::array({{{"bufferView", 1}, {"mimeType", "image/png"}}});
   doc["textures"] = json::array({{{"source", 0}}});
-  doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+  doc["materials"] =
+      json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
   doc["meshes"][0]["primitives"][0]["material"] = 0;
   write_file(dir / "m.glb", make_glb(doc, bin.bytes));
   std::vector<std::string> w;
@@ -159,7 +171,8 @@ TEST(GltfMaterials, UndecodableImageIsAnErrorNamingIt) {
     load_gltf_scene(write_gltf(doc), quiet_options(&w));
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("images[0]: cannot decode image"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("images[0]: cannot decode image"), std::string::npos)
+        << e.what();
   }
 }
 

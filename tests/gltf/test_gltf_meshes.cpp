@@ -31,17 +31,28 @@ TEST(GltfMesh, InterleavedStrideAndIndexTypes) {
     std::vector<float> inter = {0, 0, 0, 0, 0, 1, 2, 0, 0, 0, 0, 1, 0, 3, 0, 0, 0, 1};
     size_t voff = bin.add(inter);
     size_t ioff;
-    if (itype == 5121) ioff = bin.add(std::vector<uint8_t>{2, 1, 0});
-    else if (itype == 5123) ioff = bin.add(std::vector<uint16_t>{2, 1, 0});
-    else ioff = bin.add(std::vector<uint32_t>{2, 1, 0});
+    if (itype == 5121)
+      ioff = bin.add(std::vector<uint8_t>{2, 1, 0});
+    else if (itype == 5123)
+      ioff = bin.add(std::vector<uint16_t>{2, 1, 0});
+    else
+      ioff = bin.add(std::vector<uint32_t>{2, 1, 0});
     size_t isize = itype == 5121 ? 1 : itype == 5123 ? 2 : 4;
     json doc = base_doc();
-    doc["bufferViews"] = json::array({{{"buffer", 0}, {"byteOffset", voff}, {"byteLength", 72}, {"byteStride", 24}},
-                                      {{"buffer", 0}, {"byteOffset", ioff}, {"byteLength", 3 * isize}}});
-    doc["accessors"] = json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
-                                    {{"bufferView", 0}, {"byteOffset", 12}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
-                                    {{"bufferView", 1}, {"componentType", itype}, {"count", 3}, {"type", "SCALAR"}}});
-    doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"indices", 2}}})}}});
+    doc["bufferViews"] =
+        json::array({{{"buffer", 0}, {"byteOffset", voff}, {"byteLength", 72}, {"byteStride", 24}},
+                     {{"buffer", 0}, {"byteOffset", ioff}, {"byteLength", 3 * isize}}});
+    doc["accessors"] = json::array(
+        {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
+         {{"bufferView", 0},
+          {"byteOffset", 12},
+          {"componentType", 5126},
+          {"count", 3},
+          {"type", "VEC3"}},
+         {{"bufferView", 1}, {"componentType", itype}, {"count", 3}, {"type", "SCALAR"}}});
+    doc["meshes"] = json::array(
+        {{{"primitives",
+           json::array({{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"indices", 2}}})}}});
     doc["nodes"] = json::array({{{"mesh", 0}}});
     doc["scenes"] = json::array({{{"nodes", {0}}}});
     SceneDesc s = load(with_buffer(doc, bin));
@@ -58,22 +69,40 @@ TEST(GltfMesh, InterleavedStrideAndIndexTypes) {
 // normalized bytes, uvs as normalized unsigned shorts, colours as unorm bytes.
 TEST(GltfMesh, QuantizedAndNormalizedAttributes) {
   Bin bin;
-  size_t p = bin.add(std::vector<int16_t>{0, 0, 0, 0, 0, 100, 0, 0, -50, 200, 0, 0});  // VEC3 padded to 8 bytes
+  size_t p = bin.add(
+      std::vector<int16_t>{0, 0, 0, 0, 0, 100, 0, 0, -50, 200, 0, 0});  // VEC3 padded to 8 bytes
   size_t n = bin.add(std::vector<int8_t>{0, 127, 0, 0, 0, -127, 0, 0, 0, 0, -128, 0});
   size_t t = bin.add(std::vector<uint16_t>{0, 65535, 32768, 0, 65535, 65535});
   size_t c = bin.add(std::vector<uint8_t>{255, 0, 51, 255, 0, 255, 0, 255, 0, 0, 255, 128});
   json doc = base_doc();
   doc["extensionsUsed"] = {"KHR_mesh_quantization"};
   doc["extensionsRequired"] = {"KHR_mesh_quantization"};
-  doc["bufferViews"] = json::array({{{"buffer", 0}, {"byteOffset", p}, {"byteLength", 24}, {"byteStride", 8}},
-                                    {{"buffer", 0}, {"byteOffset", n}, {"byteLength", 12}, {"byteStride", 4}},
-                                    {{"buffer", 0}, {"byteOffset", t}, {"byteLength", 12}},
-                                    {{"buffer", 0}, {"byteOffset", c}, {"byteLength", 12}}});
-  doc["accessors"] = json::array({{{"bufferView", 0}, {"componentType", 5122}, {"count", 3}, {"type", "VEC3"}},
-                                  {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", 3}, {"type", "VEC3"}},
-                                  {{"bufferView", 2}, {"componentType", 5123}, {"normalized", true}, {"count", 3}, {"type", "VEC2"}},
-                                  {{"bufferView", 3}, {"componentType", 5121}, {"normalized", true}, {"count", 3}, {"type", "VEC4"}}});
-  doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}, {"COLOR_0", 3}}}}})}}});
+  doc["bufferViews"] =
+      json::array({{{"buffer", 0}, {"byteOffset", p}, {"byteLength", 24}, {"byteStride", 8}},
+                   {{"buffer", 0}, {"byteOffset", n}, {"byteLength", 12}, {"byteStride", 4}},
+                   {{"buffer", 0}, {"byteOffset", t}, {"byteLength", 12}},
+                   {{"buffer", 0}, {"byteOffset", c}, {"byteLength", 12}}});
+  doc["accessors"] =
+      json::array({{{"bufferView", 0}, {"componentType", 5122}, {"count", 3}, {"type", "VEC3"}},
+                   {{"bufferView", 1},
+                    {"componentType", 5120},
+                    {"normalized", true},
+                    {"count", 3},
+                    {"type", "VEC3"}},
+                   {{"bufferView", 2},
+                    {"componentType", 5123},
+                    {"normalized", true},
+                    {"count", 3},
+                    {"type", "VEC2"}},
+                   {{"bufferView", 3},
+                    {"componentType", 5121},
+                    {"normalized", true},
+                    {"count", 3},
+                    {"type", "VEC4"}}});
+  doc["meshes"] = json::array(
+      {{{"primitives",
+         json::array({{{"attributes",
+                        {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}, {"COLOR_0", 3}}}}})}}});
   doc["nodes"] = json::array({{{"mesh", 0}}});
   SceneDesc s = load(with_buffer(doc, bin));
   const MeshDesc& m = s.meshes.at(0);
@@ -101,13 +130,17 @@ TEST(GltfMesh, SparseAccessors) {
     doc["bufferViews"] = json::array({{{"buffer", 0}, {"byteOffset", base}, {"byteLength", 48}},
                                       {{"buffer", 0}, {"byteOffset", si}, {"byteLength", 4}},
                                       {{"buffer", 0}, {"byteOffset", sv}, {"byteLength", 24}}});
-    json acc = {{"componentType", 5126}, {"count", 4}, {"type", "VEC3"},
-                {"sparse", {{"count", 2},
-                            {"indices", {{"bufferView", 1}, {"componentType", 5123}}},
-                            {"values", {{"bufferView", 2}}}}}};
+    json acc = {{"componentType", 5126},
+                {"count", 4},
+                {"type", "VEC3"},
+                {"sparse",
+                 {{"count", 2},
+                  {"indices", {{"bufferView", 1}, {"componentType", 5123}}},
+                  {"values", {{"bufferView", 2}}}}}};
     if (with_view) acc["bufferView"] = 0;
     doc["accessors"] = json::array({acc});
-    doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0}}}, {"mode", 5}}})}}});
+    doc["meshes"] = json::array(
+        {{{"primitives", json::array({{{"attributes", {{"POSITION", 0}}}, {"mode", 5}}})}}});
     doc["nodes"] = json::array({{{"mesh", 0}}});
     SceneDesc s = load(with_buffer(doc, bin));
     const MeshDesc& m = s.meshes.at(0);
@@ -123,9 +156,12 @@ json sequence_doc(Bin& bin, int mode, int count) {
   for (int i = 0; i < count; ++i) pos.insert(pos.end(), {float(i), float(i % 2), 0.0f});
   size_t off = bin.add(pos);
   json doc = base_doc();
-  doc["bufferViews"] = json::array({{{"buffer", 0}, {"byteOffset", off}, {"byteLength", pos.size() * 4}}});
-  doc["accessors"] = json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", count}, {"type", "VEC3"}}});
-  doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0}}}, {"mode", mode}}})}}});
+  doc["bufferViews"] =
+      json::array({{{"buffer", 0}, {"byteOffset", off}, {"byteLength", pos.size() * 4}}});
+  doc["accessors"] = json::array(
+      {{{"bufferView", 0}, {"componentType", 5126}, {"count", count}, {"type", "VEC3"}}});
+  doc["meshes"] = json::array(
+      {{{"primitives", json::array({{{"attributes", {{"POSITION", 0}}}, {"mode", mode}}})}}});
   doc["nodes"] = json::array({{{"mesh", 0}}});
   return with_buffer(doc, bin);
 }
@@ -161,12 +197,15 @@ TEST(GltfMesh, PrimitivesConcatenateWithPerTriangleMaterials) {
   doc["bufferViews"] = json::array({{{"buffer", 0}, {"byteOffset", p}, {"byteLength", 36}},
                                     {{"buffer", 0}, {"byteOffset", n}, {"byteLength", 36}},
                                     {{"buffer", 0}, {"byteOffset", q}, {"byteLength", 36}}});
-  doc["accessors"] = json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
-                                  {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
-                                  {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}}});
-  doc["materials"] = json::array({{{"name", "red"}, {"pbrMetallicRoughness", {{"baseColorFactor", {1, 0, 0, 1}}}}}});
-  doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}},
-                                                            {{"attributes", {{"POSITION", 2}}}, {"material", 0}}})}}});
+  doc["accessors"] =
+      json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
+                   {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
+                   {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}}});
+  doc["materials"] = json::array(
+      {{{"name", "red"}, {"pbrMetallicRoughness", {{"baseColorFactor", {1, 0, 0, 1}}}}}});
+  doc["meshes"] = json::array(
+      {{{"primitives", json::array({{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}},
+                                    {{"attributes", {{"POSITION", 2}}}, {"material", 0}}})}}});
   doc["nodes"] = json::array({{{"mesh", 0}}});
   SceneDesc s = load(with_buffer(doc, bin));
   const MeshDesc& m = s.meshes.at(0);
@@ -188,20 +227,24 @@ TEST(GltfMesh, TangentsGeneratedForNormalTextures) {
   size_t p = bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
   size_t n = bin.add(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1});
   size_t t = bin.add(std::vector<float>{0, 1, 1, 1, 0, 0});  // v grows downwards: y up is -v
-  std::vector<unsigned char> png = {0x89, 'P', 'N', 'G'};  // never decoded unless referenced
+  std::vector<unsigned char> png = {0x89, 'P', 'N', 'G'};    // never decoded unless referenced
   json doc = base_doc();
   doc["bufferViews"] = json::array({{{"buffer", 0}, {"byteOffset", p}, {"byteLength", 36}},
                                     {{"buffer", 0}, {"byteOffset", n}, {"byteLength", 36}},
                                     {{"buffer", 0}, {"byteOffset", t}, {"byteLength", 24}}});
-  doc["accessors"] = json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
-                                  {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
-                                  {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}}});
+  doc["accessors"] =
+      json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
+                   {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
+                   {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}}});
   // A 1x1 PNG made by the test through the image writer would need more
   // code; a texture whose source is absent is ignored with a warning but
   // still counts as a normal texture for tangent generation.
   doc["textures"] = json::array({json::object()});
   doc["materials"] = json::array({{{"normalTexture", {{"index", 0}}}}});
-  doc["meshes"] = json::array({{{"primitives", json::array({{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"material", 0}}})}}});
+  doc["meshes"] = json::array(
+      {{{"primitives",
+         json::array({{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}},
+                       {"material", 0}}})}}});
   doc["nodes"] = json::array({{{"mesh", 0}}});
   SceneDesc s = load(with_buffer(doc, bin));
   const MeshDesc& m = s.meshes.at(0);

@@ -50,7 +50,8 @@ TEST(GltfSamples, EveryModelLoadsAndBuilds) {
       desc = load_gltf_scene(f.string(), o);
     } catch (const Error& e) {
       if (draco) {
-        EXPECT_NE(std::string(e.what()).find("KHR_draco_mesh_compression"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("KHR_draco_mesh_compression"), std::string::npos)
+            << e.what();
         EXPECT_NE(std::string(e.what()).find("not supported"), std::string::npos) << e.what();
         std::printf("  %-60s draco: %s\n", name.c_str(), e.what());
       } else {
@@ -70,10 +71,11 @@ TEST(GltfSamples, EveryModelLoadsAndBuilds) {
     } catch (const std::exception& e) {
       build = std::string("Scene::build failed: ") + e.what();
     }
-    std::printf("  %-60s loads: %zu meshes, %zu objects, %zu triangles, %zu materials, %zu images, "
-                "%zu lights, %zu warnings; %s\n",
-                name.c_str(), desc.meshes.size(), desc.objects.size(), tris, desc.materials.size(),
-                desc.images.size(), desc.physical_lights.size(), warnings.size(), build.c_str());
+    std::printf(
+        "  %-60s loads: %zu meshes, %zu objects, %zu triangles, %zu materials, %zu images, "
+        "%zu lights, %zu warnings; %s\n",
+        name.c_str(), desc.meshes.size(), desc.objects.size(), tris, desc.materials.size(),
+        desc.images.size(), desc.physical_lights.size(), warnings.size(), build.c_str());
     for (const std::string& w : warnings) std::printf("      %s\n", w.c_str());
     EXPECT_EQ(build, "built") << name;
   }
@@ -117,7 +119,8 @@ TEST(GltfSamples, KnownContents) {
   if (fs::exists(path("Cameras/glTF/Cameras.gltf"))) {
     GltfOptions o1 = o;
     o1.camera = 1;
-    EXPECT_EQ(load_gltf_scene(path("Cameras/glTF/Cameras.gltf"), o1).camera.kind, CameraDesc::Kind::Orthographic);
+    EXPECT_EQ(load_gltf_scene(path("Cameras/glTF/Cameras.gltf"), o1).camera.kind,
+              CameraDesc::Kind::Orthographic);
   }
   // TextureTransformTest's rotation quad: the arrow's tip (the dark texel
   // furthest down-right in Arrow.png) must show next to the "Correct"
@@ -145,8 +148,11 @@ TEST(GltfSamples, KnownContents) {
     Vec2 tip((tx + 0.5) / img.width, (ty + 0.5) / img.height);
     // The surface uv whose transformed uv is the tip (rotation only): solve
     // on the quad's corners, whose uvs map bilinearly to positions.
-    auto to_texture = [&m](const Vec2& uv) { return ImageTexture::transform_uv(m.base_color_tex, uv); };
-    Vec2 a = to_texture(Vec2(0, 0)), du = to_texture(Vec2(1, 0)) - a, dv = to_texture(Vec2(0, 1)) - a;
+    auto to_texture = [&m](const Vec2& uv) {
+      return ImageTexture::transform_uv(m.base_color_tex, uv);
+    };
+    Vec2 a = to_texture(Vec2(0, 0)), du = to_texture(Vec2(1, 0)) - a,
+         dv = to_texture(Vec2(0, 1)) - a;
     Vec2 r = tip - a;
     double det = du.x * dv.y - du.y * dv.x;
     Vec2 st((r.x * dv.y - r.y * dv.x) / det, (du.x * r.y - du.y * r.x) / det);

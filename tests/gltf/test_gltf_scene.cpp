@@ -26,7 +26,10 @@ TEST(GltfScene, TrsAndMatrixHierarchyAndInstancing) {
   Bin bin;
   json doc = triangle_doc(bin);
   double h = std::sqrt(0.5);
-  json parent = {{"mesh", 0}, {"translation", {1, 2, 3}}, {"rotation", {0, 0, h, h}}, {"scale", {2, 2, 2}},
+  json parent = {{"mesh", 0},
+                 {"translation", {1, 2, 3}},
+                 {"rotation", {0, 0, h, h}},
+                 {"scale", {2, 2, 2}},
                  {"children", {1}}};
   // The child: translate (10, 0, 0) as a matrix.
   json child = {{"mesh", 0}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 10, 0, 0, 1}}};
@@ -53,7 +56,8 @@ TEST(GltfScene, NegativeScaleIsPassedThrough) {
 TEST(GltfScene, SceneSelection) {
   Bin bin;
   json doc = triangle_doc(bin);
-  doc["nodes"] = json::array({{{"mesh", 0}}, {{"mesh", 0}, {"translation", {5, 0, 0}}}, {{"mesh", 0}}});
+  doc["nodes"] =
+      json::array({{{"mesh", 0}}, {{"mesh", 0}, {"translation", {5, 0, 0}}}, {{"mesh", 0}}});
   doc["scenes"] = json::array({{{"nodes", {0}}}, {{"nodes", {1, 2}}}});
   doc["scene"] = 1;
   doc = with_buffer(doc, bin);
@@ -70,15 +74,19 @@ TEST(GltfScene, SceneSelection) {
 TEST(GltfScene, PerspectiveAndOrthographicCameras) {
   Bin bin;
   json doc = triangle_doc(bin);
-  doc["cameras"] = json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"aspectRatio", 2.0}}}},
-                                {{"type", "orthographic"}, {"orthographic", {{"xmag", 3}, {"ymag", 2}, {"znear", 0}, {"zfar", 10}}}},
-                                {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}}}}});
+  doc["cameras"] =
+      json::array({{{"type", "perspective"},
+                    {"perspective", {{"yfov", 0.5}, {"znear", 0.1}, {"aspectRatio", 2.0}}}},
+                   {{"type", "orthographic"},
+                    {"orthographic", {{"xmag", 3}, {"ymag", 2}, {"znear", 0}, {"zfar", 10}}}},
+                   {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}}}}});
   // Camera 0 at (0, 0, 5) turned 90 degrees about y: looks down -x.
   double h = std::sqrt(0.5);
-  doc["nodes"] = json::array({{{"mesh", 0}},
-                              {{"camera", 0}, {"translation", {0, 0, 5}}, {"rotation", {0, h, 0, h}}},
-                              {{"camera", 1}},
-                              {{"camera", 2}}});
+  doc["nodes"] =
+      json::array({{{"mesh", 0}},
+                   {{"camera", 0}, {"translation", {0, 0, 5}}, {"rotation", {0, h, 0, h}}},
+                   {{"camera", 1}},
+                   {{"camera", 2}}});
   doc["scenes"] = json::array({{{"nodes", {0, 1, 2, 3}}}});
   doc = with_buffer(doc, bin);
   SceneDesc s = load(doc);
@@ -87,7 +95,8 @@ TEST(GltfScene, PerspectiveAndOrthographicCameras) {
   expect_near(c.location, Vec3(0, 0, 5));
   expect_near(c.direction, Vec3(-1, 0, 0));
   expect_near(c.up, Vec3(0, 2 * std::tan(0.25), 0));
-  expect_near(c.right, Vec3(0, 0, -2 * 2 * std::tan(0.25)));  // aspect 2, +x of the camera is world -z
+  expect_near(c.right,
+              Vec3(0, 0, -2 * 2 * std::tan(0.25)));  // aspect 2, +x of the camera is world -z
   GltfOptions o;
   o.camera = 1;
   CameraDesc ortho = load(doc, o).camera;
@@ -137,15 +146,19 @@ TEST(GltfScene, PunctualLightsInCyclesUnits) {
   double watts = 1000.0;
   double cd = watts / (4.0 * kPi) * 683.0;
   doc["extensionsUsed"] = {"KHR_lights_punctual"};
-  doc["extensions"] = {{"KHR_lights_punctual", {{"lights", json::array({
-      {{"type", "point"}, {"intensity", cd}, {"color", {1, 0.5, 0.25}}},
-      {{"type", "spot"}, {"intensity", 683.0}, {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.6}}}},
-      {{"type", "directional"}, {"intensity", 3.0 * 683.0}}})}}}};
+  doc["extensions"] = {
+      {"KHR_lights_punctual",
+       {{"lights", json::array({{{"type", "point"}, {"intensity", cd}, {"color", {1, 0.5, 0.25}}},
+                                {{"type", "spot"},
+                                 {"intensity", 683.0},
+                                 {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.6}}}},
+                                {{"type", "directional"}, {"intensity", 3.0 * 683.0}}})}}}};
   double h = std::sqrt(0.5);
-  doc["nodes"] = json::array({{{"mesh", 0}},
-                              {{"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}},
-                              {{"rotation", {-h, 0, 0, h}}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}},
-                              {{"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}}});
+  doc["nodes"] = json::array(
+      {{{"mesh", 0}},
+       {{"translation", {1, 2, 3}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}},
+       {{"rotation", {-h, 0, 0, h}}, {"extensions", {{"KHR_lights_punctual", {{"light", 1}}}}}},
+       {{"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}}});
   doc["scenes"] = json::array({{{"nodes", {0, 1, 2, 3}}}});
   SceneDesc s = load(with_buffer(doc, bin));
   ASSERT_EQ(s.physical_lights.size(), 3u);

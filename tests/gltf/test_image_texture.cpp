@@ -17,7 +17,8 @@ ImageDesc ramp() {
   d.height = 2;
   d.channels = 3;
   for (int y = 0; y < 2; ++y)
-    for (int x = 0; x < 4; ++x) d.pixels.insert(d.pixels.end(), {x / 100.0f, y / 100.0f, (10 * x + y) / 100.0f});
+    for (int x = 0; x < 4; ++x)
+      d.pixels.insert(d.pixels.end(), {x / 100.0f, y / 100.0f, (10 * x + y) / 100.0f});
   return d;
 }
 
@@ -69,7 +70,7 @@ TEST(ImageTexture, BilinearFiltering) {
   r.mag_filter = TextureFilter::Linear;
   // u = 0.25 is between texel centres 0.5 and 1.5 (x = 1.0): halfway.
   EXPECT_NEAR(x_of(tex, r, 0.25), 0.5, 1e-5);
-  EXPECT_NEAR(x_of(tex, r, 0.125), 0.0, 1e-5);   // texel 0's centre
+  EXPECT_NEAR(x_of(tex, r, 0.125), 0.0, 1e-5);    // texel 0's centre
   EXPECT_NEAR(x_of(tex, r, 0.3125), 0.75, 1e-5);  // x = 1.25
   // Vertically: v = 0.5 is halfway between rows 0 and 1.
   Vec4 m = tex.sample(r, Vec2(0.125, 0.5), Vec2(0.0));
@@ -88,7 +89,8 @@ TEST(ImageTexture, TextureTransformAndUvSets) {
   EXPECT_NEAR(a.y, 3.25, 1e-12);
   r = TextureRef();
   r.rotation = kPi / 2.0;
-  Vec2 b = ImageTexture::transform_uv(r, Vec2(1.0, 0.0));  // u' = cos u + sin v, v' = -sin u + cos v
+  Vec2 b =
+      ImageTexture::transform_uv(r, Vec2(1.0, 0.0));  // u' = cos u + sin v, v' = -sin u + cos v
   EXPECT_NEAR(b.x, 0.0, 1e-12);
   EXPECT_NEAR(b.y, -1.0, 1e-12);
   // Order: scale, then rotate, then offset.
@@ -102,7 +104,7 @@ TEST(ImageTexture, TextureTransformAndUvSets) {
   TextureRef n = nearest(TextureWrap::Repeat, TextureWrap::Repeat);
   n.offset = {0.5, 0.0};
   EXPECT_NEAR(x_of(tex, n, 0.1), 2.0, 1e-5);  // 0.6 -> texel 2
-  n.texcoord = 1;                              // reads uv1, not uv0
+  n.texcoord = 1;                             // reads uv1, not uv0
   EXPECT_NEAR(tex.sample(n, Vec2(0.1, 0.1), Vec2(0.3, 0.1)).x * 100, 3.0, 1e-5);
 }
 
@@ -116,7 +118,7 @@ TEST(ImageTexture, SrgbDecodedOnceAlphaKept) {
   TextureRef r = nearest(TextureWrap::Repeat, TextureWrap::Repeat);
   Vec4 a = lin.sample(r, Vec2(0.5), Vec2(0.0)), b = srgb.sample(r, Vec2(0.5), Vec2(0.0));
   EXPECT_FLOAT_EQ(float(a.x), 0.5f);
-  EXPECT_NEAR(b.x, 0.2140411, 1e-6);   // ((0.5 + 0.055) / 1.055)^2.4
+  EXPECT_NEAR(b.x, 0.2140411, 1e-6);     // ((0.5 + 0.055) / 1.055)^2.4
   EXPECT_NEAR(b.y, 0.04 / 12.92, 1e-7);  // the linear segment
   EXPECT_NEAR(b.z, 1.0, 1e-6);
   EXPECT_FLOAT_EQ(float(b.w), 0.5f);  // alpha is linear
