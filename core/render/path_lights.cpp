@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/render/path_material.h"
+
 namespace lucent {
 
 namespace {
@@ -78,6 +80,14 @@ bool LightSampler::sample(const Vec3& p, double u_choice, const Vec2& u, LightSa
       if (cos_l < 1e-12) return false;
       out.distance = dist;
       out.radiance = t.emission;
+      if (t.material && t.material->emissive_tex.present()) {
+        SurfacePoint sp;  // only the uvs matter to the emissive texture
+        double b2 = 1.0 - b0 - b1;
+        sp.uv = b0 * t.uv[0] + b1 * t.uv[1] + b2 * t.uv[2];
+        sp.uv1 = b0 * t.uv1[0] + b1 * t.uv1[1] + b2 * t.uv1[2];
+        out.radiance = emission_at(scene_, *t.material, sp);
+        if (!(max_component(out.radiance) > 0.0)) return false;
+      }
       out.pdf = prob * d2 / (cos_l * t.area);
       out.delta = false;
       return true;

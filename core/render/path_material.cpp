@@ -6,16 +6,54 @@
 
 namespace lucent {
 
-PbrShading shade_pbr(const Scene& scene, const PbrMaterialDesc& m, const SurfacePoint& sp) {
-  (void)scene;  // image textures are sampled through the scene (below)
-  PbrShading s;
-  Vec4 base = m.base_color * sp.color;
-  double metallic = m.metallic, roughness = m.roughness;
-  double transmission = m.transmission;
-  Color emissive = m.emissive;
+namespace {
+
+// The slot's texel at the hit, or `fallback` when the slot is empty.
+Vec4 lookup(const Scene& scene, const TextureRef& ref, bool srgb, const SurfacePoint& sp,
+            const Vec4& fallback = Vec4(1.0)) {
+  if (!ref.present()) return fallback;
+  const ImageTexture* t = scene.texture(ref.image, srgb);
+  return t ? t->sample(ref, sp.uv, sp.uv1) : fallback;
+}
+
+// glTF's normal texture: a tangent-space normal in [0, 1]^3 -> [-1, 1]^3,
+// x and y scaled by the slot's strength, taken to world by (T, B, N) with
+// B = sign * N x T.
+Vec3 mapped_normal(const Scene& scene, const TextureRef& ref, const SurfacePoint& sp) {
   Vec3 n = sp.normal;
+  if (!ref.present() || sp.tangent.w == 0.0) return n;
+  Vec4 c = lookup(scene, ref, false, sp);
+  Vec3 tn(2.0 * c.x - 1.0, 2.0 * c.y - 1.0, 2.0 * c.z - 1.0);
+  tn.x *= ref.strength;
+  tn.y *= ref.strength;
+  Vec3 t = Vec3(sp.tangent);
+  t = t - n * glm::dot(n, t);
+  double len = glm::length(t);
+  if (!(len > 1e-12)) return n;
+  t /= len;
+  Vec3 b = glm::cross(n, t) * sp.tangent.w;
+  Vec3 m = t * tn.x + b * tn.y + n * tn.z;
+  double ml = glm::length(m);
+  return ml > 1e-12 && is_finite(m) ? m / ml : n;
+}
+
+}  // namespace
+
+Color emission_at(const Scene& scene, const PbrMaterialDesc& m, const SurfacePoint& sp) {
+  Color e = m.emission();
+  if (m.emissive_tex.present()) e *= Color(lookup(scene, m.emissive_tex, true, sp));
+  return e;
+}
+
+PbrShading shade_pbr(const Scene& scene, const PbrMaterialDesc& m, const SurfacePoint& sp) {
+  PbrShading s;
+  Vec4 base = m.base_color * sp.color * lookup(scene, m.base_color_tex, true, sp);
+  Vec4 mr = lookup(scene, m.metallic_roughness_tex, false, sp);
+  double metallic = m.metallic * mr.b, roughness = m.roughness * mr.g;
+  double transmission = m.transmission * lookup(scene, m.transmission_tex, false, sp).r;
+  s.normal = mapped_normal(scene, m.normal_tex, sp);
   s.tangent = Vec3(sp.tangent);
-  s.bsdf.base_color = Color(base);
+  s.bsdf.base_color = glm::max(Color(base), Color(0.0));
   s.bsdf.metallic = std::clamp(metallic, 0.0, 1.0);
   s.bsdf.roughness = std::clamp(roughness, 0.0, 1.0);
   s.bsdf.transmission = std::clamp(transmission, 0.0, 1.0);
@@ -27,9 +65,8 @@ PbrShading shade_pbr(const Scene& scene, const PbrMaterialDesc& m, const Surface
     Color c = glm::clamp(m.attenuation_color, Color(1e-6), Color(1.0));
     s.sigma_a = -glm::log(c) / m.attenuation_distance;
   }
-  s.emission = emissive * m.emissive_strength;
+  s.emission = emission_at(scene, m, sp);
   s.double_sided = m.double_sided;
-  s.normal = n;
   switch (m.alpha_mode) {
     case PbrMaterialDesc::AlphaMode::Opaque: s.alpha = 1.0; break;
     case PbrMaterialDesc::AlphaMode::Mask: s.alpha = base.a >= m.alpha_cutoff ? 1.0 : 0.0; break;

@@ -23,6 +23,10 @@ struct PbrShading {
 // Evaluates a physically based material at `sp` (sp.material->pbr set).
 PbrShading shade_pbr(const Scene& scene, const PbrMaterialDesc& m, const SurfacePoint& sp);
 
+// The emitted radiance of a physically based material at `sp` (factor,
+// strength and emissive texture; vertex colours do not tint emission).
+Color emission_at(const Scene& scene, const PbrMaterialDesc& m, const SurfacePoint& sp);
+
 // A physically based reading of a POV-Ray material (for --integrator path on
 // scenes without glTF materials): the pigment at the hit as a rough
 // Lambertian base colour scaled by `diffuse`, its filter/transmit as

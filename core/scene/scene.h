@@ -11,6 +11,7 @@
 #include "core/lights/environment.h"
 #include "core/lights/light.h"
 #include "core/lights/physical_light.h"
+#include "core/materials/image_texture.h"
 #include "core/materials/material.h"
 #include "core/scene/scene_desc.h"
 
@@ -41,7 +42,10 @@ struct EmissiveTriangle {
   Vec3 p0, p1, p2;
   Vec3 normal;        // unit front-face normal (the mesh's counter-clockwise side)
   double area = 0.0;
-  Color emission{0.0};  // factor * strength (textures modulate it where hit)
+  Color emission{0.0};  // factor * strength (an emissive texture modulates it)
+  const PbrMaterialDesc* material = nullptr;
+  Vec2 uv[3];   // TEXCOORD_0 at the corners (for an emissive texture)
+  Vec2 uv1[3];  // TEXCOORD_1
   bool double_sided = false;
   int instance = -1;
   uint32_t triangle = 0;
@@ -95,6 +99,13 @@ class Scene {
   // Index into emitters() of a mesh triangle, or -1 when it does not emit.
   int emitter_index(int instance, uint32_t triangle) const;
   const std::vector<ImageDesc>& images() const { return images_; }
+  // The sampling-ready texture of image `image` (sRGB-decoded or linear), or
+  // null when no material uses it that way.
+  const ImageTexture* texture(int image, bool srgb) const {
+    if (image < 0 || size_t(image) >= images_.size()) return nullptr;
+    int t = (srgb ? srgb_textures_ : linear_textures_)[size_t(image)];
+    return t < 0 ? nullptr : &textures_[size_t(t)];
+  }
   // Centre and radius of a sphere around all bounded geometry.
   Vec3 bounds_center() const { return bounds_center_; }
   double bounds_radius() const { return bounds_radius_; }
@@ -135,6 +146,8 @@ class Scene {
   std::vector<EmissiveTriangle> emitters_;
   std::vector<int> emitter_lookup_;  // per instance with emitters: triangle -> emitter or -1
   std::vector<ImageDesc> images_;
+  std::vector<ImageTexture> textures_;
+  std::vector<int> srgb_textures_, linear_textures_;  // per image: index into textures_ or -1
   Vec3 bounds_center_{0.0};
   double bounds_radius_ = 1.0;
   bool has_pbr_ = false;

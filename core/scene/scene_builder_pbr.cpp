@@ -61,6 +61,28 @@ void build_physical_side(const SceneDesc& desc, Scene& s) {
       throw Error(im.loc, "image '" + im.name + "': its size and pixel data do not agree");
   }
   s.images_ = desc.images;
+  s.srgb_textures_.assign(s.images_.size(), -1);
+  s.linear_textures_.assign(s.images_.size(), -1);
+  auto use = [&](const TextureRef& ref, bool srgb, const SourceLoc& loc) {
+    if (!ref.present()) return;
+    if (size_t(ref.image) >= s.images_.size())
+      throw Error(loc, "texture refers to image " + std::to_string(ref.image) + ", but the scene has " +
+                           std::to_string(s.images_.size()));
+    int& slot = (srgb ? s.srgb_textures_ : s.linear_textures_)[size_t(ref.image)];
+    if (slot >= 0) return;
+    slot = int(s.textures_.size());
+    s.textures_.emplace_back(s.images_[size_t(ref.image)], srgb);
+  };
+  for (const Material& m : s.materials_) {
+    if (!m.pbr) continue;
+    const PbrMaterialDesc& p = *m.pbr;
+    use(p.base_color_tex, true, p.loc);
+    use(p.emissive_tex, true, p.loc);
+    use(p.metallic_roughness_tex, false, p.loc);
+    use(p.normal_tex, false, p.loc);
+    use(p.occlusion_tex, false, p.loc);
+    use(p.transmission_tex, false, p.loc);
+  }
   for (const PhysicalLightDesc& l : desc.physical_lights) {
     s.physical_lights_.emplace_back(l);
     s.lights_.emplace_back(whitted_light(l));  // only the Whitted integrator reads lights()
@@ -112,6 +134,12 @@ void build_physical_side(const SceneDesc& desc, Scene& s) {
       Vec3 n = inst.to_world.normal(glm::cross(bb - a, c - a));
       e.normal = glm::normalize(n);
       e.emission = mat.pbr->emission();
+      e.material = mat.pbr.get();
+      for (int k = 0; k < 3; ++k) {
+        uint32_t vi = mesh.indices[3 * t + size_t(k)];
+        if (!mesh.uvs.empty()) e.uv[k] = mesh.uvs[vi];
+        if (!mesh.uvs1.empty()) e.uv1[k] = mesh.uvs1[vi];
+      }
       e.double_sided = mat.pbr->double_sided;
       e.instance = int(i);
       e.triangle = uint32_t(t);
