@@ -50,6 +50,8 @@ const char* kRenderUsage =
     "                        path depth limits (defaults as Cycles: 12, 4, 4, 12, 8)\n"
     "  --clamp-indirect X    path tracer: clamp indirect samples to luminance X (default off)\n"
     "  --max-depth N         override the scene's max_trace_level\n"
+    "  --radiosity-samples N POV-Ray radiosity: gather rays per point (default 256)\n"
+    "  --radiosity-deeper-samples M   ... per point below the first level (default 1)\n"
     "  --threads N           worker threads (default: all cores)\n"
     "  --seed S              sampling seed (stratified jitter)\n"
     "  --bits 8|16           PNG bit depth (default 8)\n"
@@ -121,6 +123,8 @@ void print_stats(const RenderStats& s, const std::string& output) {
               (unsigned long long)s.total_rays(), (unsigned long long)s.camera_rays,
               (unsigned long long)s.reflected_rays, (unsigned long long)s.refracted_rays,
               (unsigned long long)s.shadow_rays);
+  if (s.radiosity_rays)
+    std::printf("  radiosity    %llu gather rays\n", (unsigned long long)s.radiosity_rays);
   std::printf("  saved        %llu by adc_bailout, %llu at max_trace_level\n",
               (unsigned long long)s.adc_saved, (unsigned long long)s.depth_limited);
   std::printf("  samples      %.3f camera rays per pixel, %llu pixels supersampled\n",
@@ -144,7 +148,8 @@ nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o) {
                     {"camera", s.camera_rays},
                     {"reflected", s.reflected_rays},
                     {"refracted", s.refracted_rays},
-                    {"shadow", s.shadow_rays}}},
+                    {"shadow", s.shadow_rays},
+                    {"radiosity", s.radiosity_rays}}},
           {"adc_saved", s.adc_saved},
           {"depth_limited", s.depth_limited},
           {"samples_per_pixel", s.samples_per_pixel()},
@@ -238,6 +243,9 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
     else if (a == "--clamp-indirect") o.settings.path.clamp_indirect = p.double_value(0.0, 1e30);
     else if (a == "--max-depth") o.settings.max_depth = p.int_value(1, 256);
     else if (a == "--threads") o.settings.threads = p.int_value(0, 1024);
+    else if (a == "--radiosity-samples") o.settings.radiosity_samples = p.int_value(1, 65536);
+    else if (a == "--radiosity-deeper-samples")
+      o.settings.radiosity_deeper_samples = p.int_value(1, 65536);
     else if (a == "--seed") o.settings.seed = aa.seed = uint64_t(p.int_value(0, 2147483647));
     else if (a == "--bits") {
       o.bits = p.int_value(8, 16);

@@ -16,10 +16,11 @@
 
 namespace lucent {
 
-enum class RayKind : uint8_t { Camera = 0, Reflected = 1, Refracted = 2, Shadow = 3 };
+// Radiosity: POV-Ray's radiosity gather rays (no_radiosity objects hide from them).
+enum class RayKind : uint8_t { Camera = 0, Reflected = 1, Refracted = 2, Shadow = 3, Radiosity = 4 };
 
 // Bit (1 << RayKind) set: the object is invisible to rays of that kind
-// (no_image, no_reflection, no_shadow).
+// (no_image, no_reflection, no_shadow, no_radiosity).
 using RayKindMask = uint8_t;
 inline constexpr RayKindMask ray_kind_bit(RayKind k) { return RayKindMask(1u << unsigned(k)); }
 

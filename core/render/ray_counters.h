@@ -10,6 +10,7 @@ struct RayCounters {
   uint64_t reflected = 0;
   uint64_t refracted = 0;
   uint64_t shadow = 0;
+  uint64_t radiosity = 0;  // radiosity gather rays
   uint64_t adc_saved = 0;
   uint64_t depth_limited = 0;
 
@@ -18,6 +19,7 @@ struct RayCounters {
     reflected += o.reflected;
     refracted += o.refracted;
     shadow += o.shadow;
+    radiosity += o.radiosity;
     adc_saved += o.adc_saved;
     depth_limited += o.depth_limited;
     return *this;

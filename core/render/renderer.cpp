@@ -48,6 +48,9 @@ void check_settings(const RenderSettings& s) {
                 p.rr_min_depth})
     if (v < 0 || v > 1024) throw Error("path depth limits must be 0 to 1024");
   if (!(p.clamp_indirect >= 0.0)) throw Error("the indirect clamp must be non-negative (0 = off)");
+  if (s.radiosity_samples < 0 || s.radiosity_samples > 65536 || s.radiosity_deeper_samples < 0 ||
+      s.radiosity_deeper_samples > 65536)
+    throw Error("radiosity samples must be 0 (the default) to 65536");
 }
 
 // POV-Ray's working gamma: with assumed_gamma G a working value v stands for
@@ -111,7 +114,8 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
   const int w = settings.width, h = settings.height, bs = settings.aa.block_size;
   Film film(w, h);
   Camera camera(scene->camera(), w, h);
-  WhittedIntegrator integrator(*scene, settings.max_depth);
+  WhittedIntegrator integrator(*scene, settings.max_depth,
+                               {settings.radiosity_samples, settings.radiosity_deeper_samples});
 
   const std::vector<BlockRect> blocks = make_blocks(w, h, bs);
   const int block_count = int(blocks.size());
@@ -163,6 +167,7 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
     st.reflected_rays = totals.reflected;
     st.refracted_rays = totals.refracted;
     st.shadow_rays = totals.shadow;
+    st.radiosity_rays = totals.radiosity;
     st.adc_saved = totals.adc_saved;
     st.depth_limited = totals.depth_limited;
     st.supersampled_pixels = sample_totals.supersampled_pixels;

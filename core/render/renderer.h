@@ -36,6 +36,10 @@ struct RenderSettings {
   int max_depth = -1;  // -1: the scene's max_trace_level
   int threads = 0;     // 0: all cores
   uint64_t seed = 0;
+  // POV-Ray radiosity: gather rays per point at the first level and below it
+  // (0: WhittedIntegrator's defaults).
+  int radiosity_samples = 0;
+  int radiosity_deeper_samples = 0;
   // Called now and then, from one worker at a time, with the fraction done (0..1).
   std::function<void(double)> progress;
 };
@@ -47,6 +51,7 @@ struct RenderStats {
   uint64_t reflected_rays = 0;
   uint64_t refracted_rays = 0;
   uint64_t shadow_rays = 0;
+  uint64_t radiosity_rays = 0;  // radiosity gather rays
   uint64_t adc_saved = 0;       // rays not traced because their weight fell below adc_bailout
   uint64_t depth_limited = 0;   // rays not traced because max_trace_level was reached
   uint64_t supersampled_pixels = 0;
@@ -59,7 +64,7 @@ struct RenderStats {
   int path_spp = 0;                      // path tracer: samples per pixel done
   bool cancelled = false;
 
-  uint64_t total_rays() const { return camera_rays + reflected_rays + refracted_rays + shadow_rays; }
+  uint64_t total_rays() const { return camera_rays + reflected_rays + refracted_rays + shadow_rays + radiosity_rays; }
   double samples_per_pixel() const { return width && height ? double(camera_rays) / (double(width) * height) : 0.0; }
   double pov_samples_per_pixel() const {
     uint64_t pixels = camera_rays - aa_samples;

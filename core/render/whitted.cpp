@@ -18,12 +18,18 @@ using namespace lucent::whitted_detail;
 namespace lucent {
 
 
-WhittedIntegrator::WhittedIntegrator(const Scene& scene, int max_depth)
+WhittedIntegrator::WhittedIntegrator(const Scene& scene, int max_depth, RadiositySamples radiosity)
     : scene_(scene),
       max_level_(max_depth > 0 ? max_depth : scene.globals().max_trace_level),
       adc_bailout_(scene.globals().adc_bailout),
       ambient_light_(scene.globals().ambient_light),
+      radiosity_(scene.globals().radiosity),
+      rad_samples_(radiosity),
       background_(scene.globals().background.rgb, 0.0) {
+  // POV-Ray 3.7 ignores finish ambient under radiosity (older scenes keep it).
+  use_ambient_ = !radiosity_.enabled || scene.globals().language_version < 3.7 - 1e-9;
+  if (rad_samples_.first <= 0) rad_samples_.first = kDefaultRadiositySamples;
+  if (rad_samples_.deeper <= 0) rad_samples_.deeper = kDefaultDeeperRadiositySamples;
   // The camera may start inside objects: their interiors apply from the start.
   const Vec3& eye = scene.camera().location;
   for (size_t i = 0; i < scene.objects().size(); ++i)
@@ -33,14 +39,14 @@ WhittedIntegrator::WhittedIntegrator(const Scene& scene, int max_depth)
 
 SampleColor WhittedIntegrator::trace_camera(const Ray& ray, RayCounters& c) const {
   ++c.camera;
-  Path path{1.0, 0, camera_interiors_};
+  Path path{1.0, 0, camera_interiors_, max_level_, adc_bailout_, 0, camera_ray_seed(ray)};
   return trace(ray, RayKind::Camera, path, false, c);
 }
 
 SampleColor WhittedIntegrator::trace(const Ray& ray, RayKind kind, const Path& path,
                                      bool continued, RayCounters& c) const {
-  if (path.level >= max_level_ || path.weight < adc_bailout_) {
-    if (path.weight < adc_bailout_) ++c.adc_saved;
+  if (path.level >= path.max_level || path.weight < path.adc_bailout) {
+    if (path.weight < path.adc_bailout) ++c.adc_saved;
     else ++c.depth_limited;
     return SampleColor(0.0);
   }
@@ -161,7 +167,11 @@ SampleColor WhittedIntegrator::lighted_texture(const Hit& h, const std::vector<T
   double trans = 1.0;
   Vec3 top_normal = h.raw_normal;
   size_t count = 0;
-  for (; count < layers.size() && trans > adc_bailout_; ++count) {
+  // Radiosity: gathered once per side, by the first layer it is worth it for.
+  const bool radiosity = radiosity_.enabled && path.rad_depth < radiosity_.recursion_limit;
+  bool front_done = false, back_done = false;
+  Color front_amb(0.0), back_amb(0.0);
+  for (; count < layers.size() && trans > path.adc_bailout; ++count) {
     const TextureLayer& layer = layers[count];
     const FinishDesc& f = layer.finish;
     Vec3 n = layer_normal(layer, p, h.raw_normal, warps);
@@ -179,9 +189,27 @@ SampleColor WhittedIntegrator::lighted_texture(const Hit& h, const std::vector<T
     }
     // Ambient, emission and direct light, scaled by the opacity.
     double opacity = 1.0 - cp.filter - cp.transmit;
-    Color own = cp.rgb * f.ambient * ambient_light_ * opacity + cp.rgb * f.emission * opacity;
+    Color own = cp.rgb * f.emission * opacity;
+    if (use_ambient_) own += cp.rgb * f.ambient * ambient_light_ * opacity;
+    if (radiosity) {
+      // Worth gathering when the layer could show enough of it (POV-Ray's test).
+      double most = greyscale(filter * cp.rgb) * opacity;
+      if (!front_done && most * f.diffuse > path.adc_bailout) {
+        front_amb = gather_radiosity(h, h.raw_normal, n, 0, c);
+        front_done = true;
+      }
+      own += cp.rgb * front_amb * (opacity * f.diffuse);
+      if (f.diffuse_back != 0.0) {
+        if (!back_done && most * f.diffuse_back > path.adc_bailout) {
+          back_amb = gather_radiosity(h, -h.raw_normal, -n, 1, c);
+          back_done = true;
+        }
+        own += cp.rgb * back_amb * (opacity * f.diffuse_back);
+      }
+    }
     if (layer.lit && !scene_.lights().empty())
-      own += direct_light(h.sp, layer, n, ray, cp, opacity, path.interiors, c);
+      own += direct_light(h.sp, layer, n, ray, cp, opacity, path.interiors,
+                          path.rad_depth == 0, c);
     result += own * filter;
     filter *= filter_color(cp);
     if (f.conserve_energy)
@@ -193,7 +221,7 @@ SampleColor WhittedIntegrator::lighted_texture(const Hit& h, const std::vector<T
   // Transmission, through the top layer's normal.
   double transmit = 0.0;
   bool tir = false;
-  if (trans > adc_bailout_) {
+  if (trans > path.adc_bailout) {
     double w1 = std::max(std::fabs(filter.r), std::max(std::fabs(filter.g), std::fabs(filter.b)));
     SampleColor through(0.0);
     tir = refract(ray, h.hit, h.sp, top_normal, h.raw_normal, path, path.weight * w1, through, c);
@@ -227,7 +255,8 @@ SampleColor WhittedIntegrator::lighted_texture(const Hit& h, const std::vector<T
 bool WhittedIntegrator::refract(const Ray& ray, const AccelHit& hit, const SurfacePoint& sp,
                                 const Vec3& n, const Vec3& raw, const Path& path, double weight,
                                 SampleColor& out, RayCounters& c) const {
-  Path next{weight, path.level, path.interiors};
+  Path next = path;
+  next.weight = weight;
   double eta = next.interiors.cross(InteriorRef{hit.object, sp.material});
   Ray nray{{}, ray.direction};
   if (std::fabs(eta - 1.0) < kEpsilon) {
@@ -265,7 +294,8 @@ SampleColor WhittedIntegrator::reflect(const Ray& ray, const SurfacePoint& sp, c
   }
   r = glm::normalize(r);
   ++c.reflected;
-  Path next{weight, path.level, path.interiors};
+  Path next = path;
+  next.weight = weight;
   return trace({spawn_origin(sp, r, ray), r}, RayKind::Reflected, next, false, c);
 }
 

@@ -4,6 +4,9 @@
 // interior stack, total internal reflection and fade absorption; shadow rays
 // filtered through transparent objects), and POV-Ray's ray-weight bookkeeping
 // for adc_bailout and max_trace_level. It sees only the Scene's queries.
+// Under global_settings { radiosity } the ambient term gives way to the
+// diffuse reflection of irradiance gathered by Monte Carlo rays traced with
+// this same tracer (whitted_radiosity.cpp).
 #pragma once
 
 #include "core/render/interior_stack.h"
@@ -13,10 +16,20 @@
 
 namespace lucent {
 
+// Radiosity gather rays per shading point: `first` at the first radiosity
+// level, `deeper` at the levels below it (<= 0: the defaults).
+struct RadiositySamples {
+  int first = 0;
+  int deeper = 0;
+};
+
 class WhittedIntegrator {
  public:
+  static constexpr int kDefaultRadiositySamples = 256;
+  static constexpr int kDefaultDeeperRadiositySamples = 1;
+
   // max_depth <= 0 uses the scene's max_trace_level.
-  WhittedIntegrator(const Scene& scene, int max_depth);
+  WhittedIntegrator(const Scene& scene, int max_depth, RadiositySamples radiosity = {});
 
   // Radiance (linear rgb) and transmit (see-through to the background) along
   // a camera ray.
@@ -27,6 +40,10 @@ class WhittedIntegrator {
     double weight;
     int level;  // rays traced so far on this path (POV-Ray's trace level)
     InteriorStack interiors;
+    int max_level;       // POV-Ray's maxAllowedTraceLevel
+    double adc_bailout;  // the scene's, or radiosity's below a gather
+    int rad_depth;       // radiosity gathers above this ray (0: not a gather ray)
+    uint64_t seed;       // decorrelates the gather patterns of pixels and bounces
   };
 
   // What the texture walk needs of one hit: the ray, the hit, its surface
@@ -64,13 +81,24 @@ class WhittedIntegrator {
   static Color reflectivity(const FinishDesc& f, double cos_incidence,
                             const InteriorStack& interiors, const InteriorRef& self,
                             double& weight);
+  // `highlights` false: no phong or specular (radiosity gather rays, as POV-Ray).
   Color direct_light(const SurfacePoint& sp, const TextureLayer& layer, const Vec3& n,
                      const Ray& ray, const ColorFT& pigment, double opacity,
-                     const InteriorStack& interiors, RayCounters& c) const;
+                     const InteriorStack& interiors, bool highlights, RayCounters& c) const;
   // Diffuse, phong and specular from one light direction with colour `cl`.
   Color light_terms(const TextureLayer& layer, const Vec3& n, const Ray& ray,
                     const ColorFT& pigment, double opacity, const Light& light,
-                    const Vec3& to_light, const Color& cl, bool backside) const;
+                    const Vec3& to_light, const Color& cl, bool backside,
+                    bool highlights) const;
+  // Radiosity (whitted_radiosity.cpp): POV-Ray's ambient estimate at the hit,
+  // gathered around `raw` (or the layer normal `n` with radiosity `normal on`):
+  // the mean radiance of cosine-distributed rays, desaturated by
+  // gray_threshold and scaled by brightness.
+  Color gather_radiosity(const Hit& h, const Vec3& raw, const Vec3& n, uint64_t stream,
+                         RayCounters& c) const;
+  // The seed of a camera ray's gathers: a hash of the ray, so each camera
+  // sample has its own pattern and renders repeat for any thread count.
+  static uint64_t camera_ray_seed(const Ray& ray);
   Color shadow_filter(const Vec3& origin, const LightSample& ls, const InteriorStack& interiors,
                       RayCounters& c) const;
   // Area lights (whitted_area.cpp): the shadowed colour averaged over the
@@ -79,7 +107,8 @@ class WhittedIntegrator {
                     const InteriorStack& interiors, RayCounters& c) const;
   Color full_area_light(const SurfacePoint& sp, const TextureLayer& layer, const Vec3& n,
                         const Ray& ray, const ColorFT& pigment, double opacity,
-                        const Light& light, const Color& cl, bool double_illuminate) const;
+                        const Light& light, const Color& cl, bool double_illuminate,
+                        bool highlights) const;
   // sky_sphere and background for a ray that hits nothing (whitted_atmosphere.cpp),
   // and the fogs over a stretch of `depth` along a ray.
   SampleColor sky(const Ray& ray) const;
@@ -99,6 +128,9 @@ class WhittedIntegrator {
   int max_level_;
   double adc_bailout_;
   Color ambient_light_;
+  bool use_ambient_;  // finish ambient counts (not under 3.7 radiosity)
+  RadiositySettings radiosity_;
+  RadiositySamples rad_samples_;
   SampleColor background_;
   InteriorStack camera_interiors_;
 };

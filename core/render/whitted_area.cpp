@@ -108,7 +108,7 @@ Color WhittedIntegrator::area_shadow(const SurfacePoint& sp, const Ray& ray, con
 Color WhittedIntegrator::full_area_light(const SurfacePoint& sp, const TextureLayer& layer,
                                          const Vec3& n, const Ray& ray, const ColorFT& cp,
                                          double opacity, const Light& light, const Color& cl,
-                                         bool double_illuminate) const {
+                                         bool double_illuminate, bool highlights) const {
   const int n1 = light.size1(), n2 = light.size2();
   const FinishDesc& f = layer.finish;
   Vec3 axis1, axis2;
@@ -126,7 +126,8 @@ Color WhittedIntegrator::full_area_light(const SurfacePoint& sp, const TextureLa
         if (f.diffuse_back == 0.0) continue;
         backside = true;
       }
-      total += light_terms(layer, n, ray, cp, opacity, light, ls.direction, lit, backside);
+      total += light_terms(layer, n, ray, cp, opacity, light, ls.direction, lit, backside,
+                           highlights);
     }
   }
   return total;

@@ -15,7 +15,7 @@ namespace lucent {
 Color WhittedIntegrator::direct_light(const SurfacePoint& sp, const TextureLayer& layer,
                                       const Vec3& n, const Ray& ray, const ColorFT& cp,
                                       double opacity, const InteriorStack& interiors,
-                                      RayCounters& c) const {
+                                      bool highlights, RayCounters& c) const {
   const FinishDesc& f = layer.finish;
   bool double_illuminate = scene_.objects()[size_t(sp.object)].flags.double_illuminate;
   Color total(0.0);
@@ -37,17 +37,19 @@ Color WhittedIntegrator::direct_light(const SurfacePoint& sp, const TextureLayer
       if (near_black(cl)) continue;
     }
     if (light.area_illumination()) {
-      total += full_area_light(sp, layer, n, ray, cp, opacity, light, cl, double_illuminate);
+      total += full_area_light(sp, layer, n, ray, cp, opacity, light, cl, double_illuminate,
+                               highlights);
       continue;
     }
-    total += light_terms(layer, n, ray, cp, opacity, light, ls.direction, cl, backside);
+    total += light_terms(layer, n, ray, cp, opacity, light, ls.direction, cl, backside, highlights);
   }
   return total;
 }
 
 Color WhittedIntegrator::light_terms(const TextureLayer& layer, const Vec3& n, const Ray& ray,
                                      const ColorFT& cp, double opacity, const Light& light,
-                                     const Vec3& to_light, const Color& cl, bool backside) const {
+                                     const Vec3& to_light, const Color& cl, bool backside,
+                                     bool highlights) const {
   const FinishDesc& f = layer.finish;
   const Vec3& d = ray.direction;
   Color total(0.0);
@@ -58,8 +60,9 @@ Color WhittedIntegrator::light_terms(const TextureLayer& layer, const Vec3& n, c
                                            : std::fabs(cos_light);
     total += intensity * diffuse * opacity * cp.rgb * cl;
   }
-  // No highlights from behind, nor from shadowless lights (POV-Ray's fill lights).
-  if (backside || light.shadowless()) return total;
+  // No highlights from behind, nor from shadowless lights (POV-Ray's fill
+  // lights), nor for radiosity gather rays.
+  if (backside || light.shadowless() || !highlights) return total;
   // Metallic highlights take the pigment's colour, fading to white at grazing light.
   Color highlight = cl;
   if (f.metallic > 0.0 && layer.has_highlights)

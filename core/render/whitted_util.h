@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/math/types.h"
 #include "core/scene/material_desc.h"
@@ -34,5 +35,18 @@ inline Color fade(const InteriorDesc& in, double depth) {
   return in.fade_color + (Color(1.0) - in.fade_color) / k;
 }
 
+// A 64-bit mix (splitmix64's finaliser): seeds for the radiosity patterns.
+inline uint64_t mix_bits(uint64_t x) {
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ull;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+inline uint64_t mix_seed(uint64_t seed, uint64_t value) {
+  return mix_bits(seed ^ (value + 0x9e3779b97f4a7c15ull + (seed << 6) + (seed >> 2)));
+}
+// A uniform number in [0, 1) from the top 53 bits.
+inline double unit_double(uint64_t bits) { return double(bits >> 11) * 0x1.0p-53; }
 
 }  // namespace lucent::whitted_detail

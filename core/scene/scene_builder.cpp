@@ -91,12 +91,13 @@ class SceneBuilder {
   }
 
  private:
-  // POV-Ray's no_image / no_reflection / no_shadow as the ray kinds an object hides from.
+  // POV-Ray's no_image / no_reflection / no_shadow / no_radiosity as the ray kinds an object hides from.
   static RayKindMask hidden_mask(const ObjectFlags& f) {
     RayKindMask m = 0;
     if (f.no_image) m |= ray_kind_bit(RayKind::Camera);
     if (f.no_reflection) m |= ray_kind_bit(RayKind::Reflected);
     if (f.no_shadow) m |= ray_kind_bit(RayKind::Shadow);
+    if (f.no_radiosity) m |= ray_kind_bit(RayKind::Radiosity);
     return m;
   }
 

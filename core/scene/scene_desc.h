@@ -129,6 +129,7 @@ struct ObjectFlags {
   bool no_image = false;
   bool double_illuminate = false;
   bool hollow = false;
+  bool no_radiosity = false;  // invisible to radiosity gather rays
 };
 
 struct ObjectDesc {
@@ -187,6 +188,27 @@ struct FogDesc {
 };
 
 // ---- Global settings ------------------------------------------------------
+// global_settings { radiosity { } }: POV-Ray 3.7's keywords and defaults. Lucent
+// replaces the irradiance cache by Monte Carlo gathering, so only enabled,
+// recursion_limit, brightness, gray_threshold, max_sample, adc_bailout and
+// normal change the render; the cache's tuning is kept for reference.
+struct RadiositySettings {
+  bool enabled = false;
+  int count = 35, direction_pool = 1600;  // count N [, M]
+  double error_bound = 1.8;
+  int recursion_limit = 2;
+  double brightness = 1.0;
+  double gray_threshold = 0.0;
+  double low_error_factor = 0.5;
+  double minimum_reuse = 0.015, maximum_reuse = 0.2;
+  int nearest_count = 5, nearest_count_pretrace = 0;  // nearest_count N [, M]
+  double pretrace_start = 0.08, pretrace_end = 0.04;
+  bool always_sample = false, normal = false, media = false, subsurface = false;
+  double adc_bailout = 0.01;
+  double max_sample = -1.0;  // <= 0: no limit on a gathered sample's brightness
+  SourceLoc loc;
+};
+
 struct GlobalSettings {
   ColorFT background{};  // POV-Ray default: black
   int max_trace_level = 5;
@@ -198,6 +220,7 @@ struct GlobalSettings {
   bool gamma_off = false;
   int noise_generator = 2;
   double language_version = 3.7;  // the scene's final #version (sky_sphere filtering differs before 3.7)
+  RadiositySettings radiosity;
   SourceLoc loc;
 };
 

@@ -39,7 +39,7 @@
 //    normals), into a parse tree whose textures follow later transforms; the
 //    tree is flattened into SceneDesc at the end.
 //
-// Features that are parsed but not rendered yet (radiosity, photons, media,
+// Features that are parsed but not rendered yet (photons, media,
 // unsupported patterns and shapes, ...) give one warning per feature
 // and kind of statement; with PovOptions::strict they are errors instead.
 //

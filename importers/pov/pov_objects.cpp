@@ -304,7 +304,9 @@ bool Parser::try_object_modifier(PovObject& o, const Token& t) {
     o.desc.flags.double_illuminate = true;
   } else if (k == "hollow") {
     o.desc.flags.hollow = parse_bool_optional(true);
-  } else if (k == "no_radiosity" || k == "sturm") {
+  } else if (k == "no_radiosity") {
+    o.desc.flags.no_radiosity = parse_bool_optional(true);
+  } else if (k == "sturm") {
     parse_bool_optional(true);
   } else if (k == "split_union" || k == "cutaway_textures" || k == "hierarchy") {
     parse_bool_optional(true);

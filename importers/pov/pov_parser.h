@@ -218,6 +218,7 @@ class Parser {
   // ---- scene ----
   void parse_statement(const Token& t);
   void parse_global_settings();
+  void parse_radiosity_settings(const Token& keyword);  // pov_radiosity.cpp
   void parse_background();
   void parse_object_body(PovObject& o, const Token& keyword);
   bool try_object_modifier(PovObject& o, const Token& t);

@@ -220,7 +220,9 @@ void Parser::parse_global_settings() {
       scene_.globals.adc_bailout = parse_float();
     } else if (k == "ambient_light") {
       scene_.globals.ambient_light = parse_color().rgb;
-    } else if (k == "radiosity" || k == "photons" || k == "subsurface") {
+    } else if (k == "radiosity") {
+      parse_radiosity_settings(t);
+    } else if (k == "photons" || k == "subsurface") {
       unsupported(t.loc, k);
       skip_block_after(t);
     } else if (k == "charset") {
