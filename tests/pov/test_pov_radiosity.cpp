@@ -64,6 +64,39 @@ TEST(PovRadiosity, EveryKeyword) {
   EXPECT_DOUBLE_EQ(r.max_sample, 2.5);
 }
 
+// The block as Blender 3.4's render_povray writes it (render.py, radio_enable on).
+TEST(PovRadiosity, BlenderExporterBlock) {
+  Parsed p(R"(global_settings {
+    assumed_gamma 1.0
+    max_trace_level 5
+    radiosity {
+        adc_bailout 0.00392
+        brightness 1
+        count 35
+        error_bound 1.8
+        gray_threshold 0
+        low_error_factor 0.5
+        maximum_reuse 0.2
+        minimum_reuse 0.015
+        nearest_count 5
+        pretrace_start 0.08
+        pretrace_end 0.04
+        recursion_limit 3
+        always_sample 0
+        normal 0
+        media 0
+        subsurface 0
+    }
+    ambient_light rgb<0, 0, 0>
+})");
+  EXPECT_TRUE(rad(p).enabled);
+  EXPECT_EQ(rad(p).recursion_limit, 3);
+  EXPECT_DOUBLE_EQ(rad(p).adc_bailout, 0.00392);
+  EXPECT_FALSE(rad(p).always_sample || rad(p).normal || rad(p).media || rad(p).subsurface);
+  EXPECT_EQ(p.scene.globals.max_trace_level, 5);
+  EXPECT_TRUE(p.warnings.empty());
+}
+
 TEST(PovRadiosity, CountBeyondThePoolRaisesItAndOffFlagsStayOff) {
   Parsed p("global_settings { radiosity { count 2500 normal off always_sample 0 } }");
   EXPECT_EQ(rad(p).count, 2500);

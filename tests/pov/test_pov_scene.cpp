@@ -155,16 +155,19 @@ TEST(PovScene, DeclaredMeshTexturesFollowEachCopysTransformOnly) {
 
 TEST(PovScene, UnsupportedFeaturesWarnOnceAndStrictRefuses) {
   Parsed p("sphere { 0, 1 normal { facets 0.5 } }\nsphere { 0, 2 normal { facets 0.5 } }\n"
-           "sphere_sweep { linear_spline 2, <0,0,0>, 0.1, <1,0,0>, 0.1 }\nglobal_settings { radiosity { } }\n");
-  int normals = 0, blobs = 0, radiosity = 0;
+           "sphere_sweep { linear_spline 2, <0,0,0>, 0.1, <1,0,0>, 0.1 }\nglobal_settings { photons { } }\n"
+           "global_settings { radiosity { } }\n");  // radiosity is supported: no warning
+  int normals = 0, blobs = 0, photons = 0, radiosity = 0;
   for (const PovWarning& w : p.warnings) {
     normals += w.message.find("facets") != std::string::npos;
     blobs += w.message.find("sphere_sweep") != std::string::npos;
+    photons += w.message.find("photons") != std::string::npos;
     radiosity += w.message.find("radiosity") != std::string::npos;
   }
   EXPECT_EQ(normals, 1);
   EXPECT_EQ(blobs, 1);
-  EXPECT_EQ(radiosity, 1);
+  EXPECT_EQ(photons, 1);
+  EXPECT_EQ(radiosity, 0);
   EXPECT_EQ(p.warnings[0].loc.line, 1);
   EXPECT_EQ(p.scene.objects.size(), 2u);  // the sphere_sweep is left out
   PovOptions strict;
