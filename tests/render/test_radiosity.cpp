@@ -125,6 +125,32 @@ TEST(Radiosity, NoGatheringWhereDiffuseIsZero) {
   EXPECT_NEAR(t.colour.r, 0.8 * 0.25, 1e-12);  // emission still counts
 }
 
+TEST(Radiosity, GatheredPointsShowNoHighlights) {
+  SceneDesc s = floor_scene(true, true);
+  s.globals.radiosity.recursion_limit = 1;
+  // A shiny sphere beside the roof, lit by the light, seen by the floor's gather rays.
+  MaterialDesc shiny = matte(Color(0.5), 0.5);
+  int m = s.add_material(shiny);
+  s.objects.push_back(object(SphereDesc{{1.9, 0.5, 0.0}, 0.4}, m));
+  double plain = trace_floor(s).colour.r;
+  s.materials[size_t(m)].finish.phong = 1.0;
+  s.materials[size_t(m)].finish.phong_size = 2.0;  // broad: gather rays would catch it
+  s.materials[size_t(m)].finish.specular = 1.0;
+  EXPECT_DOUBLE_EQ(trace_floor(s).colour.r, plain);
+  // The camera's own rays do show them.
+  s.materials[size_t(m)].finish.diffuse = 0.0;
+  SceneDesc whitted = s;
+  whitted.globals.radiosity.enabled = false;
+  auto scene = Scene::build(whitted);
+  WhittedIntegrator w(*scene, 0);
+  RayCounters c;
+  Vec3 eye(1.9, 0.5, -3.0);
+  Vec3 to_light = glm::normalize(Vec3(0.0, 10.0, 0.0) - Vec3(1.9, 0.5, -0.4));
+  Vec3 half = glm::normalize(to_light + glm::normalize(eye - Vec3(1.9, 0.5, -0.4)));
+  Vec3 target = Vec3(1.9, 0.5, 0.0) + 0.4 * half;
+  EXPECT_GT(w.trace_camera({eye, glm::normalize(target - eye)}, c).r, 0.2);
+}
+
 TEST(Radiosity, NoRadiosityObjectsHideFromGatherRays) {
   SceneDesc s = floor_scene(true, false);
   s.globals.background = ColorFT{Color(1.0), 0.0, 0.0};
