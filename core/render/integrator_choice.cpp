@@ -66,6 +66,11 @@ IntegratorChoice choose_integrator(const SceneDesc& d, IntegratorKind requested)
     c.summary = "whitted: the scene needs only what Whitted ray tracing gives (POV-Ray finishes, "
                 "point, spot, parallel and area lights, perfect reflection and refraction)";
     c.features.push_back("no physically based materials, environment or physical lights");
+    if (d.globals.radiosity.enabled)
+      c.features.push_back("radiosity { }: diffuse interreflection by Monte Carlo gathering inside "
+                           "the Whitted integrator (recursion_limit " +
+                           std::to_string(d.globals.radiosity.recursion_limit) + ", brightness " +
+                           num(d.globals.radiosity.brightness) + "); the specular part stays Whitted");
     return c;
   }
   c.kind = IntegratorKind::Path;
