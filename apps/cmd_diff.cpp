@@ -1,5 +1,7 @@
 // `lucent diff A B`: compares two images and reports error statistics (text or
-// JSON), optionally writes an error heatmap, and fails (exit 1) on thresholds.
+// JSON), including relative errors of linear HDR images against B as the
+// reference, optionally after a box downsample; optionally writes an error
+// heatmap, and fails (exit 1) on thresholds.
 // Exit codes: 0 ok, 1 a --fail-* test failed, 2 bad arguments or files.
 #include <cmath>
 #include <cstdio>
@@ -11,6 +13,7 @@
 
 #include "apps/commands.h"
 #include "apps/option_parser.h"
+#include "core/image/hdr_metrics.h"
 #include "core/image/image_io.h"
 #include "core/image/image_metrics.h"
 
@@ -20,7 +23,10 @@ namespace {
 
 const char* kDiffUsage =
     "usage: lucent diff A B [options]\n"
-    "Compares images A and B (R, G, B on 0..1 values; any format OpenImageIO reads).\n"
+    "Compares images A and B (R, G, B values; any format OpenImageIO reads). PSNR and the\n"
+    "1/255 thresholds assume 0..1 values; the relative errors take B as the reference and\n"
+    "suit linear HDR images (EXR): relative L1 = sum |A-B| / sum |B|, mean relative =\n"
+    "mean of |A-B| / (|B| + epsilon), bias = sum A / sum B - 1.\n"
     "  --json                 print the results as one JSON object\n"
     "  --heatmap OUT          write a heatmap of the per-pixel largest error\n"
     "  --heatmap-scale S      error (in 1/255 units) shown as white; default 16\n"
@@ -31,6 +37,11 @@ const char* kDiffUsage =
     "                         R, G or B value more than the threshold off\n"
     "  --fail-threshold T     the threshold of --fail-fraction and --fail-pixels,\n"
     "                         in 1/255 units; default 1\n"
+    "  --block N              box-average N x N pixel squares of A and B first (every\n"
+    "                         statistic and the heatmap); default 1\n"
+    "  --epsilon E            epsilon of the mean relative error; default 0.01\n"
+    "  --fail-relative X      exit 1 if the relative L1 error exceeds X\n"
+    "  --fail-mean-relative X exit 1 if the mean relative error exceeds X\n"
     "  --help                 show this help\n"
     "Exit status: 0 ok, 1 a --fail-* test failed, 2 bad arguments or unreadable files.\n";
 
@@ -43,6 +54,10 @@ struct DiffArgs {
   std::optional<double> fail_fraction;
   std::optional<double> fail_pixels;
   std::optional<double> fail_threshold;
+  int block = 1;
+  double epsilon = 0.01;
+  std::optional<double> fail_relative;
+  std::optional<double> fail_mean_relative;
 };
 
 DiffArgs parse_args(const Args& args, bool& help) {
@@ -71,6 +86,15 @@ DiffArgs parse_args(const Args& args, bool& help) {
       d.fail_pixels = p.double_value(0.0, 1.0);
     } else if (opt == "--fail-threshold") {
       d.fail_threshold = p.double_value(0.0, kHuge);
+    } else if (opt == "--block") {
+      d.block = p.int_value(1, 4096);
+    } else if (opt == "--epsilon") {
+      d.epsilon = p.double_value(0.0, kHuge);
+      if (d.epsilon <= 0.0) p.fail("--epsilon must be positive");
+    } else if (opt == "--fail-relative") {
+      d.fail_relative = p.double_value(0.0, kHuge);
+    } else if (opt == "--fail-mean-relative") {
+      d.fail_mean_relative = p.double_value(0.0, kHuge);
     } else if (opt.size() > 1 && opt[0] == '-') {
       p.fail("unknown option '" + opt + "'");
     } else {
@@ -91,7 +115,7 @@ DiffArgs parse_args(const Args& args, bool& help) {
   throw UsageError("lucent diff: " + message);
 }
 
-void print_text(const DiffArgs& d, const ImageDiff& r) {
+void print_text(const DiffArgs& d, const ImageDiff& r, const RelativeError& rel) {
   auto ch = [](const std::array<double, 3>& v) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "(R %.6f  G %.6f  B %.6f)", v[0], v[1], v[2]);
@@ -116,10 +140,23 @@ void print_text(const DiffArgs& d, const ImageDiff& r) {
   std::printf("over 2/255:      %.6f %s\n", r.frac_over_2, ch(r.frac_over_2_channels).c_str());
   std::printf("px over 2/255:   %.6f\n", r.pixels_over_2);
   std::printf("SSIM:            %.6f %s\n", r.ssim, ch(r.ssim_channels).c_str());
+  if (d.block > 1) std::printf("block:           %d x %d (box-averaged first)\n", d.block, d.block);
+  std::printf("relative L1:     %.6f (sum |A-B| / sum |B|)\n", rel.relative_l1);
+  std::printf("mean relative:   %.6f (epsilon %g)\n", rel.mean_relative, rel.epsilon);
+  std::printf("bias:            %+.6f %s\n", rel.bias, ch(rel.bias_channels).c_str());
+  if (rel.non_finite > 0) std::printf("non-finite:      %lld values\n", (long long)rel.non_finite);
 }
 
-nlohmann::json to_json(const DiffArgs& d, const ImageDiff& r) {
+nlohmann::json to_json(const DiffArgs& d, const ImageDiff& r, const RelativeError& rel) {
   nlohmann::json j;
+  j["block"] = d.block;
+  j["relative_l1"] = std::isfinite(rel.relative_l1) ? nlohmann::json(rel.relative_l1)
+                                                    : nlohmann::json(nullptr);
+  j["mean_relative"] = rel.mean_relative;
+  j["epsilon"] = rel.epsilon;
+  j["bias"] = rel.bias;
+  j["bias_channels"] = rel.bias_channels;
+  j["non_finite"] = rel.non_finite;
   j["rmse"] = r.rmse;
   j["psnr"] = r.psnr ? nlohmann::json(*r.psnr) : nlohmann::json(nullptr);
   j["mean_abs"] = r.mean_abs;
@@ -144,10 +181,12 @@ nlohmann::json to_json(const DiffArgs& d, const ImageDiff& r) {
 int run_diff(const DiffArgs& d) {
   Image a, b;
   ImageDiff r;
+  RelativeError rel;
   try {
-    a = read_image(d.a);
-    b = read_image(d.b);
+    a = box_downsample(read_image(d.a), d.block);
+    b = box_downsample(read_image(d.b), d.block);
     r = compare_images(a, b);
+    rel = relative_error(a, b, d.epsilon);
   } catch (const Error& e) {
     file_error(e.what());
   }
@@ -156,6 +195,18 @@ int run_diff(const DiffArgs& d) {
   if (d.fail_psnr && r.psnr && *r.psnr < *d.fail_psnr) {
     char buf[128];
     std::snprintf(buf, sizeof buf, "PSNR %.4f dB is below %g dB", *r.psnr, *d.fail_psnr);
+    failures.push_back(buf);
+  }
+  if (d.fail_relative && !(rel.relative_l1 <= *d.fail_relative)) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "relative L1 error %.6f exceeds %g", rel.relative_l1,
+                  *d.fail_relative);
+    failures.push_back(buf);
+  }
+  if (d.fail_mean_relative && !(rel.mean_relative <= *d.fail_mean_relative)) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "mean relative error %.6f exceeds %g", rel.mean_relative,
+                  *d.fail_mean_relative);
     failures.push_back(buf);
   }
   std::optional<double> frac;
@@ -192,7 +243,7 @@ int run_diff(const DiffArgs& d) {
   }
 
   if (d.json) {
-    nlohmann::json j = to_json(d, r);
+    nlohmann::json j = to_json(d, r, rel);
     if (frac || pixel_frac) j["fail_threshold"] = threshold;
     if (frac) j["frac_over_threshold"] = *frac;
     if (pixel_frac) j["pixels_over_threshold"] = *pixel_frac;
@@ -201,7 +252,7 @@ int run_diff(const DiffArgs& d) {
     j["pass"] = failures.empty();
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    print_text(d, r);
+    print_text(d, r, rel);
     if (frac) std::printf("over %g/255 (--fail-threshold): %.6f\n", threshold, *frac);
     if (pixel_frac)
       std::printf("pixels over %g/255 (--fail-threshold): %.6f\n", threshold, *pixel_frac);

@@ -160,5 +160,36 @@ TEST_F(DiffCli, HeatmapIsWrittenButNeverOverAnInput) {
   EXPECT_TRUE(test::read_bytes(file("a.png")) == before);
 }
 
+// HDR statistics on EXR files: B is the reference; --block averages first.
+TEST_F(DiffCli, RelativeErrorOfHdrImages) {
+  Image ref(8, 8, 4, 1.0f), test = ref;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x)
+      for (int c = 0; c < 3; ++c) {
+        ref.at(x, y, c) = 4.0f;                                  // beyond 0..1
+        test.at(x, y, c) = (x + y) % 2 == 0 ? 4.5f : 3.5f;       // +-12.5%, no bias
+      }
+  write_image(file("ref.exr"), ref);
+  write_image(file("test.exr"), test);
+  RunResult r = diff("test.exr ref.exr --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["relative_l1"].get<double>(), 0.125, 1e-6);
+  EXPECT_NEAR(j["bias"].get<double>(), 0.0, 1e-6);
+  EXPECT_EQ(j["block"], 1);
+  EXPECT_EQ(diff("test.exr ref.exr --fail-relative 0.1").status, 1);
+  EXPECT_EQ(diff("test.exr ref.exr --fail-relative 0.13").status, 0);
+  EXPECT_EQ(diff("test.exr ref.exr --fail-mean-relative 0.1").status, 1);
+  // A checkerboard averages out over 2x2 blocks.
+  RunResult blocked = diff("test.exr ref.exr --block 2 --fail-relative 1e-6 --json");
+  EXPECT_EQ(blocked.status, 0) << blocked.out;
+  nlohmann::json jb = nlohmann::json::parse(blocked.out);
+  EXPECT_EQ(jb["width"], 4);
+  EXPECT_EQ(jb["block"], 2);
+  EXPECT_NE(diff("test.exr ref.exr").out.find("relative L1"), std::string::npos);
+  EXPECT_EQ(diff("test.exr ref.exr --block 0").status, 2);
+  EXPECT_EQ(diff("test.exr ref.exr --epsilon 0").status, 2);
+}
+
 }  // namespace
 }  // namespace lucent
