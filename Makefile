@@ -27,10 +27,14 @@ report: build
 	@python3 reference/make_report.py --lucent $(BUILD)/bin/lucent \
 	  --out $(BUILD)/reference/report $(REPORT_ARGS)
 
-# The POV-Ray reference suite (reference/pov): POV-Ray and Lucent side by side.
+# The POV-Ray reference suite (reference/pov): POV-Ray and Lucent side by side;
+# then the Cycles suite (reference/cycles): Cycles and Lucent's path tracer.
 reference-report: build
 	@python3 reference/pov/suite_report.py --lucent $(BUILD)/bin/lucent \
-	  --out $(BUILD)/reference/pov/report $(REPORT_ARGS)
+	  --out $(BUILD)/reference/pov/report $(REPORT_ARGS); pov=$$?; \
+	python3 reference/cycles/report.py --lucent $(BUILD)/bin/lucent \
+	  --out $(BUILD)/reference/cycles/report; cyc=$$?; \
+	test $$pov = 0 && test $$cyc = 0
 
 clean:
 	rm -rf $(BUILD) out

@@ -77,3 +77,25 @@ foreach(case ${suite_cases})
                          TIMEOUT 300)
   endif()
 endforeach()
+
+# The Cycles reference suite (reference/cycles): one test per glTF scene,
+# Lucent's path tracer against the committed Cycles EXR (check.py check).
+# Skips (exit 77) without a reference or before Lucent has a path tracer.
+set(cycles_py ${PROJECT_SOURCE_DIR}/reference/cycles/check.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${cycles_py} ${PROJECT_SOURCE_DIR}/reference/cycles/scenes.json)
+execute_process(COMMAND ${Python3_EXECUTABLE} ${cycles_py} list
+                OUTPUT_VARIABLE cycles_cases RESULT_VARIABLE cycles_status)
+if(NOT cycles_status EQUAL 0)
+  message(FATAL_ERROR "reference/cycles/check.py list failed")
+endif()
+string(REPLACE "\n" ";" cycles_cases "${cycles_cases}")
+foreach(case ${cycles_cases})
+  if(case)
+    add_test(NAME cycles_suite.${case}
+             COMMAND ${Python3_EXECUTABLE} ${cycles_py} check ${case} --lucent $<TARGET_FILE:lucent>
+                     --out ${CMAKE_BINARY_DIR}/reference/cycles/check)
+    set_tests_properties(cycles_suite.${case} PROPERTIES LABELS cycles_suite
+                         SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
+endforeach()

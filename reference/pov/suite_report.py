@@ -119,6 +119,8 @@ def write_html(path, info, summary, rows, skipped):
         f"{info['repeats']} run(s) per renderer per case, medians. Bar: PSNR &ge; "
         f"{suite.MIN_PSNR} dB and &le; {100 * suite.MAX_PIXELS_OVER_2}% of pixels more than "
         "2/255 off. Speed ratio = POV-Ray time / Lucent time (above 1: Lucent is faster).</p>",
+        "<p>The glTF scenes against Blender's Cycles: "
+        "<a href='../../cycles/report/index.html'>the Cycles reference suite</a>.</p>",
         "<table><tr><th>cases</th><th>matching</th><th>known differences</th><th>failing</th>"
         "<th>skipped</th><th>median speed ratio (wall)</th><th>median speed ratio (render)</th></tr>",
         f"<tr><td>{summary['cases_total']}</td><td>{summary['matching']}</td>"

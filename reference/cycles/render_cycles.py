@@ -1,0 +1,178 @@
+# Renders one glTF reference scene with Blender 3.4's Cycles on the CPU and
+# writes a linear float EXR: a fresh Blender scene, the glTF imported with the
+# bundled importer (so Cycles sees what the glTF says), the world and light
+# radii from the sidecar scenes.json, and render settings chosen to match a
+# plain unbiased path tracer (see README.md).
+#
+#   blender -b --factory-startup --python render_cycles.py -- SCENE.glb OUT.exr
+#       [--spp N] [--seed S] [--threads T] [--times FILE] [--sidecar scenes.json]
+# --times FILE: merge {scene: {spp, seconds, seed, threads}} into that JSON file.
+
+import argparse
+import json
+import os
+import sys
+import time
+
+import bpy
+import numpy
+
+# Blender 3.4.1's glTF importer uses numpy.bool, which numpy 1.24 (Debian 12)
+# removed; it was an alias of the builtin bool.
+if "bool" not in numpy.__dict__:
+    numpy.bool = bool
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def parse():
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    ap = argparse.ArgumentParser(prog="render_cycles.py")
+    ap.add_argument("scene")
+    ap.add_argument("out")
+    ap.add_argument("--spp", type=int)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--times")
+    ap.add_argument("--sidecar", default=os.path.join(HERE, "scenes.json"))
+    return ap.parse_args(argv)
+
+
+def sidecar_entry(path, scene_file):
+    with open(path) as f:
+        scenes = json.load(f)["scenes"]
+    name = os.path.splitext(os.path.basename(scene_file))[0]
+    if name not in scenes:
+        raise SystemExit(f"render_cycles.py: {name} is not in {path}")
+    return name, scenes[name]
+
+
+def set_world(sc, env, scene_dir):
+    world = bpy.data.worlds.new("World")
+    sc.world = world
+    world.use_nodes = True
+    nt = world.node_tree
+    bg = nt.nodes["Background"]
+    kind = env.get("type", "none")
+    if kind == "none":
+        bg.inputs["Color"].default_value = (0, 0, 0, 1)
+        bg.inputs["Strength"].default_value = 0.0
+    elif kind == "color":
+        c = env["color"]
+        bg.inputs["Color"].default_value = (c[0], c[1], c[2], 1)
+        bg.inputs["Strength"].default_value = 1.0
+    elif kind == "hdr":
+        tex = nt.nodes.new("ShaderNodeTexEnvironment")
+        tex.image = bpy.data.images.load(os.path.join(scene_dir, env["file"]))
+        tex.interpolation = 'Linear'
+        tex.projection = 'EQUIRECTANGULAR'
+        nt.links.new(tex.outputs["Color"], bg.inputs["Color"])
+        bg.inputs["Strength"].default_value = float(env.get("strength", 1.0))
+    else:
+        raise SystemExit(f"render_cycles.py: unknown environment type '{kind}'")
+
+
+def set_lights(sc, lights):
+    for ob in sc.objects:
+        if ob.type != 'LIGHT':
+            continue
+        # The importer leaves Blender's default radius (0.25 m): glTF lights are
+        # points, so use the radius the scene was built with, 0 if unknown.
+        ob.data.shadow_soft_size = float(lights.get(ob.name, {}).get("radius", 0.0))
+        if ob.data.type == 'SUN':
+            ob.data.angle = 0.0
+
+
+def plain_geometry(sc):
+    # Cycles 3.x offsets shadow rays of smooth-shaded low-poly meshes (shadow
+    # terminator geometry offset, default 0.1); a plain path tracer does not.
+    for ob in sc.objects:
+        for prop in ("shadow_terminator_geometry_offset", "shadow_terminator_offset"):
+            if hasattr(ob, prop):
+                setattr(ob, prop, 0.0)
+
+
+def set_cycles(sc, spp, seed, threads, width, height):
+    sc.render.engine = 'CYCLES'
+    c = sc.cycles
+    c.device = 'CPU'
+    c.samples = spp
+    c.use_adaptive_sampling = False
+    c.seed = seed
+    c.use_animated_seed = False
+    c.use_denoising = False
+    c.pixel_filter_type = 'BOX'
+    c.filter_width = 1.0
+    c.sample_clamp_direct = 0.0
+    c.sample_clamp_indirect = 0.0
+    c.blur_glossy = 0.0
+    c.caustics_reflective = True
+    c.caustics_refractive = True
+    c.max_bounces = 16
+    c.diffuse_bounces = 8
+    c.glossy_bounces = 8
+    c.transmission_bounces = 16
+    c.transparent_max_bounces = 8
+    c.volume_bounces = 0
+    c.light_sampling_threshold = 0.0
+    c.sampling_pattern = 'SOBOL'
+    sc.render.film_transparent = False
+    sc.render.resolution_x = width
+    sc.render.resolution_y = height
+    sc.render.resolution_percentage = 100
+    sc.render.threads_mode = 'FIXED'
+    sc.render.threads = threads
+    sc.render.use_persistent_data = False
+    vs = sc.view_settings
+    vs.view_transform = 'Standard'
+    vs.look = 'None'
+    vs.exposure = 0.0
+    vs.gamma = 1.0
+    sc.sequencer_colorspace_settings.name = 'sRGB'
+    im = sc.render.image_settings
+    im.file_format = 'OPEN_EXR'
+    im.color_mode = 'RGB'
+    im.color_depth = '16'
+    im.exr_codec = 'ZIP'
+
+
+def main():
+    args = parse()
+    name, entry = sidecar_entry(args.sidecar, args.scene)
+    spp = args.spp or entry["spp"]
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    sc = bpy.context.scene
+    for ob in list(bpy.data.objects):
+        bpy.data.objects.remove(ob, do_unlink=True)
+    bpy.ops.import_scene.gltf(filepath=os.path.abspath(args.scene))
+    sc = bpy.context.scene
+    cams = sorted((ob for ob in sc.objects if ob.type == 'CAMERA'), key=lambda o: o.name)
+    if not cams:
+        raise SystemExit(f"render_cycles.py: {args.scene} has no camera")
+    sc.camera = cams[0]
+    set_world(sc, entry.get("environment", {}), os.path.dirname(os.path.abspath(args.scene)))
+    set_lights(sc, entry.get("lights", {}))
+    plain_geometry(sc)
+    set_cycles(sc, spp, args.seed, args.threads, entry["width"], entry["height"])
+
+    out = os.path.abspath(args.out)
+    sc.render.filepath = out
+    t0 = time.time()
+    bpy.ops.render.render(write_still=True)
+    seconds = time.time() - t0
+    print(f"render_cycles.py: {name} {spp} spp seed {args.seed} on {args.threads} threads: "
+          f"{seconds:.1f} s -> {out}")
+    if args.times:
+        times = {}
+        if os.path.exists(args.times):
+            with open(args.times) as f:
+                times = json.load(f)
+        times[name] = {"spp": spp, "seconds": round(seconds, 2), "seed": args.seed,
+                       "threads": args.threads, "blender": bpy.app.version_string,
+                       "width": entry["width"], "height": entry["height"]}
+        with open(args.times, "w") as f:
+            json.dump({k: times[k] for k in sorted(times)}, f, indent=2)
+            f.write("\n")
+
+
+main()
