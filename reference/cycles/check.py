@@ -26,6 +26,7 @@ path tracer / glTF importer yet), 2 usage or setup error.
 import argparse
 import json
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -114,17 +115,20 @@ def figures(d):
 
 
 def render_lucent(lucent, name, entry, out_exr, spp):
-    """Renders with Lucent; returns (seconds, None) or (None, failure message)."""
+    """Renders with Lucent; returns ({seconds, cpu_seconds}, None) or (None, failure)."""
     if os.path.exists(out_exr):
         os.remove(out_exr)
     cmd = lucent_command(lucent, name, entry, out_exr, spp)
     t0 = time.time()
+    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     r = subprocess.run(cmd, capture_output=True, text=True)
+    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     seconds = time.time() - t0
     if r.returncode != 0 or not os.path.exists(out_exr):
         return None, (f"lucent exited with {r.returncode}\n{' '.join(cmd)}\n"
                       f"{(r.stderr or r.stdout)[-3000:]}")
-    return seconds, None
+    cpu = (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime)
+    return {"seconds": seconds, "cpu_seconds": cpu}, None
 
 
 def check(args):
@@ -141,14 +145,15 @@ def check(args):
     out = os.path.join(out_dir, args.name + ".exr")
     heat = os.path.join(out_dir, args.name + "_heat.png")
     spp = args.spp or CI_SPP
-    seconds, failure = render_lucent(args.lucent, args.name, entry, out, spp)
+    timing, failure = render_lucent(args.lucent, args.name, entry, out, spp)
     if failure:
         print(f"FAIL {args.name}: {failure}")
         return 1
     tol = TOLERANCE[args.name]
     d = diff(args.lucent, out, ref, tol, heat)
     status = "PASS" if d["pass"] else "FAIL"
-    print(f"{status} {args.name}: {figures(d)}; bar {tol}; lucent {spp} spp in {seconds:.1f} s\n"
+    print(f"{status} {args.name}: {figures(d)}; bar {tol}; lucent {spp} spp in "
+          f"{timing['seconds']:.1f} s ({timing['cpu_seconds']:.1f} s CPU)\n"
           f"  lucent: {out}\n  cycles: {ref}\n  heatmap: {heat}")
     return 0 if d["pass"] else 1
 

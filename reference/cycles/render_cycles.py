@@ -11,6 +11,7 @@
 import argparse
 import json
 import os
+import resource
 import sys
 import time
 
@@ -158,16 +159,21 @@ def main():
     out = os.path.abspath(args.out)
     sc.render.filepath = out
     t0 = time.time()
+    cpu0 = resource.getrusage(resource.RUSAGE_SELF)
     bpy.ops.render.render(write_still=True)
     seconds = time.time() - t0
+    cpu1 = resource.getrusage(resource.RUSAGE_SELF)
+    cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
+    load = os.getloadavg()[0]
     print(f"render_cycles.py: {name} {spp} spp seed {args.seed} on {args.threads} threads: "
-          f"{seconds:.1f} s -> {out}")
+          f"{seconds:.1f} s ({cpu:.1f} s CPU, load {load:.1f}) -> {out}")
     if args.times:
         times = {}
         if os.path.exists(args.times):
             with open(args.times) as f:
                 times = json.load(f)
-        times[name] = {"spp": spp, "seconds": round(seconds, 2), "seed": args.seed,
+        times[name] = {"spp": spp, "seconds": round(seconds, 2), "cpu_seconds": round(cpu, 2),
+                       "load_average": round(load, 2), "seed": args.seed,
                        "threads": args.threads, "blender": bpy.app.version_string,
                        "width": entry["width"], "height": entry["height"]}
         with open(args.times, "w") as f:

@@ -43,13 +43,14 @@ def to_png(exr, png):
 
 def lucent_row(args, name, entry, out, spp, tag, heatmap=None):
     exr = os.path.join(out, "lucent", f"{name}_{tag}.exr")
-    seconds, failure = check.render_lucent(args.lucent, name, entry, exr, spp)
+    timing, failure = check.render_lucent(args.lucent, name, entry, exr, spp)
     if failure:
         return {"spp": spp, "error": failure}
     d = check.diff(args.lucent, exr, check.reference(name), check.TOLERANCE[name], heatmap)
     png = os.path.join(out, "lucent", f"{name}_{tag}.png")
     to_png(exr, png)
-    return {"spp": spp, "seconds": seconds, "relative_l1": d["relative_l1"],
+    return {"spp": spp, "seconds": timing["seconds"], "cpu_seconds": timing["cpu_seconds"],
+            "relative_l1": d["relative_l1"],
             "mean_relative": d["mean_relative"], "bias": d["bias"], "pass": d["pass"],
             "image": os.path.relpath(png, out),
             "command": " ".join(check.lucent_command(args.lucent, name, entry, exr, spp))}
@@ -65,6 +66,7 @@ def run_scene(args, name, times, out):
     t = times.get(name, {})
     row = {"scene": name, "tolerance": check.TOLERANCE[name],
            "cycles": {"spp": t.get("spp", entry["spp"]), "seconds": t.get("seconds"),
+                      "cpu_seconds": t.get("cpu_seconds"), "load_average": t.get("load_average"),
                       "threads": t.get("threads"), "image": os.path.relpath(cycles_png, out)}}
     heat = os.path.join(out, "heatmap", name + ".png")
     row["lucent"] = lucent_row(args, name, entry, out, check.CI_SPP, "suite", heat)
@@ -85,7 +87,8 @@ def lucent_figures(r):
         return "not run"
     if "error" in r:
         return f"<b>error</b> at {r['spp']} spp<pre>{html.escape(r['error'][-1500:])}</pre>"
-    return (f"{r['spp']} spp, {fmt(r['seconds'], '.1f')} s<br>relative L1 "
+    return (f"{r['spp']} spp, {fmt(r['seconds'], '.1f')} s ({fmt(r['cpu_seconds'], '.1f')} s "
+            f"CPU)<br>relative L1 "
             f"{fmt(r['relative_l1'], '.4f', 'inf')}<br>mean relative {r['mean_relative']:.4f}<br>"
             f"bias {r['bias']:+.4f}<br>{'pass' if r['pass'] else '<b>fail</b>'}")
 
@@ -122,7 +125,8 @@ def write_html(path, info, rows):
         heat = f"<img src='{e(r['heatmap'])}'>" if r.get("heatmap") else "-"
         figures = (f"<b>{r['status']}</b> (bar {r['tolerance']})<br><u>Cycles</u>: "
                    f"{cyc['spp']} spp, {fmt(cyc['seconds'], '.1f')} s on {cyc['threads']} "
-                   f"threads<br><u>Lucent, suite</u>: {lucent_figures(luc)}<br>"
+                   f"threads ({fmt(cyc['cpu_seconds'], '.1f')} s CPU, load "
+                   f"{fmt(cyc['load_average'], '.1f')})<br><u>Lucent, suite</u>: {lucent_figures(luc)}<br>"
                    f"<u>Lucent, equal samples</u>: {lucent_figures(eq)}")
         parts.append(f"<tr class='{r['status']}'><td>{e(r['scene'])}</td><td>{img(cyc)}</td>"
                      f"<td>{img(luc)}</td><td>{heat}</td><td>{img(eq)}</td>"
