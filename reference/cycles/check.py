@@ -19,6 +19,7 @@ sum |lucent - cycles| / sum |cycles| over all R, G, B values (lucent diff
 --block 4 --fail-relative TOL). Averaging 16 pixels cuts Monte Carlo noise
 by about 4, so a moderate sample count (CI_SPP) is enough. TOLERANCE holds
 each scene's bar and README.md says where it comes from.
+Lucent gets the depth limits Cycles was given (BOUNCES, not Cycles' defaults).
 Exit status: 0 pass, 1 fail, 77 skipped (no reference, or this Lucent has no
 path tracer / glTF importer yet), 2 usage or setup error.
 """
@@ -47,9 +48,14 @@ TOLERANCE = {
     "spheres": 0.06,
     "textured": 0.06,
 }
-# The perturbation the self-test applies to a reference: 10% brighter in red
-# and green, so a relative L1 of about 0.07 to 0.1; it must fail every bar.
-PERTURB = "1.1,1.1,1.0"
+# The perturbation the self-test applies to a reference: 10% brighter (a
+# relative L1 of 0.1); it must fail every bar.
+PERTURB = "1.1"
+# The path depth limits render_cycles.py gives Cycles (not Cycles' defaults).
+BOUNCES = ["--max-bounces", "16", "--max-diffuse", "8", "--max-glossy", "8",
+           "--max-transmission", "16", "--max-transparent", "8"]
+# Lucent's message for a scene format it cannot load yet (before the glTF importer).
+NO_IMPORTER = "no importer for this file type"
 
 
 class CheckError(Exception):
@@ -88,7 +94,7 @@ def env_options(entry):
 def lucent_command(lucent, name, entry, out_exr, spp):
     return ([lucent, "render", os.path.join(HERE, entry["file"]), "--integrator", "path",
              "--spp", str(spp), "--width", str(entry["width"]), "--height", str(entry["height"])]
-            + env_options(entry) + ["-o", out_exr])
+            + BOUNCES + env_options(entry) + ["-o", out_exr])
 
 
 def lucent_has_path_tracer(lucent):
@@ -146,6 +152,9 @@ def check(args):
     heat = os.path.join(out_dir, args.name + "_heat.png")
     spp = args.spp or CI_SPP
     timing, failure = render_lucent(args.lucent, args.name, entry, out, spp)
+    if failure and NO_IMPORTER in failure:
+        print(f"SKIP {args.name}: this Lucent cannot load glTF yet:\n{failure}")
+        return SKIP
     if failure:
         print(f"FAIL {args.name}: {failure}")
         return 1

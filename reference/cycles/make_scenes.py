@@ -21,6 +21,14 @@ import bmesh
 import bpy
 import mathutils
 
+# Blender takes its Python prefix from the first python3 on PATH; under pyenv
+# that one lacks the Debian numpy the glTF add-on needs, so fall back to it.
+try:
+    import numpy  # noqa: F401
+except ImportError:
+    sys.path.append("/usr/lib/python3/dist-packages")
+    import numpy  # noqa: F401
+
 WIDTH, HEIGHT = 200, 150
 
 # --------------------------------------------------------------------------- helpers

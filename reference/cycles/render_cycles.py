@@ -16,7 +16,14 @@ import sys
 import time
 
 import bpy
-import numpy
+
+# Blender takes its Python prefix from the first python3 on PATH; under pyenv
+# that one lacks the Debian numpy the glTF add-on needs, so fall back to it.
+try:
+    import numpy
+except ImportError:
+    sys.path.append("/usr/lib/python3/dist-packages")
+    import numpy
 
 # Blender 3.4.1's glTF importer uses numpy.bool, which numpy 1.24 (Debian 12)
 # removed; it was an alias of the builtin bool.
