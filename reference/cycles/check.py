@@ -97,9 +97,12 @@ def lucent_command(lucent, name, entry, out_exr, spp):
             + BOUNCES + env_options(entry) + ["-o", out_exr])
 
 
-def lucent_has_path_tracer(lucent):
+def missing_options(lucent, cmd):
+    """The options of cmd that `lucent render --help` does not list (a Lucent
+    from before the path tracer or the environment options)."""
     r = subprocess.run([lucent, "render", "--help"], capture_output=True, text=True)
-    return "--integrator" in (r.stdout + r.stderr)
+    words = set((r.stdout + r.stderr).replace(",", " ").split())
+    return [a for a in cmd if a.startswith("--") and a not in words]
 
 
 def diff(lucent, test_exr, ref_exr, tolerance, heatmap=None):
@@ -143,14 +146,15 @@ def check(args):
     if not os.path.exists(ref):
         print(f"SKIP {args.name}: no reference {ref} (run reference/cycles/regenerate.sh)")
         return SKIP
-    if not lucent_has_path_tracer(args.lucent):
-        print(f"SKIP {args.name}: {args.lucent} has no --integrator option yet (no path tracer)")
-        return SKIP
     out_dir = args.out or os.path.join(REPO_ROOT, "build", "reference", "cycles", "check")
     os.makedirs(out_dir, exist_ok=True)
     out = os.path.join(out_dir, args.name + ".exr")
     heat = os.path.join(out_dir, args.name + "_heat.png")
     spp = args.spp or CI_SPP
+    missing = missing_options(args.lucent, lucent_command(args.lucent, args.name, entry, out, spp))
+    if missing:
+        print(f"SKIP {args.name}: `lucent render --help` has no {', '.join(missing)} yet")
+        return SKIP
     timing, failure = render_lucent(args.lucent, args.name, entry, out, spp)
     if failure and NO_IMPORTER in failure:
         print(f"SKIP {args.name}: this Lucent cannot load glTF yet:\n{failure}")

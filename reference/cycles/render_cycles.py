@@ -137,6 +137,11 @@ def set_cycles(sc, spp, seed, threads, width, height):
     vs.exposure = 0.0
     vs.gamma = 1.0
     sc.sequencer_colorspace_settings.name = 'sRGB'
+    # No date, render time or host name in the EXR header: references stay
+    # byte-for-byte repeatable (Cycles CPU renders are pixel-for-pixel so).
+    for prop in dir(sc.render):
+        if prop.startswith("use_stamp") and isinstance(getattr(sc.render, prop), bool):
+            setattr(sc.render, prop, False)
     im = sc.render.image_settings
     im.file_format = 'OPEN_EXR'
     im.color_mode = 'RGB'
