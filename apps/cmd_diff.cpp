@@ -150,8 +150,8 @@ void print_text(const DiffArgs& d, const ImageDiff& r, const RelativeError& rel)
 nlohmann::json to_json(const DiffArgs& d, const ImageDiff& r, const RelativeError& rel) {
   nlohmann::json j;
   j["block"] = d.block;
-  j["relative_l1"] = std::isfinite(rel.relative_l1) ? nlohmann::json(rel.relative_l1)
-                                                    : nlohmann::json(nullptr);
+  j["relative_l1"] =
+      std::isfinite(rel.relative_l1) ? nlohmann::json(rel.relative_l1) : nlohmann::json(nullptr);
   j["mean_relative"] = rel.mean_relative;
   j["epsilon"] = rel.epsilon;
   j["bias"] = rel.bias;

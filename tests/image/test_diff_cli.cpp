@@ -166,8 +166,8 @@ TEST_F(DiffCli, RelativeErrorOfHdrImages) {
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 8; ++x)
       for (int c = 0; c < 3; ++c) {
-        ref.at(x, y, c) = 4.0f;                                  // beyond 0..1
-        test.at(x, y, c) = (x + y) % 2 == 0 ? 4.5f : 3.5f;       // +-12.5%, no bias
+        ref.at(x, y, c) = 4.0f;                             // beyond 0..1
+        test.at(x, y, c) = (x + y) % 2 == 0 ? 4.5f : 3.5f;  // +-12.5%, no bias
       }
   write_image(file("ref.exr"), ref);
   write_image(file("test.exr"), test);

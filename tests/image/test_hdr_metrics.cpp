@@ -99,7 +99,7 @@ TEST(BoxDownsample, AveragesBlocksAndPartialEdges) {
   ASSERT_EQ(d.height, 2);
   EXPECT_EQ(d.channels, 1);
   EXPECT_FLOAT_EQ(d.at(0, 0, 0), (0 + 1 + 10 + 11) / 4.0f);
-  EXPECT_FLOAT_EQ(d.at(2, 0, 0), (4 + 14) / 2.0f);  // right edge: one column
+  EXPECT_FLOAT_EQ(d.at(2, 0, 0), (4 + 14) / 2.0f);   // right edge: one column
   EXPECT_FLOAT_EQ(d.at(1, 1, 0), (22 + 23) / 2.0f);  // bottom edge: one row
   EXPECT_FLOAT_EQ(d.at(2, 1, 0), 24.0f);
   Image same = box_downsample(img, 1);
