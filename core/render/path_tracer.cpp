@@ -67,7 +67,7 @@ PathIntegrator::PathIntegrator(const Scene& scene, const PathSettings& settings)
 
 bool PathIntegrator::visible(const Vec3& from, const Vec3& wi, double distance,
                              RayCounters& c) const {
-  double tmax = std::isfinite(distance) ? distance * (1.0 - 1e-6) : kInfinity;
+  double tmax = distance;
   Ray ray{from, wi};
   ++c.shadow;
   if (!transparent_shadows_) return !scene_.occluded(ray, tmax, RayKind::Shadow);
@@ -100,7 +100,13 @@ Color PathIntegrator::direct(const Vertex& v, PixelSequence& seq, RayCounters& c
   Color f = v.bsdf->eval(v.wo, wi) * std::fabs(wi.z);
   if (!(max_component(f) > 0.0)) return Color(0.0);
   Vec3 origin = offset_origin(*v.sp, ls.wi, v.ray_origin);
-  if (!visible(origin, ls.wi, ls.distance, c)) return Color(0.0);
+  // The shadow ray ends short of the light's surface by a relative margin
+  // (the origin's offset can be larger than any fixed fraction near 0).
+  double remaining = std::isfinite(ls.distance)
+                         ? glm::dot(v.point + ls.wi * ls.distance - origin, ls.wi) * (1.0 - 1e-4)
+                         : kInfinity;
+  if (!(remaining > 0.0)) return Color(0.0);
+  if (!visible(origin, ls.wi, remaining, c)) return Color(0.0);
   double w = ls.delta ? 1.0 : power_heuristic(ls.pdf, v.bsdf->pdf(v.wo, wi));
   return f * ls.radiance * (w / ls.pdf);
 }
