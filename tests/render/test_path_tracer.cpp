@@ -169,6 +169,51 @@ TEST(PathTracer, SphereLightIrradianceEqualsPointLight) {
   EXPECT_LT(worst, 0.05);
 }
 
+// An emissive square (a glTF emissive mesh) over a Lambertian floor: the
+// radiance below its centre is rho / pi times the irradiance, integrated
+// here by quadrature over the square. Near the origin, where ray offsets are
+// largest relative to distances, this once found every emitter shadowing
+// itself.
+TEST(PathTracer, EmissiveQuadIrradianceByQuadrature) {
+  SceneDesc d;
+  int floor = add_pbr(d, lambert(0.8));
+  auto glow = std::make_shared<PbrMaterialDesc>(*lambert(0.0));
+  glow->emissive = Color(1.0);
+  glow->emissive_strength = 5.0;
+  int lamp = add_pbr(d, glow);
+  const double a = 0.5, h = 1.0;
+  MeshDesc plane, quad;
+  plane.positions = {{-10, 0, -10}, {10, 0, -10}, {10, 0, 10}, {-10, 0, 10}};
+  plane.indices = {0, 1, 2, 0, 2, 3};
+  quad.positions = {{-a, h, -a}, {a, h, -a}, {a, h, a}, {-a, h, a}};
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  d.meshes = {plane, quad};
+  for (int i = 0; i < 2; ++i) {
+    ObjectDesc o;
+    o.shape = MeshRefDesc{i};
+    o.material = i == 0 ? floor : lamp;
+    d.objects.push_back(o);
+  }
+  d.camera.kind = CameraDesc::Kind::Orthographic;
+  d.camera.location = Vec3(0, 0.5, 0);
+  d.camera.direction = Vec3(0, -1, 0);
+  d.camera.right = Vec3(0.01, 0, 0);
+  d.camera.up = Vec3(0, 0, 0.01);
+  double irradiance = 0.0;
+  const int n = 400;
+  const double cell = 2.0 * a / n;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      double x = -a + (i + 0.5) * cell, z = -a + (j + 0.5) * cell;
+      double d2 = x * x + z * z + h * h;
+      irradiance += 5.0 * (h * h / d2) / d2 * cell * cell;  // L cos cos' dA / r^2
+    }
+  RenderSettings s = path_settings(4, 4, 4096);
+  s.path.max_bounces = 1;
+  Film f = render_scene(d, s);
+  EXPECT_NEAR(mean_channel(f, 1), 0.8 / kPi * irradiance, 0.01 * 0.8 / kPi * irradiance);
+}
+
 TEST(PathTracer, RepeatsAndProgressiveEqualsOnePass) {
   SceneDesc d;
   d.objects.push_back(sphere(1.0, add_pbr(d, lambert(0.7))));
