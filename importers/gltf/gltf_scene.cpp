@@ -3,6 +3,8 @@
 // (instancing), cameras (perspective, orthographic, or a default framing the
 // scene's bounds down -Z), KHR_lights_punctual lights converted to Cycles'
 // radiometric units (see gltf_importer.h) and the environment.
+#include <cmath>
+
 #include <glm/gtc/quaternion.hpp>
 
 #include "core/image/image_io.h"
@@ -85,6 +87,18 @@ struct Walker {
       l.kind = PhysicalLightDesc::Kind::Directional;
     } else {
       ctx.fail(lpath + ".type", "unknown light type '" + gl.type + "'");
+    }
+    // glTF lights are points; a radius may travel in the light's extras as
+    // `radius` or `blender_radius` (metres; a Blender light's soft size kept
+    // as a custom property by the exporter's export_extras), making a point
+    // or spot a sphere light with soft shadows.
+    for (const char* key : {"radius", "blender_radius"}) {
+      if (!gl.extras.IsObject() || !gl.extras.Has(key)) continue;
+      const tinygltf::Value& r = gl.extras.Get(key);
+      double radius = r.IsNumber() ? r.GetNumberAsDouble() : -1.0;
+      if (!(radius >= 0.0) || !std::isfinite(radius))
+        ctx.fail(lpath + ".extras." + key, "a light radius must be a non-negative number");
+      if (l.kind != PhysicalLightDesc::Kind::Directional) l.radius = radius;
     }
     out.physical_lights.push_back(l);
     ++light_nodes;

@@ -178,6 +178,31 @@ TEST(GltfScene, PunctualLightsInCyclesUnits) {
   EXPECT_TRUE(s.environment.empty());  // lights and no --env: no environment
 }
 
+// A light's radius may travel in its extras (Blender's exporter writes a
+// custom property `blender_radius` there with export_extras); a bad one is an
+// error with its JSON path.
+TEST(GltfScene, LightRadiusFromExtras) {
+  Bin bin;
+  json doc = triangle_doc(bin);
+  doc["extensionsUsed"] = {"KHR_lights_punctual"};
+  doc["extensions"] = {
+      {"KHR_lights_punctual",
+       {{"lights", json::array({{{"type", "point"}, {"intensity", 1.0}, {"extras", {{"blender_radius", 0.3}}}},
+                                {{"type", "point"}, {"intensity", 1.0}, {"extras", {{"radius", -1}}}}})}}}};
+  doc["nodes"] = json::array({{{"mesh", 0}}, {{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}}});
+  doc["scenes"] = json::array({{{"nodes", {0, 1}}}});
+  SceneDesc s = load(with_buffer(doc, bin));
+  ASSERT_EQ(s.physical_lights.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.physical_lights[0].radius, 0.3);
+  doc["nodes"][1]["extensions"]["KHR_lights_punctual"]["light"] = 1;
+  try {
+    load(with_buffer(doc, bin));
+    FAIL() << "a negative radius loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("lights[1].extras.radius"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GltfScene, EnvironmentDefaultsAndOptions) {
   Bin bin;
   json doc = with_buffer(triangle_doc(bin), bin);
