@@ -37,6 +37,24 @@ ObjectDesc sphere(double radius, int material) {
   return o;
 }
 
+// An orthographic camera at height `height` looking straight down at a
+// `size` x `size` square of the y = 0 plane (film x along +x, up along +z).
+void look_down(SceneDesc& d, double height, double size) {
+  d.camera.kind = CameraDesc::Kind::Orthographic;
+  d.camera.location = Vec3(0, height, 0);
+  d.camera.direction = Vec3(0, -1, 0);
+  d.camera.right = Vec3(size, 0, 0);
+  d.camera.up = Vec3(0, 0, size);
+}
+
+// The plane y = 0, Lambertian with `albedo`.
+void add_floor(SceneDesc& d, double albedo) {
+  ObjectDesc plane;
+  plane.shape = PlaneDesc{Vec3(0, 1, 0), 0.0};
+  plane.material = add_pbr(d, lambert(albedo));
+  d.objects.push_back(plane);
+}
+
 RenderSettings path_settings(int w, int h, int spp) {
   RenderSettings s;
   s.integrator = IntegratorKind::Path;
@@ -94,20 +112,13 @@ TEST(PathTracer, DiffuseSphereLitFromInside) {
 // rho: L(x) = rho / pi * I * h / d^3, seen by an orthographic camera from above.
 TEST(PathTracer, LambertianIrradianceFromPointLight) {
   SceneDesc d;
-  ObjectDesc plane;
-  plane.shape = PlaneDesc{Vec3(0, 1, 0), 0.0};
-  plane.material = add_pbr(d, lambert(0.8));
-  d.objects.push_back(plane);
+  add_floor(d, 0.8);
   PhysicalLightDesc l;
   const double h = 1.5, I = 10.0;
   l.position = Vec3(0.0, h, 0.0);
   l.intensity = Color(I);
   d.physical_lights.push_back(l);
-  d.camera.kind = CameraDesc::Kind::Orthographic;
-  d.camera.location = Vec3(0, 5, 0);
-  d.camera.direction = Vec3(0, -1, 0);
-  d.camera.right = Vec3(4, 0, 0);
-  d.camera.up = Vec3(0, 0, 4);
+  look_down(d, 5.0, 4.0);
   const int n = 40;
   RenderSettings s = path_settings(n, n, 16);
   Film f = render_scene(d, s);
@@ -130,21 +141,14 @@ TEST(PathTracer, LambertianIrradianceFromPointLight) {
 // to it.
 TEST(PathTracer, SphereLightIrradianceEqualsPointLight) {
   SceneDesc d;
-  ObjectDesc plane;
-  plane.shape = PlaneDesc{Vec3(0, 1, 0), 0.0};
-  plane.material = add_pbr(d, lambert(0.8));
-  d.objects.push_back(plane);
+  add_floor(d, 0.8);
   PhysicalLightDesc l;
   const double h = 1.0, I = 10.0;
   l.position = Vec3(0.0, h, 0.0);
   l.intensity = Color(I);
   l.radius = 0.5;
   d.physical_lights.push_back(l);
-  d.camera.kind = CameraDesc::Kind::Orthographic;
-  d.camera.location = Vec3(0, 5, 0);
-  d.camera.direction = Vec3(0, -1, 0);
-  d.camera.right = Vec3(4, 0, 0);
-  d.camera.up = Vec3(0, 0, 4);
+  look_down(d, 5.0, 4.0);
   const int n = 24;
   RenderSettings s = path_settings(n, n, 256);
   s.path.max_bounces = 1;
@@ -194,11 +198,7 @@ TEST(PathTracer, EmissiveQuadIrradianceByQuadrature) {
     o.material = i == 0 ? floor : lamp;
     d.objects.push_back(o);
   }
-  d.camera.kind = CameraDesc::Kind::Orthographic;
-  d.camera.location = Vec3(0, 0.5, 0);
-  d.camera.direction = Vec3(0, -1, 0);
-  d.camera.right = Vec3(0.01, 0, 0);
-  d.camera.up = Vec3(0, 0, 0.01);
+  look_down(d, 0.5, 0.01);
   double irradiance = 0.0;
   const int n = 400;
   const double cell = 2.0 * a / n;
