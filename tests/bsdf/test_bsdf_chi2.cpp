@@ -34,35 +34,40 @@ Vec3 incident(double deg, bool inside) {
   return w;
 }
 
+// A case for any lobe, whether or not its sample() takes a lobe-choice
+// number before the direction numbers (dielectrics and the full BSDF do).
+template <class L>
+Case lobe_case(std::string name, const Vec3& wo, std::shared_ptr<L> lobe) {
+  Case c{std::move(name), wo, nullptr, nullptr};
+  c.sample = [lobe](const Vec3& o, double uc, const Vec2& u, Vec3& wi) {
+    BsdfSample s;
+    bool ok;
+    if constexpr (requires { lobe->sample(o, uc, u, s); })
+      ok = lobe->sample(o, uc, u, s);
+    else
+      ok = lobe->sample(o, u, s);
+    if (ok) wi = s.wi;
+    return ok;
+  };
+  c.pdf = [lobe](const Vec3& o, const Vec3& wi) { return lobe->pdf(o, wi); };
+  return c;
+}
+
 std::vector<Case> make_cases() {
   std::vector<Case> cases;
   // Lambert.
   {
     auto lobe = std::make_shared<LambertLobe>();
     for (auto [deg, inside] : std::vector<std::pair<double, bool>>{{30.0, false}, {80.0, true}})
-      cases.push_back({"lambert_" + angle_name(deg, inside), incident(deg, inside),
-                       [lobe](const Vec3& wo, double, const Vec2& u, Vec3& wi) {
-                         BsdfSample s;
-                         if (!lobe->sample(wo, u, s)) return false;
-                         wi = s.wi;
-                         return true;
-                       },
-                       [lobe](const Vec3& wo, const Vec3& wi) { return lobe->pdf(wo, wi); }});
+      cases.push_back(lobe_case("lambert_" + angle_name(deg, inside), incident(deg, inside), lobe));
   }
   // GGX conductor.
   for (double rough : {0.1, 0.3, 0.7, 1.0}) {
     auto lobe = std::make_shared<ConductorLobe>(rough * rough, Color(0.9, 0.6, 0.3));
     for (double deg : {20.0, 70.0})
-      cases.push_back({"conductor_r" + std::to_string(static_cast<int>(rough * 100)) + "_" +
-                           angle_name(deg, false),
-                       incident(deg, false),
-                       [lobe](const Vec3& wo, double, const Vec2& u, Vec3& wi) {
-                         BsdfSample s;
-                         if (!lobe->sample(wo, u, s)) return false;
-                         wi = s.wi;
-                         return true;
-                       },
-                       [lobe](const Vec3& wo, const Vec3& wi) { return lobe->pdf(wo, wi); }});
+      cases.push_back(lobe_case("conductor_r" + std::to_string(static_cast<int>(rough * 100)) +
+                                    "_" + angle_name(deg, false),
+                                incident(deg, false), lobe));
   }
   // Rough dielectric (volumetric, ior 1.5), from outside and inside (60
   // degrees inside is past the critical angle of 41.8), and thin-walled.
@@ -70,28 +75,15 @@ std::vector<Case> make_cases() {
     auto lobe = std::make_shared<DielectricLobe>(rough * rough, 1.5, false, Color(1.0));
     for (auto [deg, inside] : std::vector<std::pair<double, bool>>{
              {30.0, false}, {75.0, false}, {30.0, true}, {60.0, true}})
-      cases.push_back({"dielectric_r" + std::to_string(static_cast<int>(rough * 100)) + "_" +
-                           angle_name(deg, inside),
-                       incident(deg, inside),
-                       [lobe](const Vec3& wo, double uc, const Vec2& u, Vec3& wi) {
-                         BsdfSample s;
-                         if (!lobe->sample(wo, uc, u, s)) return false;
-                         wi = s.wi;
-                         return true;
-                       },
-                       [lobe](const Vec3& wo, const Vec3& wi) { return lobe->pdf(wo, wi); }});
+      cases.push_back(lobe_case("dielectric_r" + std::to_string(static_cast<int>(rough * 100)) +
+                                    "_" + angle_name(deg, inside),
+                                incident(deg, inside), lobe));
   }
   {
     auto lobe = std::make_shared<DielectricLobe>(0.4 * 0.4, 1.5, true, Color(0.8));
     for (auto [deg, inside] : std::vector<std::pair<double, bool>>{{45.0, false}, {45.0, true}})
-      cases.push_back({"thin_dielectric_r40_" + angle_name(deg, inside), incident(deg, inside),
-                       [lobe](const Vec3& wo, double uc, const Vec2& u, Vec3& wi) {
-                         BsdfSample s;
-                         if (!lobe->sample(wo, uc, u, s)) return false;
-                         wi = s.wi;
-                         return true;
-                       },
-                       [lobe](const Vec3& wo, const Vec3& wi) { return lobe->pdf(wo, wi); }});
+      cases.push_back(
+          lobe_case("thin_dielectric_r40_" + angle_name(deg, inside), incident(deg, inside), lobe));
   }
   // The full glTF BSDF: (metallic, roughness, transmission, thin).
   struct G {
@@ -115,14 +107,8 @@ std::vector<Case> make_cases() {
     std::vector<std::pair<double, bool>> angles{{10.0, false}, {60.0, false}, {85.0, false}};
     if (!g.thin && g.t > 0.0) angles.push_back({50.0, true});
     for (auto [deg, inside] : angles)
-      cases.push_back({std::string(buf) + "_" + angle_name(deg, inside), incident(deg, inside),
-                       [bsdf](const Vec3& wo, double uc, const Vec2& u, Vec3& wi) {
-                         BsdfSample s;
-                         if (!bsdf->sample(wo, uc, u, s)) return false;
-                         wi = s.wi;
-                         return true;
-                       },
-                       [bsdf](const Vec3& wo, const Vec3& wi) { return bsdf->pdf(wo, wi); }});
+      cases.push_back(
+          lobe_case(std::string(buf) + "_" + angle_name(deg, inside), incident(deg, inside), bsdf));
   }
   return cases;
 }
