@@ -6,12 +6,18 @@
 #
 #   blender -b --factory-startup --python render_cycles.py -- SCENE.glb OUT.exr
 #       [--spp N] [--seed S] [--threads T] [--times FILE] [--sidecar scenes.json]
+#       [--brdf gltf|principled]
+# --brdf gltf (the default, the suite's references): every imported Principled
+# BSDF is replaced by the glTF specification's BRDF built from Cycles nodes
+# (gltf_brdf_nodes.py); --brdf principled renders the importer's Principled
+# BSDF v1 as it is (refs/principled/).
 # --times FILE: merge {scene: {spp, seconds, seed, threads}} into that JSON file.
 
 import argparse
 import json
 import os
 import resource
+import struct
 import sys
 import time
 
@@ -31,6 +37,8 @@ if "bool" not in numpy.__dict__:
     numpy.bool = bool
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import gltf_brdf_nodes  # noqa: E402 (needs bpy, imported above)
 
 
 def parse():
@@ -43,6 +51,7 @@ def parse():
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--times")
     ap.add_argument("--sidecar", default=os.path.join(HERE, "scenes.json"))
+    ap.add_argument("--brdf", choices=("gltf", "principled"), default="gltf")
     return ap.parse_args(argv)
 
 
@@ -98,6 +107,31 @@ def plain_geometry(sc):
         for prop in ("shadow_terminator_geometry_offset", "shadow_terminator_offset"):
             if hasattr(ob, prop):
                 setattr(ob, prop, 0.0)
+
+
+def gltf_json(path):
+    """The JSON chunk of a .glb file (or a .gltf file's JSON)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if data[:4] != b"glTF":
+        return json.loads(data)
+    length, kind = struct.unpack_from("<II", data, 12)
+    if kind != 0x4E4F534A:
+        raise SystemExit(f"render_cycles.py: {path}: first chunk is not JSON")
+    return json.loads(data[20:20 + length])
+
+
+def use_gltf_brdf(scene_file):
+    """Replaces each imported Principled BSDF by the glTF BRDF's node graph."""
+    by_name = {m.get("name"): m for m in gltf_json(scene_file).get("materials", [])}
+    for mat in sorted(bpy.data.materials, key=lambda m: m.name):
+        if not mat.use_nodes or mat.node_tree is None:
+            continue
+        what = gltf_brdf_nodes.replace_principled(mat, by_name.get(mat.name))
+        if what is None:
+            print(f"render_cycles.py: material {mat.name}: no Principled BSDF, left as is")
+        else:
+            print(f"render_cycles.py: material {mat.name}: glTF BRDF ({what})")
 
 
 def set_cycles(sc, spp, seed, threads, width, height):
@@ -159,6 +193,8 @@ def main():
         bpy.data.objects.remove(ob, do_unlink=True)
     bpy.ops.import_scene.gltf(filepath=os.path.abspath(args.scene))
     sc = bpy.context.scene
+    if args.brdf == "gltf":
+        use_gltf_brdf(os.path.abspath(args.scene))
     cams = sorted((ob for ob in sc.objects if ob.type == 'CAMERA'), key=lambda o: o.name)
     if not cams:
         raise SystemExit(f"render_cycles.py: {args.scene} has no camera")
@@ -177,14 +213,14 @@ def main():
     cpu1 = resource.getrusage(resource.RUSAGE_SELF)
     cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
     load = os.getloadavg()[0]
-    print(f"render_cycles.py: {name} {spp} spp seed {args.seed} on {args.threads} threads: "
+    print(f"render_cycles.py: {name} ({args.brdf} BRDF) {spp} spp seed {args.seed} on {args.threads} threads: "
           f"{seconds:.1f} s ({cpu:.1f} s CPU, load {load:.1f}) -> {out}")
     if args.times:
         times = {}
         if os.path.exists(args.times):
             with open(args.times) as f:
                 times = json.load(f)
-        times[name] = {"spp": spp, "seconds": round(seconds, 2), "cpu_seconds": round(cpu, 2),
+        times[name] = {"brdf": args.brdf, "spp": spp, "seconds": round(seconds, 2), "cpu_seconds": round(cpu, 2),
                        "load_average": round(load, 2), "seed": args.seed,
                        "threads": args.threads, "blender": bpy.app.version_string,
                        "width": entry["width"], "height": entry["height"]}
