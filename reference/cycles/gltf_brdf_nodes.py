@@ -1,24 +1,31 @@
 # Cycles node graphs for the glTF 2.0 specification's BRDF, used by
 # render_cycles.py --brdf gltf: after Blender's glTF importer has built a
-# Principled BSDF (v1) per material, replace_principled() swaps it for plain
-# Cycles closures mixed the way the glTF spec (and Lucent's GltfBsdf) mixes
-# its lobes, keeping every texture input the importer wired.
+# Principled BSDF (v1) per material, replace_principled() swaps it for Cycles
+# closures mixed the way the glTF spec (and Lucent's GltfBsdf) mixes its
+# lobes, keeping every texture input the importer wired.
 #
 #   w        = (1 - n.v)^5                      (Layer Weight "Facing" ^ 5)
-#   F_diel   = F0 + (1 - F0) w,  F0 = ((ior - 1)/(ior + 1))^2
-#   opaque   = Mix(F_diel, Diffuse(base, roughness 0 = Lambert),
-#                           Glossy(white, GGX, roughness))
+#   F_nv     = F0 + (1 - F0) w,  F0 = ((ior - 1)/(ior + 1))^2
+#   spec(c)  = GGX reflection with a Fresnel at the half vector rising from
+#              c at normal incidence to 1 at grazing: a Principled BSDF with
+#              Metallic 1 (no diffuse, sheen, clearcoat or transmission
+#              closure), Base Color c, Specular F0 / 0.08 (Cycles 3.4 then
+#              uses F = c + (1 - c) (F_ior(h.v) - F0) / (1 - F0), F_ior the
+#              exact dielectric Fresnel of the ior; close to Schlick)
+#   opaque   = Diffuse(base (1 - F_nv), roughness 0 = Lambert) + spec(F0)
 #   diel     = Mix(transmission, opaque, Glass(base, GGX, roughness, ior))
-#   metal    = Glossy(Mix(w, base, white), GGX, roughness)
-#   surface  = Mix(metallic, diel, metal) [+ Emission(emission, strength)]
+#   surface  = Mix(metallic, diel, spec(base)) [+ Emission(emission, strength)]
 #              [then Mix(alpha, Transparent, surface)]
 #   volume   = Volume Absorption from KHR_materials_volume (Beer's law:
 #              sigma_a = -ln(attenuationColor) / attenuationDistance)
 #
-# Cycles squares the Glossy/Glass roughness (alpha = roughness^2) as glTF
-# does. What nodes cannot express (the Fresnel factor is taken at n.v, not at
-# the half vector; Cycles 3.4's GGX uses the uncorrelated Smith G1 G1; the
-# Glass BSDF colour also tints its reflection) is listed in README.md.
+# fresnel="nv" instead builds the specular from Fresnel-less Glossy BSDFs
+# weighted by Schlick at n.v (opaque = Mix(F_nv, Diffuse(base), Glossy(white)),
+# metal = Glossy(Mix(w, base, white))); README.md measures how much darker
+# glTF's half-vector Fresnel is at grazing angles than that.
+# Cycles squares the roughness (alpha = roughness^2) as glTF does. What the
+# nodes cannot express (Cycles 3.4's GGX uses the uncorrelated Smith G1 G1;
+# the Glass BSDF colour also tints its reflection) is listed in README.md.
 
 import math
 
@@ -96,12 +103,15 @@ def beer_absorption(volume):
     return (tuple(1.0 - s / density for s in sigma) + (1.0,), density)
 
 
-def replace_principled(mat, gltf_material):
+def replace_principled(mat, gltf_material, fresnel="half"):
     """Rebuilds mat's surface (and volume) as the glTF BRDF; gltf_material is
-    the file's JSON material (for KHR_materials_volume) or None. Returns a
-    one-line description, or None when the material has no Principled BSDF."""
+    the file's JSON material (for KHR_materials_volume) or None; fresnel:
+    "half" or "nv" (above). Returns a one-line description, or None when the
+    material has no Principled BSDF."""
     nt = mat.node_tree
     p = next((n for n in nt.nodes if n.bl_idname == 'ShaderNodeBsdfPrincipled'), None)
+    if fresnel not in ("half", "nv"):
+        raise SystemExit(f"render_cycles.py: unknown Fresnel mode '{fresnel}'")
     out = next((n for n in nt.nodes if n.bl_idname == 'ShaderNodeOutputMaterial'
                 and n.is_active_output), None) or \
         next((n for n in nt.nodes if n.bl_idname == 'ShaderNodeOutputMaterial'), None)
@@ -137,23 +147,47 @@ def replace_principled(mat, gltf_material):
     f0 = ((ior - 1.0) / (ior + 1.0)) ** 2
     f_diel = g.math('MULTIPLY_ADD', w, 1.0 - f0, f0, clamp=True)
 
-    diffuse = closure('ShaderNodeBsdfDiffuse', base, with_roughness=False)
+    def fresnel_ggx(color, specular):
+        n = g.node('ShaderNodeBsdfPrincipled', distribution=GGX)
+        g.feed(n.inputs["Base Color"], color)
+        n.inputs["Metallic"].default_value = 1.0
+        n.inputs["Specular"].default_value = specular
+        g.feed(n.inputs["Roughness"], roughness)
+        if normal is not None:
+            g.feed(n.inputs["Normal"], normal)
+        return n.outputs[0]
+
+    if fresnel == "half":
+        kept = g.node('ShaderNodeMixRGB', blend_type='MULTIPLY')
+        kept.inputs["Fac"].default_value = 1.0
+        g.feed(kept.inputs["Color1"], base)
+        g.feed(kept.inputs["Color2"], g.math('SUBTRACT', 1.0, f_diel))
+        diffuse = closure('ShaderNodeBsdfDiffuse', kept.outputs["Color"], with_roughness=False)
+        add = g.node('ShaderNodeAddShader')
+        nt.links.new(diffuse.outputs[0], add.inputs[0])
+        nt.links.new(fresnel_ggx((f0, f0, f0, 1.0), f0 / 0.08), add.inputs[1])
+        diel = add.outputs[0]
+    else:
+        diffuse = closure('ShaderNodeBsdfDiffuse', base, with_roughness=False)
+        spec = closure('ShaderNodeBsdfGlossy', (1.0, 1.0, 1.0, 1.0), distribution=GGX)
+        diel = g.mix_shader(f_diel, diffuse.outputs[0], spec.outputs[0])
     diffuse.inputs["Roughness"].default_value = 0.0  # Lambert, not Oren-Nayar
-    spec = closure('ShaderNodeBsdfGlossy', (1.0, 1.0, 1.0, 1.0), distribution=GGX)
-    diel = g.mix_shader(f_diel, diffuse.outputs[0], spec.outputs[0])
-    parts = [f"F0 {f0:.4f}"]
+    parts = [f"F0 {f0:.4f}, Fresnel at {'the half vector' if fresnel == 'half' else 'n.v'}"]
     if not is_zero(transmission):
         glass = closure('ShaderNodeBsdfGlass', base, distribution=GGX)
         glass.inputs["IOR"].default_value = ior
         diel = g.mix_shader(transmission, diel, glass.outputs[0])
         parts.append("glass")
 
-    tint = g.node('ShaderNodeMixRGB', blend_type='MIX')
-    g.feed(tint.inputs["Fac"], w)
-    g.feed(tint.inputs["Color1"], base)
-    tint.inputs["Color2"].default_value = (1.0, 1.0, 1.0, 1.0)
-    metal = closure('ShaderNodeBsdfGlossy', tint.outputs["Color"], distribution=GGX)
-    surface = g.mix_shader(metallic, diel, metal.outputs[0])
+    if fresnel == "half":
+        metal = fresnel_ggx(base, 0.5)
+    else:
+        tint = g.node('ShaderNodeMixRGB', blend_type='MIX')
+        g.feed(tint.inputs["Fac"], w)
+        g.feed(tint.inputs["Color1"], base)
+        tint.inputs["Color2"].default_value = (1.0, 1.0, 1.0, 1.0)
+        metal = closure('ShaderNodeBsdfGlossy', tint.outputs["Color"], distribution=GGX).outputs[0]
+    surface = g.mix_shader(metallic, diel, metal)
 
     if not is_zero(emission) and not is_zero(strength):
         em = g.node('ShaderNodeEmission')

@@ -6,11 +6,12 @@
 #
 #   blender -b --factory-startup --python render_cycles.py -- SCENE.glb OUT.exr
 #       [--spp N] [--seed S] [--threads T] [--times FILE] [--sidecar scenes.json]
-#       [--brdf gltf|principled]
+#       [--brdf gltf|principled] [--fresnel half|nv] [--max-bounces N]
 # --brdf gltf (the default, the suite's references): every imported Principled
 # BSDF is replaced by the glTF specification's BRDF built from Cycles nodes
 # (gltf_brdf_nodes.py); --brdf principled renders the importer's Principled
-# BSDF v1 as it is (refs/principled/).
+# BSDF v1 as it is (refs/principled/). --fresnel nv and --max-bounces N
+# (Cycles' total bounce limit; 1 = direct light only) are for investigations.
 # --times FILE: merge {scene: {spp, seconds, seed, threads}} into that JSON file.
 
 import argparse
@@ -52,6 +53,8 @@ def parse():
     ap.add_argument("--times")
     ap.add_argument("--sidecar", default=os.path.join(HERE, "scenes.json"))
     ap.add_argument("--brdf", choices=("gltf", "principled"), default="gltf")
+    ap.add_argument("--fresnel", choices=("half", "nv"), default="half")
+    ap.add_argument("--max-bounces", type=int)
     return ap.parse_args(argv)
 
 
@@ -121,13 +124,13 @@ def gltf_json(path):
     return json.loads(data[20:20 + length])
 
 
-def use_gltf_brdf(scene_file):
+def use_gltf_brdf(scene_file, fresnel):
     """Replaces each imported Principled BSDF by the glTF BRDF's node graph."""
     by_name = {m.get("name"): m for m in gltf_json(scene_file).get("materials", [])}
     for mat in sorted(bpy.data.materials, key=lambda m: m.name):
         if not mat.use_nodes or mat.node_tree is None:
             continue
-        what = gltf_brdf_nodes.replace_principled(mat, by_name.get(mat.name))
+        what = gltf_brdf_nodes.replace_principled(mat, by_name.get(mat.name), fresnel)
         if what is None:
             print(f"render_cycles.py: material {mat.name}: no Principled BSDF, left as is")
         else:
@@ -194,7 +197,7 @@ def main():
     bpy.ops.import_scene.gltf(filepath=os.path.abspath(args.scene))
     sc = bpy.context.scene
     if args.brdf == "gltf":
-        use_gltf_brdf(os.path.abspath(args.scene))
+        use_gltf_brdf(os.path.abspath(args.scene), args.fresnel)
     cams = sorted((ob for ob in sc.objects if ob.type == 'CAMERA'), key=lambda o: o.name)
     if not cams:
         raise SystemExit(f"render_cycles.py: {args.scene} has no camera")
@@ -203,6 +206,8 @@ def main():
     set_lights(sc, entry.get("lights", {}))
     plain_geometry(sc)
     set_cycles(sc, spp, args.seed, args.threads, entry["width"], entry["height"])
+    if args.max_bounces is not None:
+        sc.cycles.max_bounces = args.max_bounces
 
     out = os.path.abspath(args.out)
     sc.render.filepath = out
