@@ -5,9 +5,11 @@
 """Lucent's Cycles reference suite (reference/cycles).
 
   check.py list                               scene names, one per line
-  check.py check NAME [--lucent BIN] [--out DIR] [--spp N]
+  check.py check NAME [--lucent BIN] [--out DIR] [--spp N] [--reference gltf|principled]
                                               render NAME with Lucent's path tracer and
-                                              compare with refs/NAME.exr (what ctest runs)
+                                              compare with refs/NAME.exr (what ctest runs;
+                                              --reference principled: with
+                                              refs/principled/NAME.exr, for the figures only)
   check.py selftest [--lucent BIN] [--out DIR] [--spp N] [NAME...]
                                               validate the statistic without Lucent's
                                               renderer: Cycles at another seed and N spp
@@ -18,7 +20,11 @@ The statistic: both images are box-averaged over BLOCK x BLOCK pixel squares
 sum |lucent - cycles| / sum |cycles| over all R, G, B values (lucent diff
 --block 4 --fail-relative TOL). Averaging 16 pixels cuts Monte Carlo noise
 by about 4, so a moderate sample count (CI_SPP) is enough. TOLERANCE holds
-each scene's bar and README.md says where it comes from.
+each scene's bar and README.md says where it comes from. The references are
+Cycles with the glTF BRDF built from nodes (render_cycles.py --brdf gltf);
+refs/principled/ holds Cycles with the importer's Principled BSDF, compared
+for the record only. A scene listed in known-differences must stay within
+its recorded figure and fails once it meets the bar (then remove it).
 Lucent gets the depth limits Cycles was given (BOUNCES, not Cycles' defaults).
 Exit status: 0 pass, 1 fail, 77 skipped (no reference, or this Lucent has no
 path tracer / glTF importer yet), 2 usage or setup error.
@@ -37,16 +43,20 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO_ROOT = os.path.dirname(os.path.dirname(HERE))
 SIDECAR = os.path.join(HERE, "scenes.json")
 REF_DIR = os.path.join(HERE, "refs")
+PRINCIPLED_DIR = os.path.join(REF_DIR, "principled")
+KNOWN_DIFFERENCES = os.path.join(HERE, "known-differences")
 SKIP = 77
 BLOCK = 4
 CI_SPP = 64
-# Relative L1 bar per scene (4x4 blocks). See README.md, "Tolerance".
+# Relative L1 bar per scene (4x4 blocks): Lucent's measured error at CI_SPP
+# against the glTF-BRDF reference plus a margin, max(1.5 x, + 0.02), never
+# above 0.06. See README.md, "The statistic and the tolerance".
 TOLERANCE = {
-    "area": 0.06,
-    "cornell": 0.06,
-    "glass": 0.06,
-    "spheres": 0.06,
-    "textured": 0.06,
+    "area": 0.036,      # measured 0.0160
+    "cornell": 0.046,   # measured 0.0255
+    "glass": 0.024,     # measured 0.0039
+    "spheres": 0.033,   # measured 0.0129
+    "textured": 0.032,  # measured 0.0120
 }
 # The perturbation the self-test applies to a reference: 10% brighter (a
 # relative L1 of 0.1); it must fail every bar.
@@ -74,8 +84,46 @@ def scene(name):
     return all_scenes[name]
 
 
-def reference(name):
-    return os.path.join(REF_DIR, name + ".exr")
+def reference(name, brdf="gltf"):
+    return os.path.join(REF_DIR if brdf == "gltf" else PRINCIPLED_DIR, name + ".exr")
+
+
+def load_known_differences(path=KNOWN_DIFFERENCES):
+    """{scene: {"relative_l1": limit, "reason": text}} from known-differences:
+    one scene a line, `NAME  RELATIVE_L1  reason`, '#' comments."""
+    known = {}
+    if not os.path.exists(path):
+        return known
+    with open(path) as f:
+        for number, line in enumerate(f, 1):
+            line = line.strip()
+            if not line or line.startswith("#"):
+                continue
+            words = line.split(None, 2)
+            try:
+                if len(words) < 3:
+                    raise ValueError("expected NAME RELATIVE_L1 reason")
+                limit = float(words[1])
+            except ValueError as e:
+                raise CheckError(f"{path}:{number}:1: error: {e}")
+            if words[0] in known:
+                raise CheckError(f"{path}:{number}:1: error: {words[0]} is listed twice")
+            known[words[0]] = {"relative_l1": limit, "reason": words[2]}
+    return known
+
+
+def verdict(name, d, known):
+    """('pass' | 'known' | 'fail', why) for lucent diff results d."""
+    rel = d["relative_l1"]
+    k = known.get(name)
+    if k is None:
+        return ("pass", "") if d["pass"] else ("fail", "")
+    if d["pass"]:
+        return "fail", (f"meets the bar {TOLERANCE[name]} but is listed in "
+                        f"{os.path.relpath(KNOWN_DIFFERENCES, REPO_ROOT)}: remove it there")
+    if rel is None or rel > k["relative_l1"]:
+        return "fail", f"worse than its known-difference figure {k['relative_l1']}"
+    return "known", f"known difference within {k['relative_l1']}: {k['reason']}"
 
 
 def env_options(entry):
@@ -142,7 +190,7 @@ def render_lucent(lucent, name, entry, out_exr, spp):
 
 def check(args):
     entry = scene(args.name)
-    ref = reference(args.name)
+    ref = reference(args.name, args.reference)
     if not os.path.exists(ref):
         print(f"SKIP {args.name}: no reference {ref} (run reference/cycles/regenerate.sh)")
         return SKIP
@@ -164,11 +212,14 @@ def check(args):
         return 1
     tol = TOLERANCE[args.name]
     d = diff(args.lucent, out, ref, tol, heat)
-    status = "PASS" if d["pass"] else "FAIL"
-    print(f"{status} {args.name}: {figures(d)}; bar {tol}; lucent {spp} spp in "
-          f"{timing['seconds']:.1f} s ({timing['cpu_seconds']:.1f} s CPU)\n"
+    if args.reference == "gltf":
+        status, why = verdict(args.name, d, load_known_differences())
+    else:
+        status, why = ("pass" if d["pass"] else "fail"), "Principled reference, for the record"
+    print(f"{status.upper()} {args.name}: {figures(d)}; bar {tol}{'; ' + why if why else ''}; "
+          f"lucent {spp} spp in {timing['seconds']:.1f} s ({timing['cpu_seconds']:.1f} s CPU)\n"
           f"  lucent: {out}\n  cycles: {ref}\n  heatmap: {heat}")
-    return 0 if d["pass"] else 1
+    return 1 if status == "fail" else 0
 
 
 def selftest(args):
@@ -191,7 +242,7 @@ def selftest(args):
         r = subprocess.run([blender, "-b", "--factory-startup", "--python",
                             os.path.join(HERE, "render_cycles.py"), "--",
                             os.path.join(HERE, "scenes", name + ".glb"), other,
-                            "--spp", str(spp), "--seed", "1"], capture_output=True, text=True)
+                            "--spp", str(spp), "--seed", "1", "--brdf", "gltf"], capture_output=True, text=True)
         seconds = time.time() - t0
         if r.returncode != 0 or not os.path.exists(other):
             raise CheckError(f"render_cycles.py failed on {name}:\n{r.stdout[-2000:]}")
@@ -220,6 +271,7 @@ def main():
     p.add_argument("--lucent", default=default_lucent)
     p.add_argument("--out")
     p.add_argument("--spp", type=int)
+    p.add_argument("--reference", choices=("gltf", "principled"), default="gltf")
     p = sub.add_parser("selftest")
     p.add_argument("names", nargs="*")
     p.add_argument("--lucent", default=default_lucent)
