@@ -5,8 +5,12 @@
 """The Cycles reference suite report (reference/cycles).
 
 For every scene of reference/cycles/check.py:
-  Cycles   the committed refs/NAME.exr; its time and samples come from
+  Cycles   the committed refs/NAME.exr (Cycles with the glTF BRDF built from
+           nodes, the suite's reference); its time and samples come from
            refs/times.json (written by regenerate.sh)
+  Principled  refs/principled/NAME.exr (Cycles with the importer's
+           Principled BSDF v1): each Lucent image's error against it is an
+           extra column, for the record (README.md, known model differences)
   Lucent   check.py's command at the suite's sample count (CI_SPP), and again
            at the Cycles reference's sample count ("equal samples", unless
            --no-equal), timed here (wall time of the process)
@@ -47,11 +51,19 @@ def lucent_row(args, name, entry, out, spp, tag, heatmap=None):
     if failure:
         return {"spp": spp, "error": failure}
     d = check.diff(args.lucent, exr, check.reference(name), check.TOLERANCE[name], heatmap)
+    status, why = check.verdict(name, d, check.load_known_differences())
+    principled = None
+    if os.path.exists(check.reference(name, "principled")):
+        dp = check.diff(args.lucent, exr, check.reference(name, "principled"),
+                        check.TOLERANCE[name])
+        principled = {"relative_l1": dp["relative_l1"], "mean_relative": dp["mean_relative"],
+                      "bias": dp["bias"]}
     png = os.path.join(out, "lucent", f"{name}_{tag}.png")
     to_png(exr, png)
     return {"spp": spp, "seconds": timing["seconds"], "cpu_seconds": timing["cpu_seconds"],
             "relative_l1": d["relative_l1"],
             "mean_relative": d["mean_relative"], "bias": d["bias"], "pass": d["pass"],
+            "status": status, "why": why, "principled": principled,
             "image": os.path.relpath(png, out),
             "command": " ".join(check.lucent_command(args.lucent, name, entry, exr, spp))}
 
@@ -74,7 +86,7 @@ def run_scene(args, name, times, out):
     if not args.no_equal:
         row["lucent_equal"] = lucent_row(args, name, entry, out, row["cycles"]["spp"], "equal")
     luc = row["lucent"]
-    row["status"] = "error" if "error" in luc else ("pass" if luc["pass"] else "fail")
+    row["status"] = "error" if "error" in luc else luc["status"]
     return row
 
 
@@ -87,10 +99,20 @@ def lucent_figures(r):
         return "not run"
     if "error" in r:
         return f"<b>error</b> at {r['spp']} spp<pre>{html.escape(r['error'][-1500:])}</pre>"
+    why = f" ({html.escape(r['why'])})" if r.get("why") else ""
     return (f"{r['spp']} spp, {fmt(r['seconds'], '.1f')} s ({fmt(r['cpu_seconds'], '.1f')} s "
             f"CPU)<br>relative L1 "
             f"{fmt(r['relative_l1'], '.4f', 'inf')}<br>mean relative {r['mean_relative']:.4f}<br>"
-            f"bias {r['bias']:+.4f}<br>{'pass' if r['pass'] else '<b>fail</b>'}")
+            f"bias {r['bias']:+.4f}<br>{r['status'] if r['status'] != 'fail' else '<b>fail</b>'}"
+            f"{why}")
+
+
+def principled_figures(r):
+    if r is None or "error" in r or r.get("principled") is None:
+        return "-"
+    p = r["principled"]
+    return (f"{r['spp']} spp: relative L1 {fmt(p['relative_l1'], '.4f', 'inf')}<br>"
+            f"mean relative {p['mean_relative']:.4f}<br>bias {p['bias']:+.4f}")
 
 
 def write_html(path, info, rows):
@@ -99,7 +121,7 @@ def write_html(path, info, rows):
         "<!doctype html><meta charset='utf-8'><title>Lucent vs Cycles: glTF reference suite</title>",
         "<style>body{font:14px sans-serif;margin:1.5em}table{border-collapse:collapse}"
         "td,th{border:1px solid #ccc;padding:4px 6px;vertical-align:top}"
-        "img{width:240px;image-rendering:pixelated}.pass{background:#dfd}"
+        "img{width:240px;image-rendering:pixelated}.pass{background:#dfd}.known{background:#ffd}"
         ".fail,.error{background:#fdd}code{font-size:12px}</style>",
         "<h1>Lucent's path tracer against Blender 3.4 Cycles: the glTF reference suite</h1>",
         f"<p>{e(info['date'])} on {e(info['machine'])}. Each scene is the same glTF file "
@@ -109,12 +131,14 @@ def write_html(path, info, rows):
         "Cycles' time is its render time from regenerate.sh (on the threads noted); "
         "Lucent's is the wall time of the whole process here. Images are tone-mapped linear "
         "to sRGB, clipped at 1.</p>",
-        "<table><tr><th>scene</th><th>Cycles</th><th>Lucent (suite spp)</th><th>heatmap "
-        "(white = 16/255)</th><th>Lucent at equal samples</th><th>figures</th></tr>",
+        "<table><tr><th>scene</th><th>Cycles (glTF BRDF)</th><th>Lucent (suite spp)</th>"
+        "<th>heatmap (white = 16/255)</th><th>Lucent at equal samples</th><th>figures "
+        "(against Cycles, glTF BRDF)</th><th>Lucent against Cycles' Principled BSDF "
+        "(refs/principled, for the record)</th></tr>",
     ]
     for r in rows:
         if r["status"] == "error" and "cycles" not in r:
-            parts.append(f"<tr class='error'><td>{e(r['scene'])}</td><td colspan=5><pre>"
+            parts.append(f"<tr class='error'><td>{e(r['scene'])}</td><td colspan=6><pre>"
                          f"{e(r['message'])}</pre></td></tr>")
             continue
         cyc, luc, eq = r["cycles"], r["lucent"], r.get("lucent_equal")
@@ -130,7 +154,8 @@ def write_html(path, info, rows):
                    f"<u>Lucent, equal samples</u>: {lucent_figures(eq)}")
         parts.append(f"<tr class='{r['status']}'><td>{e(r['scene'])}</td><td>{img(cyc)}</td>"
                      f"<td>{img(luc)}</td><td>{heat}</td><td>{img(eq)}</td>"
-                     f"<td>{figures}</td></tr>")
+                     f"<td>{figures}</td><td>{principled_figures(luc)}<br><br>"
+                     f"{principled_figures(eq)}</td></tr>")
     parts.append("</table><p>Where Principled BSDF and glTF differ, and the tolerance: "
                  "reference/cycles/README.md.</p>")
     with open(path, "w") as f:
@@ -172,7 +197,7 @@ def main():
         luc = r.get("lucent", {})
         print(f"{r['scene']}: {r['status']} relative L1 {luc.get('relative_l1')}")
     print(f"report: {os.path.join(out, 'index.html')}")
-    return 0 if all(r["status"] == "pass" for r in rows) else 1
+    return 0 if all(r["status"] in ("pass", "known") for r in rows) else 1
 
 
 if __name__ == "__main__":
