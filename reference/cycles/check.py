@@ -242,7 +242,8 @@ def selftest(args):
         r = subprocess.run([blender, "-b", "--factory-startup", "--python",
                             os.path.join(HERE, "render_cycles.py"), "--",
                             os.path.join(HERE, "scenes", name + ".glb"), other,
-                            "--spp", str(spp), "--seed", "1", "--brdf", "gltf"], capture_output=True, text=True)
+                            "--spp", str(spp), "--seed", "1", "--brdf", "gltf"],
+                           capture_output=True, text=True)
         seconds = time.time() - t0
         if r.returncode != 0 or not os.path.exists(other):
             raise CheckError(f"render_cycles.py failed on {name}:\n{r.stdout[-2000:]}")

@@ -218,14 +218,16 @@ def main():
     cpu1 = resource.getrusage(resource.RUSAGE_SELF)
     cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
     load = os.getloadavg()[0]
-    print(f"render_cycles.py: {name} ({args.brdf} BRDF) {spp} spp seed {args.seed} on {args.threads} threads: "
+    print(f"render_cycles.py: {name} ({args.brdf} BRDF) {spp} spp seed {args.seed} "
+          f"on {args.threads} threads: "
           f"{seconds:.1f} s ({cpu:.1f} s CPU, load {load:.1f}) -> {out}")
     if args.times:
         times = {}
         if os.path.exists(args.times):
             with open(args.times) as f:
                 times = json.load(f)
-        times[name] = {"brdf": args.brdf, "spp": spp, "seconds": round(seconds, 2), "cpu_seconds": round(cpu, 2),
+        times[name] = {"brdf": args.brdf, "spp": spp, "seconds": round(seconds, 2),
+                       "cpu_seconds": round(cpu, 2),
                        "load_average": round(load, 2), "seed": args.seed,
                        "threads": args.threads, "blender": bpy.app.version_string,
                        "width": entry["width"], "height": entry["height"]}
