@@ -52,7 +52,7 @@ CI_SPP = 64
 # against the glTF-BRDF reference plus a margin, max(1.5 x, + 0.02), never
 # above 0.06. See README.md, "The statistic and the tolerance".
 TOLERANCE = {
-    "area": 0.036,      # measured 0.0160
+    "area": 0.035,      # measured 0.0145
     "cornell": 0.046,   # measured 0.0255
     "glass": 0.024,     # measured 0.0039
     "spheres": 0.033,   # measured 0.0129
