@@ -100,13 +100,17 @@ Color PathIntegrator::direct(const Vertex& v, PixelSequence& seq, RayCounters& c
   Color f = v.bsdf->eval(v.wo, wi) * std::fabs(wi.z);
   if (!(max_component(f) > 0.0)) return Color(0.0);
   Vec3 origin = offset_origin(*v.sp, ls.wi, v.ray_origin);
-  // The shadow ray ends short of the light's surface by a relative margin
-  // (the origin's offset can be larger than any fixed fraction near 0).
-  double remaining = std::isfinite(ls.distance)
-                         ? glm::dot(v.point + ls.wi * ls.distance - origin, ls.wi) * (1.0 - 1e-4)
-                         : kInfinity;
-  if (!(remaining > 0.0)) return Color(0.0);
-  if (!visible(origin, ls.wi, remaining, c)) return Color(0.0);
+  if (std::isfinite(ls.distance)) {
+    // Aim the shadow ray from the offset origin at the sampled point itself
+    // and stop a relative margin short of it: the offset moves the origin
+    // off the surface, and at grazing angles a ray kept parallel to wi would
+    // meet the light's surface well before the sampled distance.
+    Vec3 to = v.point + ls.wi * ls.distance - origin;
+    double len = glm::length(to);
+    if (!(len > 0.0) || !visible(origin, to / len, len * (1.0 - 1e-4), c)) return Color(0.0);
+  } else if (!visible(origin, ls.wi, kInfinity, c)) {
+    return Color(0.0);
+  }
   double w = ls.delta ? 1.0 : power_heuristic(ls.pdf, v.bsdf->pdf(v.wo, wi));
   return f * ls.radiance * (w / ls.pdf);
 }

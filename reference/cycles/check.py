@@ -53,7 +53,7 @@ CI_SPP = 64
 # above 0.06. See README.md, "The statistic and the tolerance".
 TOLERANCE = {
     "area": 0.035,      # measured 0.0145
-    "cornell": 0.046,   # measured 0.0255
+    "cornell": 0.040,   # measured 0.0196 (0.0255 before the grazing shadow-ray fix)
     "glass": 0.024,     # measured 0.0039
     "spheres": 0.033,   # measured 0.0129
     "textured": 0.032,  # measured 0.0120

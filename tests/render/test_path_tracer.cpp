@@ -214,6 +214,51 @@ TEST(PathTracer, EmissiveQuadIrradianceByQuadrature) {
   EXPECT_NEAR(mean_channel(f, 1), 0.8 / kPi * irradiance, 0.01 * 0.8 / kPi * irradiance);
 }
 
+// The same at grazing angles: a ceiling point 2 cm above a double-sided
+// lamp and beside it sees the lamp's back face edge-on (the Cornell box's
+// ceiling). Shadow rays from the offset origin must still reach the sampled
+// point; kept parallel to the light direction they hit the lamp's plane early.
+TEST(PathTracer, GrazingEmitterLightsTheCeilingBesideIt) {
+  SceneDesc d;
+  int ceiling = add_pbr(d, lambert(0.8));
+  auto glow = std::make_shared<PbrMaterialDesc>(*lambert(0.0));
+  glow->emissive = Color(1.0);
+  glow->emissive_strength = 5.0;
+  int lamp = add_pbr(d, glow);
+  const double a = 0.25, hc = 2.0, hl = 1.98, px = 0.3;
+  MeshDesc plane, quad;
+  plane.positions = {{-1, hc, -1}, {1, hc, -1}, {1, hc, 1}, {-1, hc, 1}};
+  plane.indices = {0, 1, 2, 0, 2, 3};
+  quad.positions = {{-a, hl, -a}, {a, hl, -a}, {a, hl, a}, {-a, hl, a}};
+  quad.indices = {0, 1, 2, 0, 2, 3};
+  d.meshes = {plane, quad};
+  for (int i = 0; i < 2; ++i) {
+    ObjectDesc o;
+    o.shape = MeshRefDesc{i};
+    o.material = i == 0 ? ceiling : lamp;
+    d.objects.push_back(o);
+  }
+  d.camera.kind = CameraDesc::Kind::Orthographic;  // looking up at (px, hc, 0)
+  d.camera.location = Vec3(px, 1.0, 0);
+  d.camera.direction = Vec3(0, 1, 0);
+  d.camera.right = Vec3(0.001, 0, 0);
+  d.camera.up = Vec3(0, 0, 0.001);
+  double irradiance = 0.0;
+  const int n = 800;
+  const double cell = 2.0 * a / n, h = hc - hl;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      double x = -a + (i + 0.5) * cell - px, z = -a + (j + 0.5) * cell;
+      double d2 = x * x + z * z + h * h;
+      irradiance += 5.0 * (h * h / d2) / d2 * cell * cell;
+    }
+  RenderSettings s = path_settings(2, 2, 8192);
+  s.path.max_bounces = 1;
+  Film f = render_scene(d, s);
+  double expected = 0.8 / kPi * irradiance;
+  EXPECT_NEAR(mean_channel(f, 1), expected, 0.03 * expected);
+}
+
 TEST(PathTracer, RepeatsAndProgressiveEqualsOnePass) {
   SceneDesc d;
   d.objects.push_back(sphere(1.0, add_pbr(d, lambert(0.7))));
