@@ -17,9 +17,11 @@ import os
 import sys
 import tempfile
 
-import bmesh
 import bpy
 import mathutils
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from bpy_repeatable import canonical_face_order  # noqa: E402
 
 # Blender takes its Python prefix from the first python3 on PATH; under pyenv
 # that one lacks the Debian numpy the glTF add-on needs, so fall back to it.
@@ -44,20 +46,6 @@ def reset():
     sc.render.resolution_y = HEIGHT
     sc.render.resolution_percentage = 100
     return sc
-
-
-def canonical_face_order(me):
-    """Sort faces by their sorted vertex indices, for repeatable exports."""
-    bm = bmesh.new()
-    bm.from_mesh(me)
-    bm.verts.index_update()
-    bm.faces.index_update()
-    order = sorted(bm.faces, key=lambda f: tuple(sorted(v.index for v in f.verts)))
-    rank = {f.index: i for i, f in enumerate(order)}
-    bm.faces.sort(key=lambda f: rank[f.index])
-    bm.to_mesh(me)
-    bm.free()
-    me.update()
 
 
 def add(op, name, loc=(0, 0, 0), rot=(0, 0, 0), scale=(1, 1, 1), smooth=False, **kw):

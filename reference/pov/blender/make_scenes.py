@@ -14,9 +14,11 @@ import os
 import sys
 
 import addon_utils
-import bmesh
 import bpy
 import mathutils
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+from bpy_repeatable import canonical_face_order  # noqa: E402
 
 addon_utils.enable("render_povray", default_set=True)
 from render_povray import render  # noqa: E402
@@ -70,25 +72,6 @@ def assign(ob, *mats):
     for m in mats:
         ob.data.materials.append(m)
     return ob
-
-
-def canonical_face_order(me):
-    """Sort faces by their vertex indices.
-
-    Blender 3.4 builds some primitives (e.g. the UV sphere) with threaded
-    code whose face order varies between runs; the exporter writes faces in
-    mesh order, so sort them to make the .pov output reproducible.
-    """
-    bm = bmesh.new()
-    bm.from_mesh(me)
-    bm.verts.index_update()
-    bm.faces.index_update()
-    order = sorted(bm.faces, key=lambda f: tuple(sorted(v.index for v in f.verts)))
-    rank = {f.index: i for i, f in enumerate(order)}
-    bm.faces.sort(key=lambda f: rank[f.index])
-    bm.to_mesh(me)
-    bm.free()
-    me.update()
 
 
 def add(op, name, loc=(0, 0, 0), rot=(0, 0, 0), scale=(1, 1, 1), **kw):
