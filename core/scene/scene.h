@@ -98,11 +98,10 @@ class Scene {
   const std::vector<EmissiveTriangle>& emitters() const { return emitters_; }
   // Index into emitters() of a mesh triangle, or -1 when it does not emit.
   int emitter_index(int instance, uint32_t triangle) const;
-  const std::vector<ImageDesc>& images() const { return images_; }
   // The sampling-ready texture of image `image` (sRGB-decoded or linear), or
   // null when no material uses it that way.
   const ImageTexture* texture(int image, bool srgb) const {
-    if (image < 0 || size_t(image) >= images_.size()) return nullptr;
+    if (image < 0 || size_t(image) >= srgb_textures_.size()) return nullptr;
     int t = (srgb ? srgb_textures_ : linear_textures_)[size_t(image)];
     return t < 0 ? nullptr : &textures_[size_t(t)];
   }
@@ -145,7 +144,7 @@ class Scene {
   std::unique_ptr<Environment> environment_;
   std::vector<EmissiveTriangle> emitters_;
   std::vector<int> emitter_lookup_;  // per instance with emitters: triangle -> emitter or -1
-  std::vector<ImageDesc> images_;
+  ImageDesc environment_image_;  // the environment's map (Environment points into it)
   std::vector<ImageTexture> textures_;
   std::vector<int> srgb_textures_, linear_textures_;  // per image: index into textures_ or -1
   Vec3 bounds_center_{0.0};

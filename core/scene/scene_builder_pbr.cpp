@@ -60,18 +60,20 @@ void build_physical_side(const SceneDesc& desc, Scene& s) {
         im.pixels.size() != size_t(im.width) * size_t(im.height) * size_t(im.channels))
       throw Error(im.loc, "image '" + im.name + "': its size and pixel data do not agree");
   }
-  s.images_ = desc.images;
-  s.srgb_textures_.assign(s.images_.size(), -1);
-  s.linear_textures_.assign(s.images_.size(), -1);
+  // Textures are built straight from the description's images (only the
+  // environment keeps its ImageDesc), so a model's big images are held once
+  // as description and once ready for sampling, not three times.
+  s.srgb_textures_.assign(desc.images.size(), -1);
+  s.linear_textures_.assign(desc.images.size(), -1);
   auto use = [&](const TextureRef& ref, bool srgb, const SourceLoc& loc) {
     if (!ref.present()) return;
-    if (size_t(ref.image) >= s.images_.size())
+    if (size_t(ref.image) >= desc.images.size())
       throw Error(loc, "texture refers to image " + std::to_string(ref.image) + ", but the scene has " +
-                           std::to_string(s.images_.size()));
+                           std::to_string(desc.images.size()));
     int& slot = (srgb ? s.srgb_textures_ : s.linear_textures_)[size_t(ref.image)];
     if (slot >= 0) return;
     slot = int(s.textures_.size());
-    s.textures_.emplace_back(s.images_[size_t(ref.image)], srgb);
+    s.textures_.emplace_back(desc.images[size_t(ref.image)], srgb);
   };
   for (const Material& m : s.materials_) {
     if (!m.pbr) continue;
@@ -93,9 +95,10 @@ void build_physical_side(const SceneDesc& desc, Scene& s) {
       throw Error(e.loc, "environment colour and strength must be finite and not negative");
     const ImageDesc* image = nullptr;
     if (e.image >= 0) {
-      if (size_t(e.image) >= s.images_.size())
+      if (size_t(e.image) >= desc.images.size())
         throw Error(e.loc, "environment image " + std::to_string(e.image) + " out of range");
-      image = &s.images_[size_t(e.image)];
+      s.environment_image_ = desc.images[size_t(e.image)];
+      image = &s.environment_image_;
     }
     s.environment_ = std::make_unique<Environment>(e, image);
   }
