@@ -47,6 +47,7 @@ add_subdirectory(core)
 add_subdirectory(reference)
 add_subdirectory(importers)
 add_subdirectory(apps)
+add_subdirectory(capi)
 
 enable_testing()
 add_subdirectory(tests)

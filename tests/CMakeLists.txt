@@ -99,3 +99,19 @@ foreach(case ${cycles_cases})
                          SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 endforeach()
+
+# The C ABI: tests link liblucent.so itself; the header is compiled as strict
+# C99; the library must export nothing but lucent_* symbols.
+add_library(capi_header_c99 OBJECT capi/header_c99.c)
+set_target_properties(capi_header_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(capi_header_c99 PRIVATE -Wall -Wextra -pedantic-errors)
+target_include_directories(capi_header_c99 PRIVATE ${PROJECT_SOURCE_DIR})
+add_executable(test_capi capi/test_capi.cpp $<TARGET_OBJECTS:capi_header_c99>)
+target_link_libraries(test_capi PRIVATE lucent_capi GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_capi PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(test_capi DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi)
+add_test(NAME capi.exports_only_lucent_symbols
+         COMMAND sh -c "nm -D --defined-only \"$1\" | awk '{print $3}' | grep -v '^lucent_' | grep -v '^LUCENT_0$' | grep . && exit 1 || exit 0"
+                 sh $<TARGET_FILE:lucent_capi>)
+set_tests_properties(capi.exports_only_lucent_symbols PROPERTIES LABELS capi)

@@ -51,6 +51,7 @@ Film render_path(const Scene& scene, const RenderSettings& settings, int threads
         RayCounters counters;
         for (int y = r.rows().begin(); y < r.rows().end(); ++y)
           for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
+            if (cancelled(settings)) return;  // the pass is dropped anyway
             glm::dvec4 acc(0.0);
             for (int s = first; s < first + n; ++s) {
               PixelSequence seq(settings.seed, x, y, uint32_t(s));

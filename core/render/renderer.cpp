@@ -133,6 +133,7 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, block_count, 1), [&](const tbb::blocked_range<int>& r) {
       for (int b = r.begin(); b < r.end(); ++b) {
+        if (settings.cancel && settings.cancel->load(std::memory_order_relaxed)) return;
         const BlockRect& rect = blocks[size_t(b)];
         RayCounters counters;
         SamplerCounts samples;
@@ -176,6 +177,7 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
     st.height = h;
     st.threads = threads;
     st.integrator = "whitted";
+    st.cancelled = settings.cancel && settings.cancel->load();
     st.explanation = choice.features;
     st.explanation.insert(st.explanation.begin(), choice.summary);
   }
