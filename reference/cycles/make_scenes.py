@@ -21,7 +21,7 @@ import bpy
 import mathutils
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from bpy_repeatable import canonical_face_order  # noqa: E402
+from bpy_scene_util import camera, canonical_face_order  # noqa: E402
 
 # Blender takes its Python prefix from the first python3 on PATH; under pyenv
 # that one lacks the Debian numpy the glTF add-on needs, so fall back to it.
@@ -121,18 +121,6 @@ def light(name, kind, loc, energy, rgb=(1, 1, 1), rot=(0, 0, 0), radius=0.0, **a
     ob.location = loc
     ob.rotation_euler = rot
     bpy.context.scene.collection.objects.link(ob)
-    return ob
-
-
-def camera(loc, target, lens=50.0):
-    data = bpy.data.cameras.new("Camera")
-    data.lens = lens
-    ob = bpy.data.objects.new("Camera", data)
-    bpy.context.scene.collection.objects.link(ob)
-    ob.location = loc
-    d = mathutils.Vector(target) - mathutils.Vector(loc)
-    ob.rotation_euler = d.to_track_quat('-Z', 'Y').to_euler()
-    bpy.context.scene.camera = ob
     return ob
 
 

@@ -55,6 +55,32 @@ void add_floor(SceneDesc& d, double albedo) {
   d.objects.push_back(plane);
 }
 
+// A square of half-size `half` in the plane y = `y`, centred on the y axis.
+MeshDesc square(double y, double half) {
+  MeshDesc m;
+  m.positions = {{-half, y, -half}, {half, y, -half}, {half, y, half}, {-half, y, half}};
+  m.indices = {0, 1, 2, 0, 2, 3};
+  return m;
+}
+
+// A black emitter of radiance `strength` (a glTF emissive material).
+int add_glow(SceneDesc& d, double strength) {
+  auto glow = std::make_shared<PbrMaterialDesc>(*lambert(0.0));
+  glow->emissive = Color(1.0);
+  glow->emissive_strength = strength;
+  return add_pbr(d, glow);
+}
+
+// Places each of d.meshes once, mesh i with materials[i].
+void place_meshes(SceneDesc& d, const std::vector<int>& materials) {
+  for (size_t i = 0; i < d.meshes.size(); ++i) {
+    ObjectDesc o;
+    o.shape = MeshRefDesc{int(i)};
+    o.material = materials[i];
+    d.objects.push_back(o);
+  }
+}
+
 RenderSettings path_settings(int w, int h, int spp) {
   RenderSettings s;
   s.integrator = IntegratorKind::Path;
@@ -180,24 +206,9 @@ TEST(PathTracer, SphereLightIrradianceEqualsPointLight) {
 // itself.
 TEST(PathTracer, EmissiveQuadIrradianceByQuadrature) {
   SceneDesc d;
-  int floor = add_pbr(d, lambert(0.8));
-  auto glow = std::make_shared<PbrMaterialDesc>(*lambert(0.0));
-  glow->emissive = Color(1.0);
-  glow->emissive_strength = 5.0;
-  int lamp = add_pbr(d, glow);
   const double a = 0.5, h = 1.0;
-  MeshDesc plane, quad;
-  plane.positions = {{-10, 0, -10}, {10, 0, -10}, {10, 0, 10}, {-10, 0, 10}};
-  plane.indices = {0, 1, 2, 0, 2, 3};
-  quad.positions = {{-a, h, -a}, {a, h, -a}, {a, h, a}, {-a, h, a}};
-  quad.indices = {0, 1, 2, 0, 2, 3};
-  d.meshes = {plane, quad};
-  for (int i = 0; i < 2; ++i) {
-    ObjectDesc o;
-    o.shape = MeshRefDesc{i};
-    o.material = i == 0 ? floor : lamp;
-    d.objects.push_back(o);
-  }
+  d.meshes = {square(0.0, 10.0), square(h, a)};
+  place_meshes(d, {add_pbr(d, lambert(0.8)), add_glow(d, 5.0)});
   look_down(d, 0.5, 0.01);
   double irradiance = 0.0;
   const int n = 400;
@@ -220,24 +231,9 @@ TEST(PathTracer, EmissiveQuadIrradianceByQuadrature) {
 // point; kept parallel to the light direction they hit the lamp's plane early.
 TEST(PathTracer, GrazingEmitterLightsTheCeilingBesideIt) {
   SceneDesc d;
-  int ceiling = add_pbr(d, lambert(0.8));
-  auto glow = std::make_shared<PbrMaterialDesc>(*lambert(0.0));
-  glow->emissive = Color(1.0);
-  glow->emissive_strength = 5.0;
-  int lamp = add_pbr(d, glow);
   const double a = 0.25, hc = 2.0, hl = 1.98, px = 0.3;
-  MeshDesc plane, quad;
-  plane.positions = {{-1, hc, -1}, {1, hc, -1}, {1, hc, 1}, {-1, hc, 1}};
-  plane.indices = {0, 1, 2, 0, 2, 3};
-  quad.positions = {{-a, hl, -a}, {a, hl, -a}, {a, hl, a}, {-a, hl, a}};
-  quad.indices = {0, 1, 2, 0, 2, 3};
-  d.meshes = {plane, quad};
-  for (int i = 0; i < 2; ++i) {
-    ObjectDesc o;
-    o.shape = MeshRefDesc{i};
-    o.material = i == 0 ? ceiling : lamp;
-    d.objects.push_back(o);
-  }
+  d.meshes = {square(hc, 1.0), square(hl, a)};
+  place_meshes(d, {add_pbr(d, lambert(0.8)), add_glow(d, 5.0)});
   d.camera.kind = CameraDesc::Kind::Orthographic;  // looking up at (px, hc, 0)
   d.camera.location = Vec3(px, 1.0, 0);
   d.camera.direction = Vec3(0, 1, 0);

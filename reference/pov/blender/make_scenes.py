@@ -15,10 +15,9 @@ import sys
 
 import addon_utils
 import bpy
-import mathutils
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-from bpy_repeatable import canonical_face_order  # noqa: E402
+from bpy_scene_util import camera, canonical_face_order  # noqa: E402
 
 addon_utils.enable("render_povray", default_set=True)
 from render_povray import render  # noqa: E402
@@ -94,21 +93,6 @@ def light(name, kind, loc, rgb=(1, 1, 1), rot=(0, 0, 0), **attrs):
     ob.location = loc
     ob.rotation_euler = rot
     bpy.context.scene.collection.objects.link(ob)
-    return ob
-
-
-def camera(loc, target, ortho_scale=None, lens=35):
-    data = bpy.data.cameras.new("Camera")
-    data.lens = lens
-    if ortho_scale is not None:
-        data.type = 'ORTHO'
-        data.ortho_scale = ortho_scale
-    ob = bpy.data.objects.new("Camera", data)
-    bpy.context.scene.collection.objects.link(ob)
-    ob.location = loc
-    d = mathutils.Vector(target) - mathutils.Vector(loc)
-    ob.rotation_euler = d.to_track_quat('-Z', 'Y').to_euler()
-    bpy.context.scene.camera = ob
     return ob
 
 
