@@ -1,7 +1,7 @@
 // The C ABI (capi/include/lucent.h) over the C++ core: opaque handles, a
 // per-thread last error, and a guard around every entry point so that no
 // exception crosses the boundary (Embree's C API does the same).
-#include "capi/include/lucent.h"
+#include "capi/capi_internal.h"
 
 #include <atomic>
 #include <cmath>
@@ -17,47 +17,11 @@
 #include "importers/pov/pov_diagnostics.h"
 #include "importers/pov/pov_importer.h"
 
-struct LucentScene {
-  std::shared_ptr<const lucent::SceneDesc> desc;
-};
-
-struct LucentRender {
-  std::shared_ptr<const lucent::SceneDesc> desc;
-  lucent::RenderSettings settings;
-  std::atomic<bool> cancel{false};
-  std::vector<float> pixels;  // RGBA, row 0 at the bottom
-  std::string integrator;
-};
-
 namespace {
 
-thread_local std::string last_error;
-
-LucentStatus fail(LucentStatus status, const std::string& message) {
-  last_error = message;
-  return status;
-}
-
-// Runs `f`, turning every exception into a status and a message; a
-// lucent::Error gives `error_status` (a scene error while loading, a bad
-// argument otherwise), with file:line:column and the source line when known.
-template <class F>
-LucentStatus guarded(LucentStatus error_status, F&& f) {
-  try {
-    last_error.clear();
-    return f();
-  } catch (const lucent::Error& e) {
-    return fail(error_status, e.loc().line > 0 ? lucent::format_pov_diagnostic(e) : std::string(e.what()));
-  } catch (const std::bad_alloc&) {
-    return fail(LUCENT_ERROR_OUT_OF_MEMORY, "out of memory");
-  } catch (const std::exception& e) {
-    return fail(LUCENT_ERROR_INTERNAL, e.what());
-  } catch (...) {
-    return fail(LUCENT_ERROR_INTERNAL, "unknown error");
-  }
-}
-
-bool in(int32_t v, int32_t lo, int32_t hi) { return v >= lo && v <= hi; }
+using lucent::capi::fail;
+using lucent::capi::guarded;
+using lucent::capi::in;
 
 LucentStatus check(const LucentRenderSettings& s) {
   if (s.struct_size < sizeof(LucentRenderSettings))
@@ -81,7 +45,7 @@ extern "C" {
 
 uint32_t lucent_version(void) { return LUCENT_VERSION; }
 
-const char* lucent_last_error(void) { return last_error.c_str(); }
+const char* lucent_last_error(void) { return lucent::capi::last_error().c_str(); }
 
 LucentStatus lucent_render_settings_init(LucentRenderSettings* s) {
   if (!s) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "settings is null");

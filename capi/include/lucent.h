@@ -2,7 +2,9 @@
  * liblucent.so.N (N = LUCENT_VERSION_MAJOR) and call only these functions.
  * Every call returns a status; no C++ exception ever crosses this boundary.
  * Threading: every function may be called from any thread; a scene may be
- * used by several renders at once (it is immutable once loaded); one render
+ * used by several renders at once (a render takes a snapshot when it is
+ * created; later edits of the scene do not reach it, and edits of one scene
+ * must come from one thread at a time); one render
  * handle is used by one thread at a time, except lucent_render_cancel, which
  * any thread may call at any time. Pixels are linear float RGBA, row 0 at the
  * bottom (Blender's order). */
@@ -70,6 +72,31 @@ typedef struct LucentRenderSettings {
  * then: `done` is 0..1; `samples` the samples per pixel finished so far. */
 typedef void (*LucentProgressFn)(void* user, double done, int32_t samples);
 
+/* A physically based (glTF metallic-roughness) material; colours linear. */
+typedef struct LucentPbrMaterial {
+  float base_color[4];   /* rgba */
+  float metallic, roughness;
+  float emission[3];     /* emitted radiance colour */
+  float emission_strength;
+  float transmission, ior;
+  int32_t double_sided;  /* non-zero: both faces render */
+} LucentPbrMaterial;
+
+/* Light kinds of lucent_scene_add_light (Cycles' units: W/sr, W/m^2). */
+typedef enum LucentLightKind {
+  LUCENT_LIGHT_POINT = 0,       /* position, intensity (W/sr), radius */
+  LUCENT_LIGHT_SPOT = 1,        /* also direction, inner/outer cone angles (radians) */
+  LUCENT_LIGHT_DIRECTIONAL = 2  /* direction, intensity (W/m^2), angle (radians) */
+} LucentLightKind;
+
+typedef struct LucentLight {
+  int32_t kind;            /* a LucentLightKind */
+  float position[3];
+  float direction[3];      /* where the light travels */
+  float intensity[3];
+  float radius, angle, inner_cone, outer_cone;
+} LucentLight;
+
 /* The library's version (LUCENT_VERSION of the build); hosts check it first. */
 LUCENT_API uint32_t lucent_version(void);
 /* The message of the calling thread's last failed call ("" if none). */
@@ -81,6 +108,29 @@ LUCENT_API LucentStatus lucent_render_settings_init(LucentRenderSettings* settin
 /* Loads a .pov or .gltf/.glb scene; image_width/height size the default camera. */
 LUCENT_API LucentStatus lucent_scene_load_file(const char* path, int32_t image_width, int32_t image_height,
                                     LucentScene** out_scene);
+/* Creates an empty scene to fill with the calls below (Y up, metres). */
+LUCENT_API LucentStatus lucent_scene_create(LucentScene** out_scene);
+/* Perspective camera at `position` looking along `forward` with `up`, vertical field
+ * of view `yfov` (radians) and aspect width/height. */
+LUCENT_API LucentStatus lucent_scene_set_camera(LucentScene* scene, const float position[3], const float forward[3],
+                                     const float up[3], float yfov, float aspect);
+/* Adds a material; its index (0, 1, ...) goes to *out_index. */
+LUCENT_API LucentStatus lucent_scene_add_material(LucentScene* scene, const LucentPbrMaterial* material,
+                                       int32_t* out_index);
+/* Adds a triangle mesh, copied from the caller's arrays: `vertex_count` positions (xyz),
+ * optional normals (xyz, or null), optional uvs (uv with v = 0 at the image's bottom,
+ * Blender's convention; or null), `triangle_count` * 3 indices, and optional
+ * per-triangle material indices (or null: the instance's material 0). */
+LUCENT_API LucentStatus lucent_scene_add_mesh(LucentScene* scene, const float* positions, const float* normals,
+                                   const float* uvs, size_t vertex_count, const uint32_t* indices,
+                                   const int32_t* materials, size_t triangle_count, int32_t* out_mesh);
+/* Places mesh `mesh` (once stored, placed any number of times) with a column-major
+ * 4x4 object-to-world matrix; needs at least one material (material 0 by default). */
+LUCENT_API LucentStatus lucent_scene_add_instance(LucentScene* scene, int32_t mesh, const float matrix[16]);
+/* Adds a light. */
+LUCENT_API LucentStatus lucent_scene_add_light(LucentScene* scene, const LucentLight* light);
+/* Sets the world: a constant radiance colour times strength. */
+LUCENT_API LucentStatus lucent_scene_set_world(LucentScene* scene, const float color[3], float strength);
 /* Releases a scene (null is allowed); renders still using it keep it alive. */
 LUCENT_API void lucent_scene_release(LucentScene* scene);
 

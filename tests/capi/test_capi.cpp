@@ -154,3 +154,98 @@ TEST(CApi, CancelReturnsWithin100ms) {
 }
 
 }  // namespace
+
+namespace {
+
+// A scene built from arrays: a world of known radiance and an emissive
+// square in front of the camera; pixels give exactly those radiances.
+TEST(CApiScene, BuiltFromArraysRendersKnownRadiance) {
+  LucentScene* scene = nullptr;
+  ASSERT_EQ(lucent_scene_create(&scene), LUCENT_OK);
+  const float pos[3] = {0, 0, 5}, fwd[3] = {0, 0, -1}, up[3] = {0, 1, 0};
+  ASSERT_EQ(lucent_scene_set_camera(scene, pos, fwd, up, 0.5f, 2.0f), LUCENT_OK) << lucent_last_error();
+  const float world[3] = {0.5f, 0.25f, 1.0f};
+  ASSERT_EQ(lucent_scene_set_world(scene, world, 2.0f), LUCENT_OK);
+  LucentPbrMaterial glow = {{0, 0, 0, 1}, 0, 1, {1, 1, 1}, 3.0f, 0, 1.5f, 1};
+  int32_t mat = -1;
+  ASSERT_EQ(lucent_scene_add_material(scene, &glow, &mat), LUCENT_OK);
+  EXPECT_EQ(mat, 0);
+  const float quad[12] = {-0.2f, -0.2f, 0, 0.2f, -0.2f, 0, 0.2f, 0.2f, 0, -0.2f, 0.2f, 0};
+  const uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
+  int32_t mesh = -1;
+  ASSERT_EQ(lucent_scene_add_mesh(scene, quad, nullptr, nullptr, 4, idx, nullptr, 2, &mesh), LUCENT_OK)
+      << lucent_last_error();
+  const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  ASSERT_EQ(lucent_scene_add_instance(scene, mesh, identity), LUCENT_OK) << lucent_last_error();
+
+  LucentRenderSettings s;
+  lucent_render_settings_init(&s);
+  s.width = 40;
+  s.height = 20;
+  s.samples = 4;
+  LucentRender* r = nullptr;
+  ASSERT_EQ(lucent_render_create(scene, &s, &r), LUCENT_OK);
+  // Edits after the render was created do not reach it (copy on write).
+  const float red[3] = {9, 0, 0};
+  ASSERT_EQ(lucent_scene_set_world(scene, red, 1.0f), LUCENT_OK);
+  ASSERT_EQ(lucent_render_run(r, nullptr, nullptr), LUCENT_OK) << lucent_last_error();
+  EXPECT_STREQ(lucent_render_integrator(r), "path");
+  std::vector<float> px(40 * 20 * 4);
+  ASSERT_EQ(lucent_render_read_pixels(r, px.data(), px.size()), LUCENT_OK);
+  const float* corner = &px[0];
+  EXPECT_NEAR(corner[0], 1.0f, 1e-5);
+  EXPECT_NEAR(corner[1], 0.5f, 1e-5);
+  EXPECT_NEAR(corner[2], 2.0f, 1e-5);
+  // The square emits 3 and, as any dielectric, reflects a little of the world
+  // (at most F0 = 0.04 of it, seen head-on).
+  const float* centre = &px[(size_t(10) * 40 + 20) * 4];
+  EXPECT_GE(centre[0], 3.0f);
+  EXPECT_LE(centre[0], 3.0f + 0.04f * 1.0f);
+  EXPECT_GE(centre[2], 3.0f);
+  EXPECT_LE(centre[2], 3.0f + 0.04f * 2.0f);
+  lucent_render_release(r);
+  lucent_scene_release(scene);
+}
+
+TEST(CApiScene, BadArraysAreRefused) {
+  LucentScene* scene = nullptr;
+  ASSERT_EQ(lucent_scene_create(&scene), LUCENT_OK);
+  const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const uint32_t ok[3] = {0, 1, 2}, bad[3] = {0, 1, 3};
+  const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  const float singular[16] = {0};
+  int32_t mesh = -1;
+  EXPECT_EQ(lucent_scene_add_mesh(scene, tri, nullptr, nullptr, 3, bad, nullptr, 1, &mesh),
+            LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(lucent_last_error()).find("3 vertices"), std::string::npos) << lucent_last_error();
+  float nan_tri[9] = {0, 0, 0, 1, 0, 0, 0, NAN, 0};
+  EXPECT_EQ(lucent_scene_add_mesh(scene, nan_tri, nullptr, nullptr, 3, ok, nullptr, 1, &mesh),
+            LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(lucent_scene_add_mesh(scene, tri, nullptr, nullptr, 0, ok, nullptr, 1, &mesh),
+            LUCENT_ERROR_INVALID_ARGUMENT);
+  const int32_t no_such_material[1] = {4};
+  EXPECT_EQ(lucent_scene_add_mesh(scene, tri, nullptr, nullptr, 3, ok, no_such_material, 1, &mesh),
+            LUCENT_ERROR_INVALID_ARGUMENT);
+  ASSERT_EQ(lucent_scene_add_mesh(scene, tri, nullptr, nullptr, 3, ok, nullptr, 1, &mesh), LUCENT_OK);
+  EXPECT_EQ(lucent_scene_add_instance(scene, mesh, identity), LUCENT_ERROR_INVALID_ARGUMENT);  // no material
+  LucentPbrMaterial grey = {{0.5f, 0.5f, 0.5f, 1}, 0, 0.5f, {0, 0, 0}, 0, 0, 1.5f, 1};
+  ASSERT_EQ(lucent_scene_add_material(scene, &grey, nullptr), LUCENT_OK);
+  EXPECT_EQ(lucent_scene_add_instance(scene, 7, identity), LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(lucent_scene_add_instance(scene, mesh, singular), LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(lucent_scene_add_instance(scene, mesh, identity), LUCENT_OK);
+  grey.roughness = INFINITY;
+  EXPECT_EQ(lucent_scene_add_material(scene, &grey, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);
+  LucentLight light = {LUCENT_LIGHT_SPOT, {0, 1, 0}, {0, 0, 0}, {1, 1, 1}, 0, 0, 0.1f, 0.5f};
+  EXPECT_EQ(lucent_scene_add_light(scene, &light), LUCENT_ERROR_INVALID_ARGUMENT);  // zero direction
+  light.direction[1] = -1;
+  EXPECT_EQ(lucent_scene_add_light(scene, &light), LUCENT_OK) << lucent_last_error();
+  light.kind = 9;
+  EXPECT_EQ(lucent_scene_add_light(scene, &light), LUCENT_ERROR_INVALID_ARGUMENT);
+  const float up[3] = {0, 1, 0}, pos[3] = {0, 0, 0};
+  EXPECT_EQ(lucent_scene_set_camera(scene, pos, up, up, 0.5f, 1.0f), LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(lucent_scene_add_mesh(nullptr, tri, nullptr, nullptr, 3, ok, nullptr, 1, &mesh),
+            LUCENT_ERROR_INVALID_ARGUMENT);
+  lucent_scene_release(scene);
+}
+
+}  // namespace
