@@ -68,8 +68,9 @@ typedef struct LucentRenderSettings {
   int32_t progressive;         /* non-zero: passes of 1, 1, 2, 4, ... samples */
 } LucentRenderSettings;
 
-/* Called from the rendering thread after each pass (progressive) or now and
- * then: `done` is 0..1; `samples` the samples per pixel finished so far. */
+/* Called now and then during lucent_render_run, from one of its worker threads
+ * (one call at a time): `done` is 0..1; `samples` the path tracer's samples per
+ * pixel finished so far. */
 typedef void (*LucentProgressFn)(void* user, double done, int32_t samples);
 
 /* A physically based (glTF metallic-roughness) material; colours linear. */
