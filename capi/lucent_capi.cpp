@@ -1,20 +1,14 @@
-// The C ABI (capi/include/lucent.h) over the C++ core: opaque handles, a
-// per-thread last error, and a guard around every entry point so that no
-// exception crosses the boundary (Embree's C API does the same).
+// The C ABI (capi/include/lucent.h) over the C++ core: versions, settings,
+// loading scene files and rendering. Every entry point runs inside
+// capi::guarded, so no exception crosses the boundary (Embree's C API does
+// the same); scene building from arrays is capi_scene.cpp.
 #include "capi/capi_internal.h"
 
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <filesystem>
-#include <memory>
-#include <new>
 #include <string>
 
-#include "core/base/error.h"
-#include "core/render/renderer.h"
 #include "importers/gltf/gltf_importer.h"
-#include "importers/pov/pov_diagnostics.h"
 #include "importers/pov/pov_importer.h"
 
 namespace {

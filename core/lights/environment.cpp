@@ -7,7 +7,6 @@
 namespace lucent {
 
 namespace {
-double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
 
 Color texel(const ImageDesc& im, int x, int y) {
   x = (x % im.width + im.width) % im.width;  // wraps around in u

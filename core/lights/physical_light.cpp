@@ -5,28 +5,16 @@
 #include <cmath>
 
 #include "core/base/error.h"
+#include "core/bsdf/bsdf.h"
 
 namespace lucent {
-
-namespace {
-double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
-
-void any_perpendicular(const Vec3& n, Vec3& a, Vec3& b) {
-  double sign = std::copysign(1.0, n.z);
-  double k = -1.0 / (sign + n.z);
-  double m = n.x * n.y * k;
-  a = Vec3(1.0 + sign * n.x * n.x * k, sign * m, -sign * n.x);
-  b = Vec3(m, sign + n.y * n.y * k, -n.y);
-}
-}  // namespace
 
 Vec3 sample_cone(const Vec3& axis, double cos_max, const Vec2& u) {
   double cos_t = 1.0 - u.x * (1.0 - cos_max);
   double sin_t = std::sqrt(std::max(0.0, 1.0 - cos_t * cos_t));
   double phi = 2.0 * kPi * u.y;
-  Vec3 a, b;
-  any_perpendicular(axis, a, b);
-  return glm::normalize(a * (sin_t * std::cos(phi)) + b * (sin_t * std::sin(phi)) + axis * cos_t);
+  Frame f = Frame::from_normal(axis);
+  return glm::normalize(f.to_world(Vec3(sin_t * std::cos(phi), sin_t * std::sin(phi), cos_t)));
 }
 
 PhysicalLight::PhysicalLight(const PhysicalLightDesc& d) : d_(d) {

@@ -20,6 +20,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 inline double max_component(const Vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
 inline double min_component(const Vec3& v) { return std::min(v.x, std::min(v.y, v.z)); }
 inline double radians(double degrees) { return degrees * (kPi / 180.0); }
+// Rec. 709 luminance of a linear colour (light selection, clamping, importance).
+inline double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
 inline bool is_finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }

@@ -7,10 +7,6 @@
 
 namespace lucent {
 
-namespace {
-double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
-}  // namespace
-
 LightSampler::LightSampler(const Scene& scene) : scene_(scene) {
   std::vector<double> power;
   double radius = scene.bounds_radius();

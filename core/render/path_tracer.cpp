@@ -15,8 +15,6 @@ namespace lucent {
 
 namespace {
 
-double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
-
 double power_heuristic(double a, double b) {
   double a2 = a * a, b2 = b * b;
   return a2 + b2 > 0.0 ? a2 / (a2 + b2) : 0.0;
@@ -61,8 +59,10 @@ struct PathIntegrator::Vertex {
 
 PathIntegrator::PathIntegrator(const Scene& scene, const PathSettings& settings)
     : scene_(scene), s_(settings), lights_(scene) {
-  for (size_t o = 0; o < scene.objects().size(); ++o)
-    transparent_shadows_ = transparent_shadows_ || material_has_cutouts(scene.object_material(int(o)));
+  // Every material counts, per-triangle ones included (a glTF mesh's
+  // primitives each have their own).
+  for (const Material& m : scene.materials())
+    transparent_shadows_ = transparent_shadows_ || material_has_cutouts(m);
 }
 
 bool PathIntegrator::visible(const Vec3& from, const Vec3& wi, double distance,

@@ -111,6 +111,8 @@ class Scene {
   // True when some material is physically based (glTF).
   bool has_pbr() const { return has_pbr_; }
 
+  // Every material (objects' and mesh triangles'; the default one last).
+  const std::vector<Material>& materials() const { return materials_; }
   const Material& object_material(int object) const {
     return materials_[size_t(objects_[size_t(object)].material)];
   }
