@@ -1,12 +1,12 @@
 /* lucent.h: Lucent's C ABI (pure C99). Hosts such as the Blender addon load
  * liblucent.so.N (N = LUCENT_VERSION_MAJOR) and call only these functions.
  * Every call returns a status; no C++ exception ever crosses this boundary.
- * Threading: every function may be called from any thread; a scene may be
- * used by several renders at once (a render takes a snapshot when it is
- * created; later edits of the scene do not reach it, and edits of one scene
- * must come from one thread at a time); one render
- * handle is used by one thread at a time, except lucent_render_cancel, which
- * any thread may call at any time. Pixels are linear float RGBA, row 0 at the
+ * Threading is stated per call below. In short: a scene may be used by
+ * several renders at once (a render takes a snapshot when it is created;
+ * later edits of the scene do not reach it); edits of one scene come from one
+ * thread at a time; one render handle is run by one thread at a time, while
+ * lucent_render_cancel, _poll and _read_pixels may be called from any thread
+ * at any time. Pixels are linear float RGBA, row 0 at the
  * bottom (Blender's order). */
 #ifndef LUCENT_H
 #define LUCENT_H
@@ -27,7 +27,7 @@ extern "C" {
 
 /* The ABI version this header describes; the soname carries the major. */
 #define LUCENT_VERSION_MAJOR 0
-#define LUCENT_VERSION_MINOR 1
+#define LUCENT_VERSION_MINOR 2
 #define LUCENT_VERSION_PATCH 0
 /* The version as one number: major * 10000 + minor * 100 + patch. */
 #define LUCENT_VERSION (LUCENT_VERSION_MAJOR * 10000 + LUCENT_VERSION_MINOR * 100 + LUCENT_VERSION_PATCH)
@@ -50,9 +50,23 @@ typedef enum LucentIntegrator {
   LUCENT_INTEGRATOR_PATH = 2     /* the path tracer */
 } LucentIntegrator;
 
+/* Image passes a render can produce (LucentRenderSettings.passes is a bit mask of 1 << pass). */
+typedef enum LucentPass {
+  LUCENT_PASS_COMBINED = 0, /* 4 floats: linear RGBA (always rendered) */
+  LUCENT_PASS_DEPTH = 1,    /* 1 float: first hit's distance along the camera's forward axis; 1e10 for none */
+  LUCENT_PASS_NORMAL = 2,   /* 3 floats: first hit's world-space shading normal; 0 for none */
+  LUCENT_PASS_ALBEDO = 3    /* 3 floats: first hit's base colour (Cycles' denoising albedo); 0 for none */
+} LucentPass;
+
 /* Opaque handles. */
-typedef struct LucentScene LucentScene;   /* a loaded, immutable scene */
-typedef struct LucentRender LucentRender; /* one render of a scene and its pixels */
+typedef struct LucentDevice LucentDevice; /* the library instance: threads and the error callback */
+typedef struct LucentScene LucentScene;   /* a scene: loaded from a file or built with the verbs below */
+typedef struct LucentRender LucentRender; /* one render of a scene snapshot and its pixels */
+typedef struct LucentExport LucentExport; /* a scene tessellated into triangle meshes (host import) */
+
+/* Called on every failed call that involves the device (its scenes and renders), on the
+ * failing thread, with the status and the same message as lucent_last_error. */
+typedef void (*LucentErrorFn)(void* user, LucentStatus status, const char* message);
 
 /* Render settings; fill with lucent_render_settings_init, then change fields. */
 typedef struct LucentRenderSettings {
@@ -63,9 +77,10 @@ typedef struct LucentRenderSettings {
   int32_t max_bounces;         /* path depth limits (0..1024), Cycles' defaults */
   int32_t max_diffuse, max_glossy, max_transmission, max_transparent;
   double clamp_indirect;       /* 0: off */
-  int32_t threads;             /* 0: all cores */
+  int32_t threads;             /* 0: the device's thread count (0 there: all cores) */
   uint32_t seed;               /* sample seed: a render repeats for a seed */
   int32_t progressive;         /* non-zero: passes of 1, 1, 2, 4, ... samples */
+  uint32_t passes;             /* bit mask of (1 << LucentPass) beyond COMBINED (default 0) */
 } LucentRenderSettings;
 
 /* Called now and then during lucent_render_run, from one of its worker threads
@@ -73,80 +88,274 @@ typedef struct LucentRenderSettings {
  * pixel finished so far. */
 typedef void (*LucentProgressFn)(void* user, double done, int32_t samples);
 
-/* A physically based (glTF metallic-roughness) material; colours linear. */
+/* Called after each finished progressive pass (and once at the end of any render), from a worker
+ * thread, with the combined pixels so far (width * height * 4 floats, row 0 at the bottom), valid
+ * only during the call. */
+typedef void (*LucentPassFn)(void* user, int32_t samples_done, const float* rgba, int32_t width, int32_t height);
+
+/* Camera projections. */
+typedef enum LucentCameraKind {
+  LUCENT_CAMERA_PERSPECTIVE = 0, /* pinhole or thin lens */
+  LUCENT_CAMERA_ORTHOGRAPHIC = 1 /* parallel rays */
+} LucentCameraKind;
+
+/* How the sensor size maps to the image (Blender's sensor_fit). */
+typedef enum LucentSensorFit {
+  LUCENT_SENSOR_FIT_AUTO = 0,       /* sensor_width spans the larger image dimension */
+  LUCENT_SENSOR_FIT_HORIZONTAL = 1, /* sensor_width spans the image width */
+  LUCENT_SENSOR_FIT_VERTICAL = 2    /* sensor_height spans the image height */
+} LucentSensorFit;
+
+/* A camera; fill with lucent_camera_init (a perspective camera at the origin looking down -Z
+ * with a 50 mm lens on a 36 mm sensor, Blender's default), then change fields. */
+typedef struct LucentCamera {
+  uint32_t struct_size;      /* sizeof(LucentCamera), set by init */
+  int32_t kind;              /* a LucentCameraKind */
+  float position[3];         /* world position */
+  float forward[3];          /* viewing direction (need not be unit) */
+  float up[3];               /* roughly up; must not be parallel to forward */
+  float aspect;              /* image width / height (> 0) */
+  float yfov;                /* perspective: vertical field of view in radians; 0: use the lens below */
+  float focal_length;        /* perspective, when yfov is 0: lens focal length (mm) */
+  float sensor_width, sensor_height; /* sensor size (mm) */
+  int32_t sensor_fit;        /* a LucentSensorFit */
+  float ortho_scale;         /* orthographic: view size across the fitted dimension (world units) */
+  float shift_x, shift_y;    /* lens shift in units of the larger image dimension (Blender's) */
+  float clip_start, clip_end; /* only surfaces at these distances along the ray are seen */
+  float aperture_radius;     /* thin lens radius in world units (0: pinhole, everything sharp) */
+  float focus_distance;      /* distance to the plane in focus (> 0 when aperture_radius > 0) */
+} LucentCamera;
+
+/* Alpha modes of a material (glTF's). */
+typedef enum LucentAlphaMode {
+  LUCENT_ALPHA_OPAQUE = 0, /* alpha ignored */
+  LUCENT_ALPHA_MASK = 1,   /* alpha < alpha_cutoff is a hole */
+  LUCENT_ALPHA_BLEND = 2   /* alpha is the coverage */
+} LucentAlphaMode;
+
+/* A physically based (glTF metallic-roughness) material; colours linear. Fill with
+ * lucent_pbr_material_init, then change fields. A texture field is a texture index from
+ * lucent_scene_add_texture_*, or -1 for none; a texture replaces (Blender) rather than
+ * multiplies the constant, except base colour, which it multiplies. */
 typedef struct LucentPbrMaterial {
+  uint32_t struct_size;  /* sizeof(LucentPbrMaterial), set by init */
   float base_color[4];   /* rgba */
   float metallic, roughness;
   float emission[3];     /* emitted radiance colour */
   float emission_strength;
   float transmission, ior;
-  int32_t double_sided;  /* non-zero: both faces render */
+  int32_t double_sided;  /* non-zero: both faces render (Blender: always) */
+  int32_t alpha_mode;    /* a LucentAlphaMode */
+  float alpha_cutoff;    /* LUCENT_ALPHA_MASK threshold */
+  float specular;        /* dielectric specular scale: 1 = F0 of 0.04 at ior 1.5 (Principled 0.5) */
+  int32_t base_color_texture;  /* rgba, sRGB-encoded unless the texture is linear */
+  int32_t metallic_texture;    /* first channel */
+  int32_t roughness_texture;   /* first channel */
+  int32_t normal_texture;      /* tangent-space normal map (linear) */
+  float normal_strength;       /* normal map strength (1) */
+  int32_t emission_texture;    /* rgb, multiplies emission */
+  int32_t alpha_texture;       /* first channel (or the base colour texture's alpha when equal) */
 } LucentPbrMaterial;
 
-/* Light kinds of lucent_scene_add_light (Cycles' units: W/sr, W/m^2). */
+/* A POV-Ray finish material (Whitted); colours linear. Fill with lucent_pov_material_init. */
+typedef struct LucentPovMaterial {
+  uint32_t struct_size;       /* sizeof(LucentPovMaterial), set by init */
+  float color[3];             /* pigment rgb */
+  float filter, transmit;     /* pigment filter and transmit */
+  float ambient, diffuse, brilliance;
+  float phong, phong_size, specular, roughness;
+  float reflection;           /* reflection amount */
+  int32_t metallic;           /* non-zero: highlights and reflection take the pigment's colour */
+  float ior;                  /* interior ior (1: none) */
+} LucentPovMaterial;
+
+/* Light kinds of lucent_scene_add_light (Cycles' units: W/sr, W/m^2, W/(m^2 sr)). */
 typedef enum LucentLightKind {
   LUCENT_LIGHT_POINT = 0,       /* position, intensity (W/sr), radius */
   LUCENT_LIGHT_SPOT = 1,        /* also direction, inner/outer cone angles (radians) */
-  LUCENT_LIGHT_DIRECTIONAL = 2  /* direction, intensity (W/m^2), angle (radians) */
+  LUCENT_LIGHT_DIRECTIONAL = 2, /* direction, intensity (W/m^2), angle (radians) */
+  LUCENT_LIGHT_RECTANGLE = 3,   /* position (centre), direction (emitting side), axis_u, size, radiance */
+  LUCENT_LIGHT_DISK = 4         /* as RECTANGLE; size holds the two diameters (an ellipse) */
 } LucentLightKind;
 
+/* A light; intensity is W/sr (point, spot), W/m^2 (directional) or the emitted radiance in
+ * W/(m^2 sr) (rectangle, disk: one-sided, emitting along direction). */
 typedef struct LucentLight {
   int32_t kind;            /* a LucentLightKind */
   float position[3];
   float direction[3];      /* where the light travels */
   float intensity[3];
   float radius, angle, inner_cone, outer_cone;
+  float axis_u[3];         /* rectangle, disk: the direction of size[0] (perpendicular to direction) */
+  float size[2];           /* rectangle, disk: extent along axis_u and along direction x axis_u */
 } LucentLight;
 
-/* The library's version (LUCENT_VERSION of the build); hosts check it first. */
+/* A triangle mesh's arrays, copied by lucent_scene_add_mesh / update_mesh. Per-vertex data is
+ * indexed by `indices`; per-corner data has 3 entries per triangle in triangle order; per-loop
+ * data is indexed by `loop_indices` (Blender's loop_triangles.loops). */
+typedef enum LucentDomain {
+  LUCENT_DOMAIN_VERTEX = 0, /* one entry per position */
+  LUCENT_DOMAIN_CORNER = 1, /* three entries per triangle */
+  LUCENT_DOMAIN_LOOP = 2    /* loop_count entries, read through loop_indices */
+} LucentDomain;
+
+typedef struct LucentMeshData {
+  uint32_t struct_size;          /* sizeof(LucentMeshData) */
+  const float* positions;        /* vertex_count * 3 */
+  size_t vertex_count;
+  const uint32_t* indices;       /* triangle_count * 3, into positions */
+  size_t triangle_count;
+  const int32_t* materials;      /* triangle_count scene material indices, or null: material 0 */
+  const uint32_t* loop_indices;  /* triangle_count * 3 indices < loop_count, for LOOP-domain data */
+  size_t loop_count;
+  const float* normals;          /* xyz (or null) */
+  int32_t normals_domain;        /* a LucentDomain */
+  const float* uvs;              /* uv, v = 0 at the image's bottom (Blender's) (or null) */
+  int32_t uvs_domain;
+  const float* tangents;         /* xyzw, w = bitangent sign (or null: generated for normal maps) */
+  int32_t tangents_domain;
+  const float* colors;           /* linear rgba (or null) */
+  int32_t colors_domain;
+} LucentMeshData;
+
+/* One tessellated object of a LucentExport; its arrays belong to the export. */
+typedef struct LucentExportObject {
+  const char* name;              /* the scene's name for it ("" if none) */
+  const float* positions;        /* vertex_count * 3, world space (Y up) */
+  const float* normals;          /* vertex_count * 3 */
+  size_t vertex_count;
+  const uint32_t* indices;       /* triangle_count * 3 */
+  size_t triangle_count;
+  LucentPbrMaterial material;    /* the nearest physically based material (textures -1) */
+  int32_t exact;                 /* 0: the shape or material was approximated (see the warnings) */
+} LucentExportObject;
+
+/* The library's version (LUCENT_VERSION of the build); hosts check it first. Any thread. */
 LUCENT_API uint32_t lucent_version(void);
-/* The message of the calling thread's last failed call ("" if none). */
+/* The message of the calling thread's last failed call ("" if none). Any thread. */
 LUCENT_API const char* lucent_last_error(void);
 
-/* Fills `settings` with the defaults (320x240, 64 samples, auto). */
-LUCENT_API LucentStatus lucent_render_settings_init(LucentRenderSettings* settings);
+/* Creates a device; `threads` 0 uses every core. Any thread. */
+LUCENT_API LucentStatus lucent_device_create(int32_t threads, LucentDevice** out_device);
+/* Sets (or clears with null) the device's error callback. Not while the device is in use elsewhere. */
+LUCENT_API LucentStatus lucent_device_set_error_callback(LucentDevice* device, LucentErrorFn fn, void* user);
+/* Releases a device (null is allowed); its scenes and renders keep it alive. */
+LUCENT_API void lucent_device_release(LucentDevice* device);
 
-/* Loads a .pov or .gltf/.glb scene; image_width/height size the default camera. */
-LUCENT_API LucentStatus lucent_scene_load_file(const char* path, int32_t image_width, int32_t image_height,
-                                    LucentScene** out_scene);
-/* Creates an empty scene to fill with the calls below (Y up, metres). */
-LUCENT_API LucentStatus lucent_scene_create(LucentScene** out_scene);
-/* Perspective camera at `position` looking along `forward` with `up`, vertical field
- * of view `yfov` (radians) and aspect width/height. */
-LUCENT_API LucentStatus lucent_scene_set_camera(LucentScene* scene, const float position[3], const float forward[3],
-                                     const float up[3], float yfov, float aspect);
-/* Adds a material; its index (0, 1, ...) goes to *out_index. */
+/* Fills `settings` with the defaults (320x240, 64 samples, auto). Any thread. */
+LUCENT_API LucentStatus lucent_render_settings_init(LucentRenderSettings* settings);
+/* Fills `camera` with the defaults (see LucentCamera). Any thread. */
+LUCENT_API LucentStatus lucent_camera_init(LucentCamera* camera);
+/* Fills `material` with the defaults (white dielectric, roughness 0.5, no textures). Any thread. */
+LUCENT_API LucentStatus lucent_pbr_material_init(LucentPbrMaterial* material);
+/* Fills `material` with POV-Ray's default finish (white, ambient 0.1, diffuse 0.6). Any thread. */
+LUCENT_API LucentStatus lucent_pov_material_init(LucentPovMaterial* material);
+
+/* Loads a .pov or .gltf/.glb scene; image_width/height size the default camera; device may be
+ * null. Any thread. */
+LUCENT_API LucentStatus lucent_scene_load_file(LucentDevice* device, const char* path, int32_t image_width,
+                                               int32_t image_height, LucentScene** out_scene);
+/* Creates an empty scene to fill with the calls below (Y up, metres); device may be null. */
+LUCENT_API LucentStatus lucent_scene_create(LucentDevice* device, LucentScene** out_scene);
+
+/* The scene edits below may be called from one thread at a time per scene; renders created
+ * earlier keep their snapshot. Indices returned are stable until removed. */
+
+/* Sets the camera. */
+LUCENT_API LucentStatus lucent_scene_set_camera(LucentScene* scene, const LucentCamera* camera);
+/* Adds an image texture from a file OIIO reads; `linear` non-zero: the values are linear data
+ * even in a colour slot. Its index goes to *out_texture. */
+LUCENT_API LucentStatus lucent_scene_add_texture_file(LucentScene* scene, const char* path, int32_t linear,
+                                                      int32_t* out_texture);
+/* Adds an image texture from width * height * channels floats (1..4 channels), row 0 at the
+ * bottom (Blender's image.pixels), values as stored (sRGB-encoded for colour unless `linear`). */
+LUCENT_API LucentStatus lucent_scene_add_texture_pixels(LucentScene* scene, const float* pixels, int32_t width,
+                                                        int32_t height, int32_t channels, int32_t linear,
+                                                        int32_t* out_texture);
+/* Adds a physically based material; its index goes to *out_index. */
 LUCENT_API LucentStatus lucent_scene_add_material(LucentScene* scene, const LucentPbrMaterial* material,
-                                       int32_t* out_index);
-/* Adds a triangle mesh, copied from the caller's arrays: `vertex_count` positions (xyz),
- * optional normals (xyz, or null), optional uvs (uv with v = 0 at the image's bottom,
- * Blender's convention; or null), `triangle_count` * 3 indices, and optional
- * per-triangle material indices (or null: the instance's material 0). */
-LUCENT_API LucentStatus lucent_scene_add_mesh(LucentScene* scene, const float* positions, const float* normals,
-                                   const float* uvs, size_t vertex_count, const uint32_t* indices,
-                                   const int32_t* materials, size_t triangle_count, int32_t* out_mesh);
-/* Places mesh `mesh` (once stored, placed any number of times) with a column-major
- * 4x4 object-to-world matrix; needs at least one material (material 0 by default). */
-LUCENT_API LucentStatus lucent_scene_add_instance(LucentScene* scene, int32_t mesh, const float matrix[16]);
-/* Adds a light. */
-LUCENT_API LucentStatus lucent_scene_add_light(LucentScene* scene, const LucentLight* light);
+                                                  int32_t* out_index);
+/* Adds a POV-Ray finish material (rendered by Whitted); its index goes to *out_index. */
+LUCENT_API LucentStatus lucent_scene_add_pov_material(LucentScene* scene, const LucentPovMaterial* material,
+                                                      int32_t* out_index);
+/* Replaces material `index` (either kind) by a physically based one. */
+LUCENT_API LucentStatus lucent_scene_update_material(LucentScene* scene, int32_t index,
+                                                     const LucentPbrMaterial* material);
+/* Adds a triangle mesh copied from `data`; its index goes to *out_mesh. */
+LUCENT_API LucentStatus lucent_scene_add_mesh(LucentScene* scene, const LucentMeshData* data, int32_t* out_mesh);
+/* Replaces mesh `mesh`'s data; its instances stay. */
+LUCENT_API LucentStatus lucent_scene_update_mesh(LucentScene* scene, int32_t mesh, const LucentMeshData* data);
+/* Removes mesh `mesh` and every instance of it. */
+LUCENT_API LucentStatus lucent_scene_remove_mesh(LucentScene* scene, int32_t mesh);
+/* Places mesh `mesh` (stored once, placed any number of times) with a column-major 4x4
+ * object-to-world matrix; needs at least one material. Its index goes to *out_instance. */
+LUCENT_API LucentStatus lucent_scene_add_instance(LucentScene* scene, int32_t mesh, const float matrix[16],
+                                                  int32_t* out_instance);
+/* Moves instance `instance`. */
+LUCENT_API LucentStatus lucent_scene_set_instance_matrix(LucentScene* scene, int32_t instance,
+                                                         const float matrix[16]);
+/* Removes instance `instance`. */
+LUCENT_API LucentStatus lucent_scene_remove_instance(LucentScene* scene, int32_t instance);
+/* Adds a light; its index goes to *out_light (may be null). */
+LUCENT_API LucentStatus lucent_scene_add_light(LucentScene* scene, const LucentLight* light, int32_t* out_light);
+/* Replaces light `index`. */
+LUCENT_API LucentStatus lucent_scene_update_light(LucentScene* scene, int32_t index, const LucentLight* light);
+/* Removes light `index`. */
+LUCENT_API LucentStatus lucent_scene_remove_light(LucentScene* scene, int32_t index);
 /* Sets the world: a constant radiance colour times strength. */
 LUCENT_API LucentStatus lucent_scene_set_world(LucentScene* scene, const float color[3], float strength);
-/* Releases a scene (null is allowed); renders still using it keep it alive. */
+/* Sets the world to an equirectangular texture (Blender's Environment Texture mapping, seen in
+ * Y-up world space) times strength; `rotation` is a row-major 3x3 world-to-map matrix or null. */
+LUCENT_API LucentStatus lucent_scene_set_world_texture(LucentScene* scene, int32_t texture, float strength,
+                                                       const float rotation[9]);
+/* Releases a scene (null is allowed); renders still using it keep their snapshot. */
 LUCENT_API void lucent_scene_release(LucentScene* scene);
 
-/* Creates a render of `scene` with `settings` (copied). */
+/* Tessellates a loaded scene's shapes into triangle meshes with the nearest physically based
+ * materials (for a host's importer); `detail` >= 1 scales the tessellation (1: default). */
+LUCENT_API LucentStatus lucent_scene_export(const LucentScene* scene, int32_t detail, LucentExport** out_export);
+/* The number of objects in an export. */
+LUCENT_API LucentStatus lucent_export_object_count(const LucentExport* exp, int32_t* out_count);
+/* Object `index` of an export (its pointers live as long as the export). */
+LUCENT_API LucentStatus lucent_export_object(const LucentExport* exp, int32_t index, LucentExportObject* out_object);
+/* The number of warnings (what could not be mapped exactly). */
+LUCENT_API LucentStatus lucent_export_warning_count(const LucentExport* exp, int32_t* out_count);
+/* Warning `index` (it lives as long as the export). */
+LUCENT_API const char* lucent_export_warning(const LucentExport* exp, int32_t index);
+/* The scene's camera, as a LucentCamera for the export's aspect. */
+LUCENT_API LucentStatus lucent_export_camera(const LucentExport* exp, LucentCamera* out_camera);
+/* The number of lights in an export (POV-Ray lights converted to physical ones). */
+LUCENT_API LucentStatus lucent_export_light_count(const LucentExport* exp, int32_t* out_count);
+/* Light `index` of an export. */
+LUCENT_API LucentStatus lucent_export_light(const LucentExport* exp, int32_t index, LucentLight* out_light);
+/* Releases an export (null is allowed). */
+LUCENT_API void lucent_export_release(LucentExport* exp);
+
+/* Creates a render of a snapshot of `scene` with `settings` (copied). Any thread. */
 LUCENT_API LucentStatus lucent_render_create(const LucentScene* scene, const LucentRenderSettings* settings,
-                                  LucentRender** out_render);
+                                             LucentRender** out_render);
+/* Sets the callback run after each pass (null clears it); before lucent_render_run. */
+LUCENT_API LucentStatus lucent_render_set_pass_callback(LucentRender* render, LucentPassFn fn, void* user);
 /* Renders (blocking); `progress` may be null. LUCENT_ERROR_CANCELLED after a cancel. */
 LUCENT_API LucentStatus lucent_render_run(LucentRender* render, LucentProgressFn progress, void* user);
-/* Asks a running (or the next) run to stop; it returns within about 100 ms. */
+/* Asks a running (or the next) run to stop; it returns within about 100 ms. Any thread, any time. */
 LUCENT_API LucentStatus lucent_render_cancel(LucentRender* render);
-/* Copies the pixels (width * height * 4 floats, RGBA, row 0 at the bottom). */
+/* Polls a render from any thread, even while it runs: the fraction done (0..1), the samples per
+ * pixel finished and whether run is in progress (any pointer may be null). */
+LUCENT_API LucentStatus lucent_render_poll(const LucentRender* render, double* out_done, int32_t* out_samples,
+                                           int32_t* out_running);
+/* Copies the combined pixels (width * height * 4 floats, RGBA, row 0 at the bottom). Any thread,
+ * even during a run: it gives the last finished pass (zeros before the first). */
 LUCENT_API LucentStatus lucent_render_read_pixels(const LucentRender* render, float* rgba, size_t float_count);
+/* Copies a pass (width * height * channels floats, row 0 at the bottom) after a run; the pass
+ * must have been asked for in settings.passes (COMBINED is always there). */
+LUCENT_API LucentStatus lucent_render_read_pass(const LucentRender* render, int32_t pass, float* out,
+                                                size_t float_count);
+/* The number of floats per pixel of a pass (4, 1, 3, 3), or 0 for an unknown pass. Any thread. */
+LUCENT_API int32_t lucent_pass_channels(int32_t pass);
 /* Which integrator the last run used: "whitted", "path" or "" before a run. */
 LUCENT_API const char* lucent_render_integrator(const LucentRender* render);
-/* Releases a render (null is allowed). */
+/* Releases a render (null is allowed); it must not be running. */
 LUCENT_API void lucent_render_release(LucentRender* render);
 
 #ifdef __cplusplus

@@ -20,6 +20,17 @@ namespace lucent {
 // or the cheapest that gives the scene's image (integrator_choice.h).
 enum class IntegratorKind { Auto, Whitted, Path };
 
+// Auxiliary passes of the first camera hit, averaged over a pixel's samples;
+// the renderer fills the vectors it was asked for (width * height values, or
+// 3 per pixel for normal and albedo, row 0 the top row, like the Film).
+// Depth: distance along the camera's forward axis (1e10 where nothing is
+// hit); normal: world-space shading normal (0 where nothing is hit); albedo:
+// the hit's base colour, Cycles' denoising albedo (0 where nothing is hit).
+struct AovBuffers {
+  bool want_depth = false, want_normal = false, want_albedo = false;
+  std::vector<float> depth, normal, albedo;
+};
+
 struct RenderSettings {
   IntegratorKind integrator = IntegratorKind::Auto;
   int spp = 64;  // path tracer: samples per pixel
@@ -42,6 +53,8 @@ struct RenderSettings {
   int radiosity_deeper_samples = 0;
   // Called now and then, from one worker at a time, with the fraction done (0..1).
   std::function<void(double)> progress;
+  // Where to write auxiliary passes (null: none).
+  AovBuffers* aovs = nullptr;
 };
 
 struct RenderStats {

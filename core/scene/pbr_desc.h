@@ -87,7 +87,11 @@ struct PbrMaterialDesc {
 
 // A physical light (radiometric, Cycles' units; see the top of this file).
 struct PhysicalLightDesc {
-  enum class Kind { Point, Spot, Directional };
+  // Rectangle and Disk are one-sided area lights (Blender's area lights):
+  // centred at `position`, emitting radiance `intensity` W/(m^2 sr) towards
+  // `direction`, with extent size.x along axis_u and size.y along
+  // direction x axis_u (a Disk's size holds its two diameters: an ellipse).
+  enum class Kind { Point, Spot, Directional, Rectangle, Disk };
   Kind kind = Kind::Point;
   Vec3 position{0.0};
   Vec3 direction{0.0, 0.0, -1.0};  // spot and directional: where the light travels (unit)
@@ -96,6 +100,8 @@ struct PhysicalLightDesc {
   double inner_cone = 0.0;         // spot, radians: full intensity inside
   double outer_cone = kPi / 4.0;   // spot, radians: zero outside (glTF's smooth falloff between)
   double angle = 0.0;              // directional: angular diameter, radians (0 = sharp)
+  Vec3 axis_u{1.0, 0.0, 0.0};      // rectangle, disk: unit, perpendicular to direction
+  Vec2 size{1.0, 1.0};             // rectangle, disk: extents (diameters) in metres
   std::string name;
   SourceLoc loc;
 };

@@ -27,6 +27,16 @@ struct CameraDesc {
   Vec3 direction{0.0, 0.0, 1.0};
   Vec3 right{1.33, 0.0, 0.0};
   Vec3 up{0.0, 1.0, 0.0};
+  // Film-plane shift in units of the film's width and height (x0 += shift.x,
+  // y0 += shift.y in camera.h's terms): Blender's lens shift.
+  Vec2 shift{0.0, 0.0};
+  // Only hits at ray distances in [clip_start, clip_end] are seen by camera rays.
+  double clip_start = 0.0;
+  double clip_end = kInfinity;
+  // Thin lens (perspective only): aperture radius in world units (0 = pinhole)
+  // and the distance along `direction` of the plane in focus.
+  double aperture_radius = 0.0;
+  double focus_distance = 1.0;
   SourceLoc loc;
 };
 
