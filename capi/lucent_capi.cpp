@@ -1,9 +1,12 @@
-// The C ABI (capi/include/lucent.h) over the C++ core: versions, settings,
-// loading scene files and rendering. Every entry point runs inside
-// capi::guarded, so no exception crosses the boundary (Embree's C API does
-// the same); scene building from arrays is capi_scene.cpp.
+// The C ABI (capi/include/lucent.h) over the C++ core: versions, the device,
+// the defaults of the ABI structs, and loading scene files. Every entry point
+// runs inside capi::guarded, so no exception crosses the boundary (Embree's C
+// API does the same). Scene verbs are in capi_scene.cpp, meshes in
+// capi_mesh.cpp, textures and materials in capi_materials.cpp, the camera in
+// capi_camera.cpp, rendering in capi_render.cpp.
 #include "capi/capi_internal.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -11,29 +14,11 @@
 #include "importers/gltf/gltf_importer.h"
 #include "importers/pov/pov_importer.h"
 
-namespace {
-
 using lucent::capi::fail;
 using lucent::capi::guarded;
 using lucent::capi::in;
-
-LucentStatus check(const LucentRenderSettings& s) {
-  if (s.struct_size < sizeof(LucentRenderSettings))
-    return fail(LUCENT_ERROR_INVALID_ARGUMENT,
-                "settings.struct_size is too small: call lucent_render_settings_init first");
-  if (!in(s.width, 1, 65536) || !in(s.height, 1, 65536))
-    return fail(LUCENT_ERROR_INVALID_ARGUMENT, "width and height must be 1 to 65536");
-  if (!in(s.samples, 1, 1 << 24)) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "samples must be 1 to 16777216");
-  if (!in(s.integrator, 0, 2)) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "integrator must be 0, 1 or 2");
-  for (int32_t v : {s.max_bounces, s.max_diffuse, s.max_glossy, s.max_transmission, s.max_transparent})
-    if (!in(v, 0, 1024)) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "depth limits must be 0 to 1024");
-  if (!std::isfinite(s.clamp_indirect) || s.clamp_indirect < 0.0)
-    return fail(LUCENT_ERROR_INVALID_ARGUMENT, "clamp_indirect must be finite and not negative");
-  if (!in(s.threads, 0, 1024)) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "threads must be 0 to 1024");
-  return LUCENT_OK;
-}
-
-}  // namespace
+using lucent::capi::kBad;
+using lucent::capi::report;
 
 extern "C" {
 
@@ -41,8 +26,30 @@ uint32_t lucent_version(void) { return LUCENT_VERSION; }
 
 const char* lucent_last_error(void) { return lucent::capi::last_error().c_str(); }
 
+LucentStatus lucent_device_create(int32_t threads, LucentDevice** out) {
+  if (!out) return fail(kBad, "out_device is null");
+  *out = nullptr;
+  if (!in(threads, 0, 1024)) return fail(kBad, "threads must be 0 (all cores) to 1024, not " + std::to_string(threads));
+  return guarded(kBad, [&] {
+    auto d = std::make_unique<LucentDevice>();
+    d->state = std::make_shared<lucent::capi::DeviceState>();
+    d->state->threads = threads;
+    *out = d.release();
+    return LUCENT_OK;
+  });
+}
+
+LucentStatus lucent_device_set_error_callback(LucentDevice* device, LucentErrorFn fn, void* user) {
+  if (!device) return fail(kBad, "device is null");
+  device->state->error_fn = fn;
+  device->state->error_user = user;
+  return LUCENT_OK;
+}
+
+void lucent_device_release(LucentDevice* device) { delete device; }
+
 LucentStatus lucent_render_settings_init(LucentRenderSettings* s) {
-  if (!s) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "settings is null");
+  if (!s) return fail(kBad, "settings is null");
   lucent::RenderSettings d;
   *s = LucentRenderSettings{};
   s->struct_size = sizeof(LucentRenderSettings);
@@ -59,14 +66,48 @@ LucentStatus lucent_render_settings_init(LucentRenderSettings* s) {
   return LUCENT_OK;
 }
 
-LucentStatus lucent_scene_load_file(const char* path, int32_t image_width, int32_t image_height,
-                                    LucentScene** out) {
-  if (!out) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "out_scene is null");
+LucentStatus lucent_pbr_material_init(LucentPbrMaterial* m) {
+  if (!m) return fail(kBad, "material is null");
+  *m = LucentPbrMaterial{};
+  m->struct_size = sizeof(LucentPbrMaterial);
+  for (float& c : m->base_color) c = 1.0f;
+  m->metallic = 0.0f;
+  m->roughness = 0.5f;
+  m->emission_strength = 1.0f;
+  m->ior = 1.5f;
+  m->double_sided = 1;
+  m->alpha_mode = LUCENT_ALPHA_OPAQUE;
+  m->alpha_cutoff = 0.5f;
+  m->specular = 1.0f;
+  m->base_color_texture = m->metallic_texture = m->roughness_texture = -1;
+  m->normal_texture = m->emission_texture = m->alpha_texture = -1;
+  m->normal_strength = 1.0f;
+  return LUCENT_OK;
+}
+
+LucentStatus lucent_pov_material_init(LucentPovMaterial* m) {
+  if (!m) return fail(kBad, "material is null");
+  *m = LucentPovMaterial{};
+  m->struct_size = sizeof(LucentPovMaterial);
+  for (float& c : m->color) c = 1.0f;
+  m->ambient = 0.1f;
+  m->diffuse = 0.6f;
+  m->brilliance = 1.0f;
+  m->phong_size = 40.0f;
+  m->roughness = 0.05f;
+  m->ior = 1.0f;
+  return LUCENT_OK;
+}
+
+LucentStatus lucent_scene_load_file(LucentDevice* device, const char* path, int32_t image_width,
+                                    int32_t image_height, LucentScene** out) {
+  const lucent::capi::DeviceState* dev = device ? device->state.get() : nullptr;
+  if (!out) return report(dev, fail(kBad, "out_scene is null"));
   *out = nullptr;
-  if (!path) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "path is null");
+  if (!path) return report(dev, fail(kBad, "path is null"));
   if (!in(image_width, 1, 65536) || !in(image_height, 1, 65536))
-    return fail(LUCENT_ERROR_INVALID_ARGUMENT, "image_width and image_height must be 1 to 65536");
-  return guarded(LUCENT_ERROR_SCENE, [&] {
+    return report(dev, fail(kBad, "image_width and image_height must be 1 to 65536"));
+  return report(dev, guarded(LUCENT_ERROR_SCENE, [&] {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
       return fail(LUCENT_ERROR_IO, std::string("cannot open scene '") + path + "'");
@@ -82,98 +123,18 @@ LucentStatus lucent_scene_load_file(const char* path, int32_t image_width, int32
       std::string ext = std::filesystem::path(path).extension().string();
       for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
       if (ext != ".pov")
-        return fail(LUCENT_ERROR_INVALID_ARGUMENT,
-                    std::string("'") + path + "': not a .pov, .gltf or .glb scene");
+        return fail(kBad, std::string("'") + path + "': not a .pov, .gltf or .glb scene");
       lucent::PovOptions o;
       o.image_width = image_width;
       o.image_height = image_height;
       *desc = lucent::load_pov_scene(path, o);
     }
-    *out = new LucentScene{std::move(desc)};
+    auto scene = std::make_unique<LucentScene>();
+    if (device) scene->device = device->state;
+    scene->desc = std::move(desc);
+    *out = scene.release();
     return LUCENT_OK;
-  });
+  }));
 }
-
-void lucent_scene_release(LucentScene* scene) { delete scene; }
-
-LucentStatus lucent_render_create(const LucentScene* scene, const LucentRenderSettings* settings,
-                                  LucentRender** out) {
-  if (!out) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "out_render is null");
-  *out = nullptr;
-  if (!scene) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "scene is null");
-  if (!settings) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "settings is null");
-  if (LucentStatus st = check(*settings); st != LUCENT_OK) return st;
-  return guarded(LUCENT_ERROR_INVALID_ARGUMENT, [&] {
-    auto r = std::make_unique<LucentRender>();
-    r->desc = scene->desc;
-    lucent::RenderSettings& s = r->settings;
-    s.width = settings->width;
-    s.height = settings->height;
-    s.spp = settings->samples;
-    s.integrator = static_cast<lucent::IntegratorKind>(settings->integrator);
-    s.path.max_bounces = settings->max_bounces;
-    s.path.max_diffuse = settings->max_diffuse;
-    s.path.max_glossy = settings->max_glossy;
-    s.path.max_transmission = settings->max_transmission;
-    s.path.max_transparent = settings->max_transparent;
-    s.path.clamp_indirect = settings->clamp_indirect;
-    s.threads = settings->threads;
-    s.seed = settings->seed;
-    s.progressive = settings->progressive != 0;
-    s.cancel = &r->cancel;
-    r->pixels.assign(size_t(s.width) * size_t(s.height) * 4, 0.0f);
-    *out = r.release();
-    return LUCENT_OK;
-  });
-}
-
-LucentStatus lucent_render_run(LucentRender* r, LucentProgressFn progress, void* user) {
-  if (!r) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "render is null");
-  return guarded(LUCENT_ERROR_SCENE, [&] {
-    lucent::RenderSettings s = r->settings;
-    int samples_done = 0;
-    if (progress) {
-      s.progress = [&](double f) { progress(user, f, samples_done); };
-      s.on_pass = [&](const lucent::Film&, int done) { samples_done = done; };
-    }
-    lucent::RenderStats stats;
-    lucent::Film film = lucent::render_scene(*r->desc, s, &stats);
-    const int w = film.width(), h = film.height();
-    for (int y = 0; y < h; ++y)  // the film's row 0 is the top
-      for (int x = 0; x < w; ++x) {
-        const glm::vec4& p = film.get(x, h - 1 - y);
-        float* o = &r->pixels[(size_t(y) * size_t(w) + size_t(x)) * 4];
-        o[0] = p.r;
-        o[1] = p.g;
-        o[2] = p.b;
-        o[3] = p.a;
-      }
-    r->integrator = stats.integrator;
-    bool cancelled = stats.cancelled || r->cancel.load();
-    r->cancel = false;  // the next run starts afresh
-    return cancelled ? fail(LUCENT_ERROR_CANCELLED, "the render was cancelled") : LUCENT_OK;
-  });
-}
-
-LucentStatus lucent_render_cancel(LucentRender* r) {
-  if (!r) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "render is null");
-  r->cancel = true;
-  return LUCENT_OK;
-}
-
-LucentStatus lucent_render_read_pixels(const LucentRender* r, float* rgba, size_t count) {
-  if (!r) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "render is null");
-  if (!rgba) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "rgba is null");
-  if (count != r->pixels.size())
-    return fail(LUCENT_ERROR_INVALID_ARGUMENT, "float_count is " + std::to_string(count) +
-                                                   ", but the image has " +
-                                                   std::to_string(r->pixels.size()) + " floats");
-  std::copy(r->pixels.begin(), r->pixels.end(), rgba);
-  return LUCENT_OK;
-}
-
-const char* lucent_render_integrator(const LucentRender* r) { return r ? r->integrator.c_str() : ""; }
-
-void lucent_render_release(LucentRender* r) { delete r; }
 
 }  // extern "C"

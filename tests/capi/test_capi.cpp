@@ -35,11 +35,11 @@ TEST(CApi, BadArgumentsGiveErrorsNotCrashes) {
   EXPECT_EQ(lucent_render_settings_init(nullptr), LUCENT_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(std::string(lucent_last_error()), "");
   LucentScene* scene = reinterpret_cast<LucentScene*>(1);
-  EXPECT_EQ(lucent_scene_load_file(nullptr, 32, 24, &scene), LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(lucent_scene_load_file(nullptr, nullptr, 32, 24, &scene), LUCENT_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(scene, nullptr);
-  EXPECT_EQ(lucent_scene_load_file(kGlass.c_str(), 32, 24, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(lucent_scene_load_file(kGlass.c_str(), 0, 24, &scene), LUCENT_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(lucent_scene_load_file("/nonexistent/x.glb", 32, 24, &scene), LUCENT_ERROR_IO);
+  EXPECT_EQ(lucent_scene_load_file(nullptr, kGlass.c_str(), 32, 24, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(lucent_scene_load_file(nullptr, kGlass.c_str(), 0, 24, &scene), LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(lucent_scene_load_file(nullptr, "/nonexistent/x.glb", 32, 24, &scene), LUCENT_ERROR_IO);
   EXPECT_NE(std::string(lucent_last_error()).find("/nonexistent/x.glb"), std::string::npos);
   LucentRenderSettings s;
   lucent_render_settings_init(&s);
@@ -51,7 +51,7 @@ TEST(CApi, BadArgumentsGiveErrorsNotCrashes) {
   lucent_scene_release(nullptr);
   lucent_render_release(nullptr);
 
-  ASSERT_EQ(lucent_scene_load_file(kGlass.c_str(), 32, 24, &scene), LUCENT_OK) << lucent_last_error();
+  ASSERT_EQ(lucent_scene_load_file(nullptr, kGlass.c_str(), 32, 24, &scene), LUCENT_OK) << lucent_last_error();
   for (auto bad : {+[](LucentRenderSettings& x) { x.width = 0; },
                    +[](LucentRenderSettings& x) { x.samples = -3; },
                    +[](LucentRenderSettings& x) { x.integrator = 7; },
@@ -77,13 +77,13 @@ TEST(CApi, BadArgumentsGiveErrorsNotCrashes) {
 TEST(CApi, SceneErrorsCarryFileLineColumn) {
   std::string path = scratch("bad.pov", "#version 3.7;\nsphere { <0, 0, 0>, 1 pigment { color rgb <1, 0 } }\nsphere {\n");
   LucentScene* scene = nullptr;
-  EXPECT_EQ(lucent_scene_load_file(path.c_str(), 32, 24, &scene), LUCENT_ERROR_SCENE);
+  EXPECT_EQ(lucent_scene_load_file(nullptr, path.c_str(), 32, 24, &scene), LUCENT_ERROR_SCENE);
   EXPECT_EQ(scene, nullptr);
   std::string msg = lucent_last_error();
   EXPECT_NE(msg.find("capi_bad.pov:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("error"), std::string::npos) << msg;
   std::string glb = scratch("bad.gltf", "{ \"asset\": {\"version\": \"2.0\"}, \"meshes\": [ { ");
-  EXPECT_EQ(lucent_scene_load_file(glb.c_str(), 32, 24, &scene), LUCENT_ERROR_SCENE);
+  EXPECT_EQ(lucent_scene_load_file(nullptr, glb.c_str(), 32, 24, &scene), LUCENT_ERROR_SCENE);
   EXPECT_NE(std::string(lucent_last_error()), "");
 }
 
@@ -91,7 +91,7 @@ TEST(CApi, SceneErrorsCarryFileLineColumn) {
 // bottom, progress reported, and the same scene usable by two renders.
 TEST(CApi, RendersAPovSceneWithRowZeroAtTheBottom) {
   LucentScene* scene = nullptr;
-  ASSERT_EQ(lucent_scene_load_file(kPov.c_str(), 40, 30, &scene), LUCENT_OK) << lucent_last_error();
+  ASSERT_EQ(lucent_scene_load_file(nullptr, kPov.c_str(), 40, 30, &scene), LUCENT_OK) << lucent_last_error();
   LucentRenderSettings s;
   lucent_render_settings_init(&s);
   s.width = 40;
@@ -119,7 +119,7 @@ TEST(CApi, RendersAPovSceneWithRowZeroAtTheBottom) {
 
 TEST(CApi, CancelReturnsWithin100ms) {
   LucentScene* scene = nullptr;
-  ASSERT_EQ(lucent_scene_load_file(kGlass.c_str(), 200, 150, &scene), LUCENT_OK) << lucent_last_error();
+  ASSERT_EQ(lucent_scene_load_file(nullptr, kGlass.c_str(), 200, 150, &scene), LUCENT_OK) << lucent_last_error();
   LucentRenderSettings s;
   lucent_render_settings_init(&s);
   s.width = 200;
@@ -157,26 +157,50 @@ TEST(CApi, CancelReturnsWithin100ms) {
 
 namespace {
 
+// Mesh data with per-vertex positions only (the struct is overwritten by the
+// next call).
+const LucentMeshData* mesh_data(const float* positions, size_t vertex_count, const uint32_t* indices, size_t triangle_count,
+                         const int32_t* materials = nullptr) {
+  static LucentMeshData d;
+  d = LucentMeshData{};
+  d.struct_size = sizeof(LucentMeshData);
+  d.positions = positions;
+  d.vertex_count = vertex_count;
+  d.indices = indices;
+  d.triangle_count = triangle_count;
+  d.materials = materials;
+  return &d;
+}
+
 // A scene built from arrays: a world of known radiance and an emissive
 // square in front of the camera; pixels give exactly those radiances.
 TEST(CApiScene, BuiltFromArraysRendersKnownRadiance) {
   LucentScene* scene = nullptr;
-  ASSERT_EQ(lucent_scene_create(&scene), LUCENT_OK);
-  const float pos[3] = {0, 0, 5}, fwd[3] = {0, 0, -1}, up[3] = {0, 1, 0};
-  ASSERT_EQ(lucent_scene_set_camera(scene, pos, fwd, up, 0.5f, 2.0f), LUCENT_OK) << lucent_last_error();
+  ASSERT_EQ(lucent_scene_create(nullptr, &scene), LUCENT_OK);
+  LucentCamera cam;
+  lucent_camera_init(&cam);
+  cam.position[2] = 5;
+  cam.yfov = 0.5f;
+  cam.aspect = 2.0f;
+  ASSERT_EQ(lucent_scene_set_camera(scene, &cam), LUCENT_OK) << lucent_last_error();
   const float world[3] = {0.5f, 0.25f, 1.0f};
   ASSERT_EQ(lucent_scene_set_world(scene, world, 2.0f), LUCENT_OK);
-  LucentPbrMaterial glow = {{0, 0, 0, 1}, 0, 1, {1, 1, 1}, 3.0f, 0, 1.5f, 1};
+  LucentPbrMaterial glow;
+  lucent_pbr_material_init(&glow);
+  glow.base_color[0] = glow.base_color[1] = glow.base_color[2] = 0;
+  glow.roughness = 1;
+  glow.emission[0] = glow.emission[1] = glow.emission[2] = 1;
+  glow.emission_strength = 3.0f;
   int32_t mat = -1;
   ASSERT_EQ(lucent_scene_add_material(scene, &glow, &mat), LUCENT_OK);
   EXPECT_EQ(mat, 0);
   const float quad[12] = {-0.2f, -0.2f, 0, 0.2f, -0.2f, 0, 0.2f, 0.2f, 0, -0.2f, 0.2f, 0};
   const uint32_t idx[6] = {0, 1, 2, 0, 2, 3};
   int32_t mesh = -1;
-  ASSERT_EQ(lucent_scene_add_mesh(scene, quad, nullptr, nullptr, 4, idx, nullptr, 2, &mesh), LUCENT_OK)
+  ASSERT_EQ(lucent_scene_add_mesh(scene, mesh_data(quad, 4, idx, 2), &mesh), LUCENT_OK)
       << lucent_last_error();
   const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-  ASSERT_EQ(lucent_scene_add_instance(scene, mesh, identity), LUCENT_OK) << lucent_last_error();
+  ASSERT_EQ(lucent_scene_add_instance(scene, mesh, identity, nullptr), LUCENT_OK) << lucent_last_error();
 
   LucentRenderSettings s;
   lucent_render_settings_init(&s);
@@ -209,41 +233,45 @@ TEST(CApiScene, BuiltFromArraysRendersKnownRadiance) {
 
 TEST(CApiScene, BadArraysAreRefused) {
   LucentScene* scene = nullptr;
-  ASSERT_EQ(lucent_scene_create(&scene), LUCENT_OK);
+  ASSERT_EQ(lucent_scene_create(nullptr, &scene), LUCENT_OK);
   const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   const uint32_t ok[3] = {0, 1, 2}, bad[3] = {0, 1, 3};
   const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   const float singular[16] = {0};
   int32_t mesh = -1;
-  EXPECT_EQ(lucent_scene_add_mesh(scene, tri, nullptr, nullptr, 3, bad, nullptr, 1, &mesh),
+  EXPECT_EQ(lucent_scene_add_mesh(scene, mesh_data(tri, 3, bad, 1), &mesh),
             LUCENT_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(std::string(lucent_last_error()).find("3 vertices"), std::string::npos) << lucent_last_error();
   float nan_tri[9] = {0, 0, 0, 1, 0, 0, 0, NAN, 0};
-  EXPECT_EQ(lucent_scene_add_mesh(scene, nan_tri, nullptr, nullptr, 3, ok, nullptr, 1, &mesh),
+  EXPECT_EQ(lucent_scene_add_mesh(scene, mesh_data(nan_tri, 3, ok, 1), &mesh),
             LUCENT_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(lucent_scene_add_mesh(scene, tri, nullptr, nullptr, 0, ok, nullptr, 1, &mesh),
+  EXPECT_EQ(lucent_scene_add_mesh(scene, mesh_data(tri, 0, ok, 1), &mesh),
             LUCENT_ERROR_INVALID_ARGUMENT);
   const int32_t no_such_material[1] = {4};
-  EXPECT_EQ(lucent_scene_add_mesh(scene, tri, nullptr, nullptr, 3, ok, no_such_material, 1, &mesh),
+  EXPECT_EQ(lucent_scene_add_mesh(scene, mesh_data(tri, 3, ok, 1, no_such_material), &mesh),
             LUCENT_ERROR_INVALID_ARGUMENT);
-  ASSERT_EQ(lucent_scene_add_mesh(scene, tri, nullptr, nullptr, 3, ok, nullptr, 1, &mesh), LUCENT_OK);
-  EXPECT_EQ(lucent_scene_add_instance(scene, mesh, identity), LUCENT_ERROR_INVALID_ARGUMENT);  // no material
-  LucentPbrMaterial grey = {{0.5f, 0.5f, 0.5f, 1}, 0, 0.5f, {0, 0, 0}, 0, 0, 1.5f, 1};
+  ASSERT_EQ(lucent_scene_add_mesh(scene, mesh_data(tri, 3, ok, 1), &mesh), LUCENT_OK);
+  EXPECT_EQ(lucent_scene_add_instance(scene, mesh, identity, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);  // no material
+  LucentPbrMaterial grey;
+  lucent_pbr_material_init(&grey);
   ASSERT_EQ(lucent_scene_add_material(scene, &grey, nullptr), LUCENT_OK);
-  EXPECT_EQ(lucent_scene_add_instance(scene, 7, identity), LUCENT_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(lucent_scene_add_instance(scene, mesh, singular), LUCENT_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(lucent_scene_add_instance(scene, mesh, identity), LUCENT_OK);
+  EXPECT_EQ(lucent_scene_add_instance(scene, 7, identity, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(lucent_scene_add_instance(scene, mesh, singular, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(lucent_scene_add_instance(scene, mesh, identity, nullptr), LUCENT_OK);
   grey.roughness = INFINITY;
   EXPECT_EQ(lucent_scene_add_material(scene, &grey, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);
-  LucentLight light = {LUCENT_LIGHT_SPOT, {0, 1, 0}, {0, 0, 0}, {1, 1, 1}, 0, 0, 0.1f, 0.5f};
-  EXPECT_EQ(lucent_scene_add_light(scene, &light), LUCENT_ERROR_INVALID_ARGUMENT);  // zero direction
+  LucentLight light = {LUCENT_LIGHT_SPOT, {0, 1, 0}, {0, 0, 0}, {1, 1, 1}, 0, 0, 0.1f, 0.5f, {1, 0, 0}, {1, 1}};
+  EXPECT_EQ(lucent_scene_add_light(scene, &light, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);  // zero direction
   light.direction[1] = -1;
-  EXPECT_EQ(lucent_scene_add_light(scene, &light), LUCENT_OK) << lucent_last_error();
+  EXPECT_EQ(lucent_scene_add_light(scene, &light, nullptr), LUCENT_OK) << lucent_last_error();
   light.kind = 9;
-  EXPECT_EQ(lucent_scene_add_light(scene, &light), LUCENT_ERROR_INVALID_ARGUMENT);
-  const float up[3] = {0, 1, 0}, pos[3] = {0, 0, 0};
-  EXPECT_EQ(lucent_scene_set_camera(scene, pos, up, up, 0.5f, 1.0f), LUCENT_ERROR_INVALID_ARGUMENT);
-  EXPECT_EQ(lucent_scene_add_mesh(nullptr, tri, nullptr, nullptr, 3, ok, nullptr, 1, &mesh),
+  EXPECT_EQ(lucent_scene_add_light(scene, &light, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);
+  LucentCamera cam;
+  lucent_camera_init(&cam);
+  cam.forward[1] = 1;
+  cam.forward[2] = 0;
+  EXPECT_EQ(lucent_scene_set_camera(scene, &cam), LUCENT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(lucent_scene_add_mesh(nullptr, mesh_data(tri, 3, ok, 1), &mesh),
             LUCENT_ERROR_INVALID_ARGUMENT);
   lucent_scene_release(scene);
 }

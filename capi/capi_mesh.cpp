@@ -1,0 +1,184 @@
+// LucentMeshData -> MeshDesc: every array checked (nulls, counts, indices,
+// NaN and infinities; the message names the array and the index), uvs
+// flipped to Lucent's v = 0 at the top, normals and tangents normalised
+// (zero-length normals repaired with the face normal, degenerate tangents
+// dropped so that they are generated). When every attribute is per vertex
+// the mesh is copied as it is; when the others are per loop the loops become
+// the vertices; any per-corner attribute de-indexes the mesh to corners.
+#include <cmath>
+#include <limits>
+
+#include "capi/capi_internal.h"
+
+namespace lucent::capi {
+
+namespace {
+
+[[noreturn]] void bad(const std::string& message) { throw BadArgument(message); }
+
+std::string at(const char* array, size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
+
+void check_finite(const float* v, size_t n, const char* array) {
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) bad(at(array, i) + " is not finite");
+}
+
+// One optional attribute: its data, components and domain.
+struct Attribute {
+  const float* data;
+  int components;
+  int32_t domain;
+  const char* name;
+  const char* domain_field;
+};
+
+// Where a mesh's output vertices come from.
+enum class Layout { Vertices, Loops, Corners };
+
+}  // namespace
+
+MeshDesc mesh_desc(const LucentMeshData* m, int material_count) {
+  if (!m) bad("mesh data is null");
+  if (m->struct_size < sizeof(LucentMeshData)) bad("mesh data's struct_size is too small (set it to sizeof(LucentMeshData))");
+  if (!m->positions) bad("positions is null");
+  if (!m->indices) bad("indices is null");
+  const size_t nv = m->vertex_count, nt = m->triangle_count;
+  if (nv == 0 || nt == 0) bad("a mesh needs vertices and triangles (vertex_count " + std::to_string(nv) +
+                              ", triangle_count " + std::to_string(nt) + ")");
+  constexpr size_t kMax = size_t(1) << 30;
+  if (nv > kMax || nt > kMax || m->loop_count > kMax) bad("a mesh may have at most 2^30 vertices, loops and triangles");
+  const size_t nc = nt * 3;
+  check_finite(m->positions, nv * 3, "positions");
+  for (size_t i = 0; i < nc; ++i)
+    if (m->indices[i] >= nv)
+      bad(at("indices", i) + " is " + std::to_string(m->indices[i]) + ", but the mesh has " + std::to_string(nv) +
+          " vertices");
+  if (m->materials)
+    for (size_t t = 0; t < nt; ++t)
+      if (m->materials[t] < 0 || m->materials[t] >= material_count)
+        bad(at("materials", t) + " is " + std::to_string(m->materials[t]) + ", but the scene has " +
+            std::to_string(material_count) + " materials");
+
+  Attribute attrs[] = {{m->normals, 3, m->normals_domain, "normals", "normals_domain"},
+                       {m->uvs, 2, m->uvs_domain, "uvs", "uvs_domain"},
+                       {m->tangents, 4, m->tangents_domain, "tangents", "tangents_domain"},
+                       {m->colors, 4, m->colors_domain, "colors", "colors_domain"}};
+  bool any_loop = false, any_corner = false;
+  for (const Attribute& a : attrs) {
+    if (!a.data) continue;
+    if (!in(a.domain, 0, 2)) bad(std::string(a.domain_field) + " must be 0 (vertex), 1 (corner) or 2 (loop)");
+    any_loop = any_loop || a.domain == LUCENT_DOMAIN_LOOP;
+    any_corner = any_corner || a.domain == LUCENT_DOMAIN_CORNER;
+  }
+  std::vector<uint32_t> loop_vertex;  // Layout::Loops: the vertex of each loop
+  if (any_loop) {
+    if (!m->loop_indices) bad("loop_indices is null, but some data is per loop");
+    if (m->loop_count == 0) bad("loop_count is 0, but some data is per loop");
+    for (size_t i = 0; i < nc; ++i)
+      if (m->loop_indices[i] >= m->loop_count)
+        bad(at("loop_indices", i) + " is " + std::to_string(m->loop_indices[i]) + ", but loop_count is " +
+            std::to_string(m->loop_count));
+  }
+  for (const Attribute& a : attrs) {
+    if (!a.data) continue;
+    size_t n = a.domain == LUCENT_DOMAIN_VERTEX ? nv : a.domain == LUCENT_DOMAIN_CORNER ? nc : m->loop_count;
+    check_finite(a.data, n * size_t(a.components), a.name);
+  }
+  Layout layout = any_corner ? Layout::Corners : any_loop ? Layout::Loops : Layout::Vertices;
+  if (layout == Layout::Loops) {
+    // The loops become the vertices if every loop belongs to one vertex.
+    constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+    loop_vertex.assign(m->loop_count, kNone);
+    for (size_t i = 0; i < nc && layout == Layout::Loops; ++i) {
+      uint32_t& v = loop_vertex[m->loop_indices[i]];
+      if (v == kNone) v = m->indices[i];
+      else if (v != m->indices[i]) layout = Layout::Corners;
+    }
+    if (layout == Layout::Loops)
+      for (uint32_t& v : loop_vertex)
+        if (v == kNone) v = 0;  // a loop no triangle uses
+  }
+  // Output vertex o takes attribute data from entry source(a, o).
+  const size_t out_n = layout == Layout::Vertices ? nv : layout == Layout::Loops ? m->loop_count : nc;
+  auto position_of = [&](size_t o) -> size_t {
+    return layout == Layout::Vertices ? o : layout == Layout::Loops ? loop_vertex[o] : m->indices[o];
+  };
+  auto source = [&](const Attribute& a, size_t o) -> size_t {
+    if (layout == Layout::Vertices) return o;
+    if (layout == Layout::Loops) return a.domain == LUCENT_DOMAIN_LOOP ? o : loop_vertex[o];
+    switch (a.domain) {
+      case LUCENT_DOMAIN_VERTEX: return m->indices[o];
+      case LUCENT_DOMAIN_CORNER: return o;
+      default: return m->loop_indices[o];
+    }
+  };
+
+  MeshDesc d;
+  d.positions.resize(out_n);
+  for (size_t o = 0; o < out_n; ++o) {
+    const float* p = m->positions + 3 * position_of(o);
+    d.positions[o] = Vec3(p[0], p[1], p[2]);
+  }
+  if (layout == Layout::Vertices) d.indices.assign(m->indices, m->indices + nc);
+  else if (layout == Layout::Loops) d.indices.assign(m->loop_indices, m->loop_indices + nc);
+  else {
+    d.indices.resize(nc);
+    for (size_t i = 0; i < nc; ++i) d.indices[i] = uint32_t(i);
+  }
+  if (m->materials) d.triangle_materials.assign(m->materials, m->materials + nt);
+
+  if (const Attribute& a = attrs[0]; a.data) {
+    d.normals.resize(out_n);
+    bool degenerate = false;
+    for (size_t o = 0; o < out_n; ++o) {
+      const float* n = a.data + 3 * source(a, o);
+      Vec3 v(n[0], n[1], n[2]);
+      double len = glm::length(v);
+      if (len > 1e-20) d.normals[o] = v / len;
+      else {
+        d.normals[o] = Vec3(0.0);
+        degenerate = true;
+      }
+    }
+    if (degenerate) {
+      // Repair: a zero normal takes the normal of a triangle using it.
+      for (size_t t = 0; t < nt; ++t) {
+        const uint32_t* tri = &d.indices[3 * t];
+        Vec3 g = glm::cross(d.positions[tri[1]] - d.positions[tri[0]], d.positions[tri[2]] - d.positions[tri[0]]);
+        double len = glm::length(g);
+        g = len > 0.0 ? g / len : Vec3(0.0, 1.0, 0.0);
+        for (int k = 0; k < 3; ++k)
+          if (d.normals[tri[k]] == Vec3(0.0)) d.normals[tri[k]] = g;
+      }
+      for (Vec3& v : d.normals)
+        if (v == Vec3(0.0)) v = Vec3(0.0, 1.0, 0.0);  // a vertex no triangle uses
+    }
+  }
+  if (const Attribute& a = attrs[1]; a.data) {
+    d.uvs.resize(out_n);
+    for (size_t o = 0; o < out_n; ++o) {
+      const float* uv = a.data + 2 * source(a, o);
+      d.uvs[o] = Vec2(uv[0], 1.0 - double(uv[1]));  // Blender's v = 0 is the bottom
+    }
+  }
+  if (const Attribute& a = attrs[2]; a.data) {
+    d.tangents.resize(out_n);
+    for (size_t o = 0; o < out_n && !d.tangents.empty(); ++o) {
+      const float* t = a.data + 4 * source(a, o);
+      Vec3 v(t[0], t[1], t[2]);
+      double len = glm::length(v);
+      if (!(len > 1e-20)) d.tangents.clear();  // degenerate: let the builder generate them
+      else d.tangents[o] = Vec4(v / len, t[3] < 0.0f ? -1.0 : 1.0);
+    }
+  }
+  if (const Attribute& a = attrs[3]; a.data) {
+    d.colors.resize(out_n);
+    for (size_t o = 0; o < out_n; ++o) {
+      const float* c = a.data + 4 * source(a, o);
+      d.colors[o] = Vec4(c[0], c[1], c[2], c[3]);
+    }
+  }
+  return d;
+}
+
+}  // namespace lucent::capi
