@@ -18,6 +18,11 @@ Vec3 sample_cone(const Vec3& axis, double cos_max, const Vec2& u) {
 }
 
 PhysicalLight::PhysicalLight(const PhysicalLightDesc& d) : d_(d) {
+  if (d.kind == PhysicalLightDesc::Kind::Rectangle || d.kind == PhysicalLightDesc::Kind::Disk) {
+    area_ = AreaLight(d);  // validates
+    is_area_ = true;
+    return;
+  }
   if (!is_finite(d.position) || !is_finite(d.intensity) || !is_finite(d.direction) ||
       !std::isfinite(d.radius) || !std::isfinite(d.angle))
     throw Error(d.loc, "light '" + d.name + "': position, direction and intensity must be finite");
@@ -48,6 +53,10 @@ double PhysicalLight::spot_factor(const Vec3& wi) const {
 
 LightRay PhysicalLight::sample(const Vec3& p, const Vec2& u) const {
   LightRay r;
+  if (is_area_) {
+    if (!area_.sample(p, u, r.wi, r.distance, r.radiance, r.pdf)) r = LightRay{};
+    return r;
+  }
   if (d_.kind == PhysicalLightDesc::Kind::Directional) {
     r.distance = kInfinity;
     if (cos_half_angle_ >= 1.0 - 1e-12) {
@@ -90,12 +99,14 @@ LightRay PhysicalLight::sample(const Vec3& p, const Vec2& u) const {
 }
 
 bool PhysicalLight::can_be_hit() const {
+  if (is_area_) return true;
   if (d_.kind == PhysicalLightDesc::Kind::Directional) return cos_half_angle_ < 1.0 - 1e-12;
   return d_.radius > 0.0;
 }
 
 bool PhysicalLight::hit(const Ray& ray, double tmax, double& t, Color& radiance, double& pdf) const {
   if (!can_be_hit()) return false;
+  if (is_area_) return area_.hit(ray, tmax, t, radiance, pdf);
   if (d_.kind == PhysicalLightDesc::Kind::Directional) {
     if (tmax < kInfinity || glm::dot(ray.direction, -d_.direction) < cos_half_angle_) return false;
     t = kInfinity;
@@ -120,6 +131,7 @@ bool PhysicalLight::hit(const Ray& ray, double tmax, double& t, Color& radiance,
 
 double PhysicalLight::power(double scene_radius) const {
   double l = luminance(d_.intensity);
+  if (is_area_) return l * kPi * area_.area();
   if (d_.kind == PhysicalLightDesc::Kind::Directional) return l * kPi * scene_radius * scene_radius;
   return l * 4.0 * kPi;  // spots too: the cone shapes it, it does not concentrate it
 }

@@ -4,9 +4,12 @@
 // sampled by the cone it subtends; a directional light with an angle is a
 // cone of directions of radiance E / (pi sin^2(angle / 2)). Both give the
 // same light as the sharp light far away, with soft shadows near. Spots use
-// glTF's smooth cone falloff between the inner and outer angles.
+// glTF's smooth cone falloff between the inner and outer angles. Rectangle
+// and disk lights are AreaLight's (area_light.h), the only kind camera rays
+// see (Cycles 3.4 shows area lights to the camera).
 #pragma once
 
+#include "core/lights/area_light.h"
 #include "core/math/types.h"
 #include "core/scene/pbr_desc.h"
 
@@ -31,6 +34,8 @@ class PhysicalLight {
   // sample() would have had for that direction from the ray's origin.
   bool hit(const Ray& ray, double tmax, double& t, Color& radiance, double& pdf) const;
   bool can_be_hit() const;
+  // Whether camera rays see the light itself (only rectangle and disk lights).
+  bool visible_to_camera() const { return is_area_; }
   // A rough power for choosing between lights (W).
   double power(double scene_radius) const;
   PhysicalLightDesc::Kind kind() const { return d_.kind; }
@@ -39,6 +44,8 @@ class PhysicalLight {
   double spot_factor(const Vec3& wi) const;
 
   PhysicalLightDesc d_;
+  bool is_area_ = false;
+  AreaLight area_;  // rectangle and disk
   double cos_outer_ = 0.0, angle_scale_ = 1.0, angle_offset_ = 0.0;
   double cos_half_angle_ = 1.0;  // directional: cos of half the angular diameter
 };

@@ -116,7 +116,7 @@ Color PathIntegrator::direct(const Vertex& v, PixelSequence& seq, RayCounters& c
 }
 
 Color PathIntegrator::li(const Ray& camera_ray, PixelSequence& seq, RayCounters& c,
-                         float& alpha) const {
+                         float& alpha, double tmax, FirstHit* first) const {
   Color L(0.0), beta(1.0);
   Ray ray = camera_ray;
   ray.direction = glm::normalize(ray.direction);
@@ -137,23 +137,28 @@ Color PathIntegrator::li(const Ray& camera_ray, PixelSequence& seq, RayCounters&
     }
     if (is_finite(x)) L += x;
   };
-  // Sphere and sun lights the segment finds (their MIS weight against NEE).
-  auto hit_lights = [&](double tmax) {
-    if (kind == RayKind::Camera) return;
+  // Sphere, sun and area lights the segment finds (their MIS weight against
+  // NEE). Camera rays see only area lights, as in Cycles 3.4 (lights are
+  // visible to the camera there, and its sphere lights become disks facing
+  // the ray; ours stay hidden so existing images keep their look).
+  auto hit_lights = [&](double seg_end) {
     const auto& pl = scene_.physical_lights();
     for (size_t i = 0; i < pl.size(); ++i) {
+      if (kind == RayKind::Camera && !pl[i].visible_to_camera()) continue;
       double t, pdf;
       Color le;
-      if (!pl[i].hit(ray, tmax, t, le, pdf)) continue;
+      if (!pl[i].hit(ray, seg_end, t, le, pdf)) continue;
       double w = prev_delta ? 1.0 : power_heuristic(prev_pdf, pdf * lights_.physical_prob(int(i)));
       add(beta * le * w);
     }
   };
 
+  // Only the camera segment is clipped (what cut-outs let through included).
+  double seg_tmax = tmax;
   for (;;) {
     AccelHit hit;
-    bool found = scene_.intersect(ray, kInfinity, kind, hit);
-    hit_lights(found ? hit.t : kInfinity);
+    bool found = scene_.intersect(ray, seg_tmax, kind, hit);
+    hit_lights(found ? hit.t : seg_tmax);
     if (!found) {
       if (const Environment* env = scene_.environment()) {
         Color le = env->radiance(ray.direction);
@@ -172,10 +177,19 @@ Color PathIntegrator::li(const Ray& camera_ray, PixelSequence& seq, RayCounters&
     double u_alpha = seq.next_1d();
     if (culled || (sh.alpha < 1.0 && u_alpha >= sh.alpha)) {
       if (++transparent > s_.max_transparent) break;
+      if (std::isfinite(seg_tmax)) seg_tmax -= glm::length(sp.point - ray.origin);
       ray.origin = offset_origin(sp, ray.direction, ray.origin);
       continue;
     }
-    if (kind == RayKind::Camera) alpha = 1.0f;
+    if (kind == RayKind::Camera) {
+      alpha = 1.0f;
+      if (first) {
+        first->hit = true;
+        first->point = sp.point;
+        first->normal = glm::dot(sh.normal, ray.direction) > 0.0 ? -sh.normal : sh.normal;
+        first->albedo = sh.bsdf.base_color;
+      }
+    }
 
     if (max_component(sh.emission) > 0.0 && (front || sh.double_sided)) {
       double w = 1.0;
@@ -233,6 +247,7 @@ Color PathIntegrator::li(const Ray& camera_ray, PixelSequence& seq, RayCounters&
     kind = transmitted ? RayKind::Refracted : RayKind::Reflected;
     ray.origin = offset_origin(sp, wi, ray.origin);
     ray.direction = wi;
+    seg_tmax = kInfinity;
     if (transmitted) ++c.refracted; else ++c.reflected;
   }
   return L;

@@ -25,13 +25,26 @@ struct PathSettings {
   double clamp_indirect = 0.0;  // 0: off; else the largest luminance an indirect sample adds
 };
 
+// A camera ray's first visible surface (after cut-outs), for the auxiliary
+// passes: the point, the shading normal turned to face the ray, and the
+// base colour.
+struct FirstHit {
+  bool hit = false;
+  Vec3 point{0.0};
+  Vec3 normal{0.0};
+  Color albedo{0.0};
+};
+
 class PathIntegrator {
  public:
   PathIntegrator(const Scene& scene, const PathSettings& settings);
 
   // Radiance along a camera ray; `alpha` receives 1 when the ray met a
-  // surface and 0 when it saw only the environment.
-  Color li(const Ray& ray, PixelSequence& seq, RayCounters& c, float& alpha) const;
+  // surface and 0 when it saw only the environment. The camera ray sees
+  // surfaces and lights only up to `tmax` (clipping); `first`, when given,
+  // receives its first visible surface.
+  Color li(const Ray& ray, PixelSequence& seq, RayCounters& c, float& alpha,
+           double tmax = kInfinity, FirstHit* first = nullptr) const;
 
  private:
   struct Vertex;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/base/error.h"
+#include "core/lights/area_light.h"
 #include "core/scene/scene.h"
 
 namespace lucent {
@@ -28,11 +29,34 @@ Bounds scene_bounds(const Scene& s, const std::vector<std::unique_ptr<Solid>>& s
 // fade_power 2 its attenuation is 2 / (1 + d^2), so colour = I / (2 pi)
 // matches beyond a few units (and overshoots by up to 2x close in). A
 // directional light of irradiance E becomes a parallel light of colour E / pi.
+// A rectangle or disk light of radiance L and area A has intensity
+// I(theta) = L A cos(theta) toward angle theta off its axis, so it becomes a
+// spot of colour L A / (2 pi) with the same fade, cos^1 falloff (tightness 1,
+// cones of 90 degrees: nothing behind it), spread over a 5 x 5 POV-Ray
+// area_light grid spanning the light (circular for a disk) for its soft
+// shadows. POV-Ray lights are not seen by camera rays, so neither is it.
 LightDesc whitted_light(const PhysicalLightDesc& p) {
   LightDesc l;
   l.loc = p.loc;
   l.position = p.position;
   l.point_at = p.position + p.direction;
+  if (p.kind == PhysicalLightDesc::Kind::Rectangle || p.kind == PhysicalLightDesc::Kind::Disk) {
+    AreaLight a(p);  // validated already by the physical light
+    l.kind = LightDesc::Kind::Spot;
+    l.point_at = a.center() + a.normal();
+    l.color = a.radiance() * (a.area() / (2.0 * kPi));
+    l.fade_distance = 1.0;
+    l.fade_power = 2.0;
+    l.radius = 90.0;
+    l.falloff = 90.0;
+    l.tightness = 1.0;
+    l.area = true;
+    l.axis1 = a.axis_u() * p.size.x;
+    l.axis2 = a.axis_v() * p.size.y;
+    l.size1 = l.size2 = 5;
+    l.circular = a.disk();
+    return l;
+  }
   if (p.kind == PhysicalLightDesc::Kind::Directional) {
     l.kind = LightDesc::Kind::Parallel;
     l.position = -p.direction * 1e6;
