@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <mutex>
 
+#include "core/render/aov.h"
 #include "core/render/camera.h"
 
 namespace lucent {
@@ -36,6 +37,7 @@ Film render_path(const Scene& scene, const RenderSettings& settings, int threads
   const int w = settings.width, h = settings.height;
   Camera camera(scene.camera(), w, h);
   PathIntegrator integrator(scene, settings.path);
+  AovAccumulator aovs(settings.aovs, w, h);
   std::vector<glm::dvec4> sum(size_t(w) * size_t(h), glm::dvec4(0.0));
   Film film(w, h);
   RayCounters totals;
@@ -56,9 +58,15 @@ Film render_path(const Scene& scene, const RenderSettings& settings, int threads
             for (int s = first; s < first + n; ++s) {
               PixelSequence seq(settings.seed, x, y, uint32_t(s));
               Vec2 jitter = seq.next_2d();
+              // The lens takes two more dimensions only when there is one,
+              // so pinhole renders keep their sample sequence.
+              Vec2 lens = camera.thin_lens() ? seq.next_2d() : Vec2(0.5, 0.5);
               float alpha;
-              Color l = integrator.li(camera.ray(x + jitter.x, y + jitter.y), seq, counters, alpha);
+              FirstHit first;
+              Color l = integrator.li(camera.ray(x + jitter.x, y + jitter.y, lens), seq, counters,
+                                      alpha, camera.tmax(), aovs.active() ? &first : nullptr);
               acc += glm::dvec4(l, double(alpha));
+              if (aovs.active()) aovs.add(x, y, first, camera);
             }
             sum[size_t(y) * size_t(w) + size_t(x)] += acc;
           }
@@ -74,6 +82,7 @@ Film render_path(const Scene& scene, const RenderSettings& settings, int threads
     if (settings.on_pass) settings.on_pass(film, done);
     if (settings.progress) settings.progress(double(done) / settings.spp);
   }
+  aovs.write();
   stats.camera_rays = totals.camera;
   stats.reflected_rays = totals.reflected;
   stats.refracted_rays = totals.refracted;

@@ -15,6 +15,7 @@
 #include <mutex>
 
 #include "core/base/error.h"
+#include "core/render/aov.h"
 #include "core/render/camera.h"
 #include "core/render/integrator_choice.h"
 #include "core/render/path_render.h"
@@ -138,7 +139,7 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
         RayCounters counters;
         SamplerCounts samples;
         TraceSampleFn trace = [&](double fx, double fy) {
-          return integrator.trace_camera(camera.ray(fx, fy), counters);
+          return integrator.trace_camera(camera.ray(fx, fy), counters, camera.tmax());
         };
         render_block(settings.aa, rect, trace, film, samples);
         {
@@ -158,6 +159,7 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
     });
   });
 
+  if (settings.aovs) whitted_aovs(*scene, camera, w, h, threads, *settings.aovs);
   working_to_linear(desc.globals, film);
   if (stats_out) {
     RenderStats& st = *stats_out;

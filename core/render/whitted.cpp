@@ -37,21 +37,21 @@ WhittedIntegrator::WhittedIntegrator(const Scene& scene, int max_depth, Radiosit
       camera_interiors_.push({int(i), &scene.object_material(int(i))});
 }
 
-SampleColor WhittedIntegrator::trace_camera(const Ray& ray, RayCounters& c) const {
+SampleColor WhittedIntegrator::trace_camera(const Ray& ray, RayCounters& c, double tmax) const {
   ++c.camera;
   Path path{1.0, 0, camera_interiors_, max_level_, adc_bailout_, 0, camera_ray_seed(ray)};
-  return trace(ray, RayKind::Camera, path, false, c);
+  return trace(ray, RayKind::Camera, path, false, c, tmax);
 }
 
 SampleColor WhittedIntegrator::trace(const Ray& ray, RayKind kind, const Path& path,
-                                     bool continued, RayCounters& c) const {
+                                     bool continued, RayCounters& c, double tmax) const {
   if (path.level >= path.max_level || path.weight < path.adc_bailout) {
     if (path.weight < path.adc_bailout) ++c.adc_saved;
     else ++c.depth_limited;
     return SampleColor(0.0);
   }
   AccelHit hit;
-  bool found = scene_.intersect(ray, kInfinity, kind, hit);
+  bool found = scene_.intersect(ray, tmax, kind, hit);
   SampleColor colour;
   if (found) {
     Path next = path;

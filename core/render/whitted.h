@@ -32,8 +32,9 @@ class WhittedIntegrator {
   WhittedIntegrator(const Scene& scene, int max_depth, RadiositySamples radiosity = {});
 
   // Radiance (linear rgb) and transmit (see-through to the background) along
-  // a camera ray.
-  SampleColor trace_camera(const Ray& ray, RayCounters& counters) const;
+  // a camera ray, which sees surfaces only up to `tmax` (camera clipping).
+  // Whitted's camera stays a pinhole: the renderer gives it no lens samples.
+  SampleColor trace_camera(const Ray& ray, RayCounters& counters, double tmax = kInfinity) const;
 
  private:
   struct Path {
@@ -63,7 +64,7 @@ class WhittedIntegrator {
   };
 
   SampleColor trace(const Ray& ray, RayKind kind, const Path& path, bool continued,
-                    RayCounters& c) const;
+                    RayCounters& c, double tmax = kInfinity) const;
   SampleColor shade(const Ray& ray, const AccelHit& hit, const Path& path, RayCounters& c) const;
   // POV-Ray's ComputeOneTextureColour: a patterned node blends the results
   // of its entries; a plain one is lit (lighted_texture).

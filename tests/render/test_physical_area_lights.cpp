@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/base/error.h"
 #include "core/render/renderer.h"
@@ -115,6 +116,8 @@ TEST(PathAreaLight, RectangleOnAxisIrradiance) {
     PhysicalLightDesc l = area_light(PhysicalLightDesc::Kind::Rectangle, dist, Vec2(2.0, 1.0), L);
     double expected = rho / kPi * rectangle_irradiance(L, 2.0, 1.0, dist);
     double got = render_axis_radiance(l, rho, 256);
+    std::printf("rectangle 2 x 1 at d = %g: %.5f vs closed form %.5f (ratio %.4f)\n", dist, got,
+                expected, got / expected);
     EXPECT_NEAR(got / expected, 1.0, 0.01) << "d = " << dist << ": " << got << " vs " << expected;
   }
 }
@@ -159,6 +162,8 @@ TEST(PathAreaLight, DiskOnAxisIrradiance) {
     PhysicalLightDesc l = area_light(PhysicalLightDesc::Kind::Disk, dist, Vec2(2 * r, 2 * r), L);
     double expected = rho / kPi * disk_irradiance(L, r, dist);
     double got = render_axis_radiance(l, rho, 256);
+    std::printf("disk r = 0.75 at d = %g: %.5f vs closed form %.5f (ratio %.4f)\n", dist, got,
+                expected, got / expected);
     EXPECT_NEAR(got / expected, 1.0, 0.01) << "d = " << dist << ": " << got << " vs " << expected;
   }
 }
@@ -263,6 +268,8 @@ TEST(WhittedAreaLight, StandInLightsTheFrontOnly) {
   s.integrator = IntegratorKind::Whitted;
   double front = mean_green(render_scene(d, s));
   double physical = rho / kPi * rectangle_irradiance(L, 0.5, 0.5, dist);
+  std::printf("Whitted stand-in at d = 4: %.6f vs physical %.6f (ratio %.3f)\n", front, physical,
+              front / physical);
   EXPECT_GT(front, 0.0);
   EXPECT_NEAR(front / physical, 1.0, 0.25) << front << " vs " << physical;
   d.physical_lights[0].direction = Vec3(0, 1, 0);
