@@ -1,6 +1,7 @@
 // Rectangle and disk area lights (see area_light.h).
 #include "core/lights/area_light.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/base/error.h"
@@ -49,12 +50,84 @@ AreaLight::AreaLight(const PhysicalLightDesc& d) {
   radiance_ = d.intensity;
 }
 
+namespace {
+
+constexpr double kMinSolidAngle = 1e-3;  // below it, area sampling
+
+double angle_between_normals(const Vec3& a, const Vec3& b) {
+  return std::acos(std::clamp(-glm::dot(a, b), -1.0, 1.0));
+}
+
+}  // namespace
+
+AreaLight::SphericalRect AreaLight::spherical_rect(const Vec3& p) const {
+  SphericalRect r{};
+  if (disk_) return r;
+  // The rectangle's corner and edges in a frame at p whose z points away
+  // from the rectangle's plane (z0 < 0).
+  Vec3 corner = center_ - u_ * half_u_ - v_ * half_v_;
+  r.o = p;
+  r.x = u_;
+  r.y = v_;
+  r.z = normal_;  // u x v = normal; p is on the normal side
+  Vec3 d = corner - p;
+  r.z0 = glm::dot(d, r.z);
+  if (r.z0 > 0.0) {
+    r.z = -r.z;
+    r.z0 = -r.z0;
+  }
+  if (!(r.z0 < 0.0)) return r;
+  r.x0 = glm::dot(d, r.x);
+  r.y0 = glm::dot(d, r.y);
+  r.x1 = r.x0 + 2.0 * half_u_;
+  r.y1 = r.y0 + 2.0 * half_v_;
+  // Normals of the four planes through p and an edge.
+  Vec3 n0 = glm::normalize(Vec3(0.0, r.z0, -r.y0));
+  Vec3 n1 = glm::normalize(Vec3(-r.z0, 0.0, r.x1));
+  Vec3 n2 = glm::normalize(Vec3(0.0, -r.z0, r.y1));
+  Vec3 n3 = glm::normalize(Vec3(r.z0, 0.0, -r.x0));
+  double g0 = angle_between_normals(n0, n1), g1 = angle_between_normals(n1, n2);
+  double g2 = angle_between_normals(n2, n3), g3 = angle_between_normals(n3, n0);
+  r.b0 = n0.z;
+  r.b1 = n2.z;
+  r.k = 2.0 * kPi - g2 - g3;
+  double s = g0 + g1 - r.k;
+  r.solid_angle = std::isfinite(s) && s >= kMinSolidAngle ? s : 0.0;
+  return r;
+}
+
+double AreaLight::pdf_to(const Vec3& p, const Vec3& q, const Vec3& wi) const {
+  SphericalRect r = spherical_rect(p);
+  if (r.solid_angle > 0.0) return 1.0 / r.solid_angle;
+  double cos_l = -glm::dot(normal_, wi);
+  if (!(cos_l > 1e-12)) return 0.0;
+  Vec3 d = q - p;
+  return glm::dot(d, d) / (cos_l * area_);
+}
+
 bool AreaLight::sample(const Vec3& p, const Vec2& u, Vec3& wi, double& distance, Color& radiance,
                        double& pdf) const {
   // Behind the light or on its plane: it sends nothing there.
   if (!(glm::dot(p - center_, normal_) > 0.0)) return false;
-  Vec2 s = disk_ ? concentric_disk(u) : Vec2(2.0 * u.x - 1.0, 2.0 * u.y - 1.0);
-  Vec3 q = center_ + u_ * (s.x * half_u_) + v_ * (s.y * half_v_);
+  Vec3 q;
+  SphericalRect r = spherical_rect(p);
+  if (r.solid_angle > 0.0) {
+    // Urena et al.'s inversion: first the x coordinate by the solid angle
+    // to its left, then y uniformly in the height it subtends.
+    double au = u.x * r.solid_angle + r.k;
+    double fu = (std::cos(au) * r.b0 - r.b1) / std::sin(au);
+    double cu = std::clamp((fu > 0.0 ? 1.0 : -1.0) / std::sqrt(fu * fu + r.b0 * r.b0), -1.0, 1.0);
+    double xu = std::clamp(-(cu * r.z0) / std::sqrt(std::max(1e-300, 1.0 - cu * cu)), r.x0, r.x1);
+    double dd = std::sqrt(xu * xu + r.z0 * r.z0);
+    double h0 = r.y0 / std::sqrt(dd * dd + r.y0 * r.y0), h1 = r.y1 / std::sqrt(dd * dd + r.y1 * r.y1);
+    double hv = h0 + u.y * (h1 - h0), hv2 = hv * hv;
+    double yv = hv2 < 1.0 - 1e-12 ? std::clamp(hv * dd / std::sqrt(1.0 - hv2), r.y0, r.y1) : r.y1;
+    q = p + r.x * xu + r.y * yv + r.z * r.z0;
+    pdf = 1.0 / r.solid_angle;
+  } else {
+    Vec2 s = disk_ ? concentric_disk(u) : Vec2(2.0 * u.x - 1.0, 2.0 * u.y - 1.0);
+    q = center_ + u_ * (s.x * half_u_) + v_ * (s.y * half_v_);
+  }
   Vec3 d = q - p;
   double d2 = glm::dot(d, d);
   if (!(d2 > 0.0)) return false;
@@ -63,7 +136,7 @@ bool AreaLight::sample(const Vec3& p, const Vec2& u, Vec3& wi, double& distance,
   double cos_l = -glm::dot(normal_, wi);
   if (!(cos_l > 1e-12)) return false;
   radiance = radiance_;
-  pdf = d2 / (cos_l * area_);
+  if (!(r.solid_angle > 0.0)) pdf = d2 / (cos_l * area_);
   return true;
 }
 
@@ -76,8 +149,8 @@ bool AreaLight::hit(const Ray& ray, double tmax, double& t, Color& radiance, dou
   double a = glm::dot(q, u_) / half_u_, b = glm::dot(q, v_) / half_v_;
   if (disk_ ? a * a + b * b > 1.0 : std::fabs(a) > 1.0 || std::fabs(b) > 1.0) return false;
   radiance = radiance_;
-  pdf = t * t / (-denom * area_);
-  return true;
+  pdf = pdf_to(ray.origin, ray.at(t), ray.direction);
+  return pdf > 0.0;
 }
 
 }  // namespace lucent

@@ -4,10 +4,14 @@
 // that `direction` points to, size.x along axis_u and size.y along
 // direction x axis_u. Its power is pi * L * area.
 //
-// Sampling is uniform over the area, converted to solid angle
-// (pdf = d^2 / (cos_light * area)); hit() answers the same pdf for a
-// direction found by a BSDF sample, so the path tracer can weigh the two
-// with multiple importance sampling. A light is not an occluder: shadow and
+// Rectangles are sampled uniformly in the solid angle they subtend (Urena,
+// Fajardo and King, "An Area-Preserving Parametrization for Spherical
+// Rectangles", EGSR 2013: pdf = 1 / solid angle), which stays noiseless for
+// a receiver close to a big light; where the light subtends under 1e-3 sr
+// (far away: there both are alike) and for disks, sampling is uniform over
+// the area, converted to solid angle (pdf = d^2 / (cos_light * area)).
+// hit() answers the same pdf for a direction found by a BSDF sample, so the
+// path tracer can weigh the two with multiple importance sampling. A light is not an occluder: shadow and
 // camera rays pass through it.
 #pragma once
 
@@ -42,6 +46,16 @@ class AreaLight {
   bool disk() const { return disk_; }
 
  private:
+  // The spherical rectangle seen from p (rectangles only); `solid_angle`
+  // is 0 where area sampling is used instead.
+  struct SphericalRect {
+    Vec3 o, x, y, z;
+    double z0, x0, y0, x1, y1, b0, b1, k, solid_angle;
+  };
+  SphericalRect spherical_rect(const Vec3& p) const;
+  // The solid-angle pdf of the direction to q (on the light) from p.
+  double pdf_to(const Vec3& p, const Vec3& q, const Vec3& wi) const;
+
   bool disk_ = false;
   Vec3 center_{0.0};
   Vec3 normal_{0.0, 0.0, -1.0};  // unit, the side light leaves from

@@ -21,6 +21,7 @@
 #include <cstdio>
 
 #include "core/base/error.h"
+#include "core/lights/area_light.h"
 #include "core/render/renderer.h"
 
 namespace lucent {
@@ -108,6 +109,50 @@ TEST(AreaLightFormulas, CornerTermLimits) {
   // point of intensity L * a * b (E = L a b / d^2).
   EXPECT_NEAR(rectangle_irradiance(1.0, 1e4, 1e4, 1.0), kPi, 1e-3);
   EXPECT_NEAR(rectangle_irradiance(1.0, 0.02, 0.03, 10.0), 0.02 * 0.03 / 100.0, 1e-9);
+}
+
+TEST(AreaLightSampling, HitAnswersTheSamplePdf) {
+  // MIS needs hit() to give the pdf sample() had for the same direction:
+  // near (spherical-rectangle sampling), far (area sampling) and for disks.
+  for (auto kind : {PhysicalLightDesc::Kind::Rectangle, PhysicalLightDesc::Kind::Disk}) {
+    PhysicalLightDesc d = area_light(kind, 1.0, Vec2(2.0, 1.0), 1.0);
+    d.axis_u = glm::normalize(Vec3(1, 0, 1));
+    AreaLight light(d);
+    for (Vec3 p : {Vec3(0.1, 0.8, 0.0), Vec3(0.3, 0.0, -0.2), Vec3(3.0, -2.0, 1.0), Vec3(40.0, -60.0, 5.0)})
+      for (int i = 0; i < 16; ++i) {
+        Vec2 u((i % 4 + 0.37) / 4.0, (i / 4 + 0.61) / 4.0);
+        Vec3 wi;
+        double dist, pdf, t, hit_pdf;
+        Color le;
+        ASSERT_TRUE(light.sample(p, u, wi, dist, le, pdf));
+        ASSERT_TRUE(light.hit(Ray{p, wi}, kInfinity, t, le, hit_pdf));
+        EXPECT_NEAR(t, dist, 1e-9 * (1.0 + dist));
+        EXPECT_NEAR(hit_pdf / pdf, 1.0, 1e-9);
+      }
+  }
+}
+
+TEST(AreaLightSampling, EstimatorMatchesClosedFormClose) {
+  // Averaging L cos / pdf over a stratified grid of samples gives the
+  // irradiance, here close to a large rectangle (nearly the whole
+  // hemisphere), where the spherical-rectangle sampling is used.
+  const double dist = 0.05;
+  PhysicalLightDesc d = area_light(PhysicalLightDesc::Kind::Rectangle, dist, Vec2(2.0, 1.0), 1.0);
+  AreaLight light(d);
+  const int n = 128;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      Vec3 wi;
+      double dd, pdf;
+      Color le;
+      ASSERT_TRUE(light.sample(Vec3(0.0), Vec2((i + 0.5) / n, (j + 0.5) / n), wi, dd, le, pdf));
+      sum += le.g * wi.y / pdf;
+    }
+  double expected = rectangle_irradiance(1.0, 2.0, 1.0, dist);
+  std::printf("spherical rectangle, d = 0.05, 128^2 samples: %.6f vs closed form %.6f\n", sum / (n * n),
+              expected);
+  EXPECT_NEAR(sum / (n * n) / expected, 1.0, 1e-3) << sum / (n * n) << " vs " << expected;
 }
 
 TEST(PathAreaLight, RectangleOnAxisIrradiance) {
