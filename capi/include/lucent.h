@@ -121,7 +121,7 @@ typedef struct LucentCamera {
   int32_t sensor_fit;        /* a LucentSensorFit */
   float ortho_scale;         /* orthographic: view size across the fitted dimension (world units) */
   float shift_x, shift_y;    /* lens shift in units of the larger image dimension (Blender's) */
-  float clip_start, clip_end; /* only surfaces at these distances along the ray are seen */
+  float clip_start, clip_end; /* only surfaces between these planes across the view axis are seen (Blender's) */
   float aperture_radius;     /* thin lens radius in world units (0: pinhole, everything sharp) */
   float focus_distance;      /* distance to the plane in focus (> 0 when aperture_radius > 0) */
 } LucentCamera;

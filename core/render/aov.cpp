@@ -72,7 +72,7 @@ void whitted_aovs(const Scene& scene, const Camera& camera, int width, int heigh
           Ray ray = camera.ray(x + 0.5, y + 0.5);
           FirstHit first;
           AccelHit hit;
-          if (scene.intersect(ray, camera.tmax(), RayKind::Camera, hit)) {
+          if (scene.intersect(ray, camera.tmax(ray), RayKind::Camera, hit)) {
             SurfacePoint sp = scene.surface(ray, hit);
             first.hit = true;
             first.point = sp.point;

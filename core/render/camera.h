@@ -7,9 +7,10 @@
 // Beyond POV-Ray (the C ABI's Blender camera, CameraDesc):
 // - shift: x0 += shift.x, y0 += shift.y (a shift of 0.1 moves the picture
 //   0.1 W to the left or 0.1 H down);
-// - clipping: the ray starts clip_start along its direction and only sees
-//   hits up to tmax() = clip_end - clip_start beyond that (distances along
-//   the ray, from the lens);
+// - clipping: by planes perpendicular to the forward axis, as Blender and
+//   Cycles clip: the ray starts where it crosses the plane clip_start ahead
+//   and sees hits up to tmax(ray), where it crosses the plane clip_end ahead
+//   (for a ray at angle a to the axis, distances clip / cos a along it);
 // - thin lens (perspective, aperture_radius > 0): the ray leaves a point of
 //   the lens disk (radius aperture_radius in the right/up plane, sampled by
 //   `lens`, two uniform numbers) toward the point the pinhole ray meets on
@@ -48,8 +49,11 @@ class Camera {
 
   // Whether rays need the two lens numbers (the path tracer draws them only then).
   bool thin_lens() const { return thin_lens_; }
-  // How far beyond its origin a camera ray may see (clip_end - clip_start).
-  double tmax() const { return tmax_; }
+  // How far beyond its origin camera ray `r` may see: to the clip_end plane.
+  double tmax(const Ray& r) const {
+    if (tmax_ == kInfinity) return kInfinity;
+    return tmax_ / axial(r);
+  }
   // The unit forward axis (the depth pass measures along it).
   const Vec3& forward() const { return forward_; }
   const Vec3& location() const { return d_.location; }
@@ -71,11 +75,16 @@ class Camera {
         r = {d_.location, glm::normalize(dir)};
       }
     }
-    if (d_.clip_start > 0.0) r.origin += r.direction * d_.clip_start;
+    if (d_.clip_start > 0.0) r.origin += r.direction * (d_.clip_start / axial(r));
     return r;
   }
 
  private:
+  // The cosine of the ray's angle to the forward axis (1 for orthographic).
+  double axial(const Ray& r) const {
+    return d_.kind == CameraDesc::Kind::Orthographic ? 1.0 : std::max(glm::dot(r.direction, forward_), 1e-6);
+  }
+
   CameraDesc d_;
   double inv_w_, inv_h_;
   Vec3 forward_;

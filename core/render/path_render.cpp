@@ -63,8 +63,8 @@ Film render_path(const Scene& scene, const RenderSettings& settings, int threads
               Vec2 lens = camera.thin_lens() ? seq.next_2d() : Vec2(0.5, 0.5);
               float alpha;
               FirstHit first;
-              Color l = integrator.li(camera.ray(x + jitter.x, y + jitter.y, lens), seq, counters,
-                                      alpha, camera.tmax(), aovs.active() ? &first : nullptr);
+              Ray ray = camera.ray(x + jitter.x, y + jitter.y, lens);
+              Color l = integrator.li(ray, seq, counters, alpha, camera.tmax(ray), aovs.active() ? &first : nullptr);
               acc += glm::dvec4(l, double(alpha));
               if (aovs.active()) aovs.add(x, y, first, camera);
             }

@@ -139,7 +139,8 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
         RayCounters counters;
         SamplerCounts samples;
         TraceSampleFn trace = [&](double fx, double fy) {
-          return integrator.trace_camera(camera.ray(fx, fy), counters, camera.tmax());
+          Ray ray = camera.ray(fx, fy);
+          return integrator.trace_camera(ray, counters, camera.tmax(ray));
         };
         render_block(settings.aa, rect, trace, film, samples);
         {

@@ -30,7 +30,8 @@ struct CameraDesc {
   // Film-plane shift in units of the film's width and height (x0 += shift.x,
   // y0 += shift.y in camera.h's terms): Blender's lens shift.
   Vec2 shift{0.0, 0.0};
-  // Only hits at ray distances in [clip_start, clip_end] are seen by camera rays.
+  // Camera rays see only hits between the planes clip_start and clip_end
+  // ahead along the forward axis (Blender's clipping).
   double clip_start = 0.0;
   double clip_end = kInfinity;
   // Thin lens (perspective only): aperture radius in world units (0 = pinhole)

@@ -142,6 +142,27 @@ TEST_P(CameraBoth, ClipStartRemovesANearOccluderAndClipEndAFarSurface) {
   EXPECT_NEAR(c.r + c.g, 0.0, 1e-4);
 }
 
+TEST_P(CameraBoth, ClippingIsByPlanesAcrossTheForwardAxisAsInBlender) {
+  // A wall 3 ahead fills the 90 degree view; at the image corner its points
+  // are 3 / cos(54.7 deg) = 5.2 along the ray. A clip_end plane at 3.05
+  // keeps the whole wall (clipping along the ray would cut the corners), and
+  // a clip_start plane at 2.95 keeps it too while one at 3.05 removes it all.
+  SceneDesc d;
+  look_forward(d);
+  add_square(d, 0.0, 0.0, 3.0, 40.0, glow(d, Color(1, 0, 0), pov()));
+  RenderSettings s = settings(GetParam(), 16, 16, 1);
+  d.camera.clip_end = 3.05;
+  Film f = render_scene(d, s);
+  EXPECT_NEAR(f.get(0, 0).r, 1.0, 1e-4);
+  EXPECT_NEAR(f.get(15, 15).r, 1.0, 1e-4);
+  d.camera.clip_end = kInfinity;
+  d.camera.clip_start = 2.95;
+  EXPECT_NEAR(render_scene(d, s).get(0, 0).r, 1.0, 1e-4);
+  d.camera.clip_start = 3.05;
+  f = render_scene(d, s);
+  EXPECT_NEAR(f.get(0, 0).r + f.get(8, 8).r, 0.0, 1e-4);
+}
+
 TEST_P(CameraBoth, BadCameraValuesAreErrors) {
   SceneDesc d;
   look_forward(d);
