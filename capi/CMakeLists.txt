@@ -1,7 +1,8 @@
 # liblucent.so.N: the C ABI (include/lucent.h). Only lucent_* symbols are
 # exported (hidden visibility plus a version script); the major version is in
 # the soname.
-add_library(lucent_capi SHARED lucent_capi.cpp capi_camera.cpp capi_mesh.cpp capi_render.cpp capi_scene.cpp)
+add_library(lucent_capi SHARED lucent_capi.cpp capi_camera.cpp capi_mesh.cpp capi_render.cpp capi_scene.cpp
+            capi_export.cpp)
 set_target_properties(lucent_capi PROPERTIES
   OUTPUT_NAME lucent
   VERSION ${PROJECT_VERSION}

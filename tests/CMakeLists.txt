@@ -115,3 +115,12 @@ add_test(NAME capi.exports_only_lucent_symbols
          COMMAND sh -c "nm -D --defined-only \"$1\" | awk '{print $3}' | grep -v '^lucent_' | grep -v '^LUCENT_0$' | grep . && exit 1 || exit 0"
                  sh $<TARGET_FILE:lucent_capi>)
 set_tests_properties(capi.exports_only_lucent_symbols PROPERTIES LABELS capi)
+
+# The export for host importers (capi/capi_export.cpp) tested over the core
+# and the POV-Ray importer directly, so it builds apart from the rest of the
+# library.
+add_executable(test_capi_export capi/test_capi_export.cpp ${PROJECT_SOURCE_DIR}/capi/capi_export.cpp)
+target_link_libraries(test_capi_export PRIVATE lucent_pov lucent_gltf lucent_render GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_capi_export PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(test_capi_export DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi)

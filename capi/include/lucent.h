@@ -312,7 +312,22 @@ LUCENT_API LucentStatus lucent_scene_set_world_texture(LucentScene* scene, int32
 LUCENT_API void lucent_scene_release(LucentScene* scene);
 
 /* Tessellates a loaded scene's shapes into triangle meshes with the nearest physically based
- * materials (for a host's importer); `detail` >= 1 scales the tessellation (1: default). */
+ * materials (for a host's importer); `detail` 1..64 scales the tessellation (1: default).
+ * Frame: everything an export gives (positions, normals, camera, lights) is right-handed with
+ * y up, the ABI world. A .pov scene is left-handed (x right, y up, z into the screen) when its
+ * camera's right vector points along up x direction (POV-Ray's default); its export then
+ * negates z and reverses each triangle's winding, so a right-handed host shows the image
+ * POV-Ray renders, not its mirror (Blender: (x, y, z) -> Blender (x, -z, y) as for any ABI
+ * world data). glTF scenes and .pov scenes with a right-handed camera (right = -(up x
+ * direction)) are exported as they are. Triangles face outwards counter-clockwise.
+ * Light units: POV-Ray's unit-less colour c becomes a point or spot intensity
+ * c * 0.6 * pi * d^2 W/sr (d: the light's distance to the centre of the exported geometry;
+ * times POV-Ray's fade at d when fade_distance is set), so a surface of base colour rho facing
+ * it at d looks as POV-Ray's default finish (diffuse 0.6) shows it; parallel lights give
+ * c * 0.6 * pi W/m^2; area lights become sphere lights of half their larger axis.
+ * Plane, CSG intersection/difference/merge, clipped_by, blob and quadric are approximated or
+ * skipped: each such case adds a warning and clears the object's `exact`. Any thread; the
+ * export does not depend on the scene afterwards. */
 LUCENT_API LucentStatus lucent_scene_export(const LucentScene* scene, int32_t detail, LucentExport** out_export);
 /* The number of objects in an export. */
 LUCENT_API LucentStatus lucent_export_object_count(const LucentExport* exp, int32_t* out_count);
