@@ -124,3 +124,11 @@ target_link_libraries(test_capi_export PRIVATE lucent_pov lucent_gltf lucent_ren
 target_compile_definitions(test_capi_export PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(test_capi_export DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi)
+
+# The addon's File > Import > POV-Ray operator (blender_addon/lucent/pov_import.py)
+# in headless Blender, over the built library; the script starts Blender
+# itself and exits 77 (skip) without it.
+add_test(NAME blender.pov_import
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_pov_import.py
+                 --library $<TARGET_SONAME_FILE:lucent_capi> --source ${PROJECT_SOURCE_DIR})
+set_tests_properties(blender.pov_import PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 300)

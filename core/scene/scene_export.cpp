@@ -62,6 +62,7 @@ class Exporter {
           out_.objects.push_back(std::move(e));
           objects_planes_.push_back(p.plane);
           objects_material_.push_back(p.material);
+          material_users_.emplace(p.material, o.loc);  // the first user, for warnings
           it = by_material.find(p.material);
         }
         ExportedObject& e = out_.objects[it->second];
@@ -286,7 +287,8 @@ class Exporter {
       if (!valid) text += " (the default texture)";
       text += ": ";
       for (size_t i = 0; i < m.notes.size(); ++i) text += (i ? "; " : "") + m.notes[i];
-      warn(desc.loc, text);
+      auto user = material_users_.find(index);
+      warn(desc.loc.known() || user == material_users_.end() ? desc.loc : user->second, text);
     }
     return materials_.emplace(index, std::move(m)).first->second;
   }
@@ -335,6 +337,7 @@ class Exporter {
   std::map<int, MappedMaterial> materials_;
   std::vector<bool> objects_planes_;
   std::vector<int> objects_material_;
+  std::map<int, SourceLoc> material_users_;
 };
 
 }  // namespace
