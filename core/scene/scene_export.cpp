@@ -25,7 +25,9 @@ struct Piece {
 using Pieces = std::vector<Piece>;
 
 bool needs_solids(const ObjectDesc& o) {
-  if (!o.clipped_by.empty() || std::holds_alternative<PlaneDesc>(o.shape)) return true;
+  if (!o.clipped_by.empty() || std::holds_alternative<PlaneDesc>(o.shape) ||
+      std::holds_alternative<QuadricDesc>(o.shape))
+    return true;
   if (const auto* c = std::get_if<CsgDesc>(&o.shape)) {
     if (c->op != CsgDesc::Op::Union) return true;
     for (const ObjectDesc& k : c->children)
@@ -111,6 +113,8 @@ class Exporter {
     if (solids_->bounds_radius() > 1e-6) {
       opts_.plane_half_size = std::max(10.0, 10.0 * solids_->bounds_radius());
       world_center_ = solids_->bounds_center();
+      Vec3 r(1.1 * solids_->bounds_radius());
+      world_box_ = Bounds{world_center_ - r, world_center_ + r};
     }
   }
 
@@ -204,6 +208,7 @@ class Exporter {
       std::string note;
       TessellateOptions opts = opts_;
       opts.plane_center = to_world.inverse_point(world_center_);
+      if (world_box_.finite() && !world_box_.empty()) opts.region = to_world.inverse().bounds(world_box_);
       opts.fine = fine && solids_;
       if (p.plane && opts.fine) opts.plane_grid = 16 * opts_.detail;
       bool made = false;
@@ -334,6 +339,7 @@ class Exporter {
   std::unique_ptr<Scene> solids_;
   std::map<const ObjectDesc*, int> solid_index_;
   Vec3 world_center_{0.0};
+  Bounds world_box_;  // around the bounded solids (empty: none)
   std::map<int, MappedMaterial> materials_;
   std::vector<bool> objects_planes_;
   std::vector<int> objects_material_;

@@ -12,7 +12,10 @@
 #include <functional>
 
 #include "core/base/error.h"
+#include "core/geometry/blob.h"
+#include "core/geometry/quadric.h"
 #include "core/geometry/spline2d.h"
+#include "core/scene/isosurface.h"
 
 namespace lucent {
 
@@ -546,12 +549,21 @@ bool tessellate_shape(const ShapeDesc& shape, const TessellateOptions& o, TriMes
     tessellate_superellipsoid(*s, segs, m);
   } else if (const auto* s = std::get_if<HeightFieldDesc>(&shape)) {
     tessellate_height_field(*s, m);
-  } else if (std::holds_alternative<BlobDesc>(shape)) {
-    note = "blob is not tessellated (skipped)";
-    return false;
-  } else if (std::holds_alternative<QuadricDesc>(shape)) {
-    note = "quadric is not tessellated (skipped)";
-    return false;
+  } else if (const auto* s = std::get_if<BlobDesc>(&shape)) {
+    std::vector<BlobComponent> parts;
+    for (const BlobComponentDesc& c : s->components) parts.push_back({c.cylinder, c.a, c.b, c.radius, c.strength});
+    Blob blob(parts, s->threshold);
+    Bounds b = blob.bounds();
+    if (!b.finite() || b.empty()) return note = "blob with no components skipped", false;
+    Vec3 pad = 0.02 * (b.hi - b.lo) + Vec3(1e-9);
+    polygonize([&](const Vec3& p) { return s->threshold - blob.field(p); }, Bounds{b.lo - pad, b.hi + pad},
+               std::min(256, 48 * o.detail), m);
+    note = "blob polygonized (marching tetrahedra)";
+  } else if (const auto* s = std::get_if<QuadricDesc>(&shape)) {
+    if (!o.region.finite() || o.region.empty()) return note = "quadric skipped (nothing bounds it)", false;
+    Quadric q(s->square, s->mixed, s->linear, s->constant);
+    polygonize([&](const Vec3& p) { return q.value(p); }, o.region, std::min(256, 64 * o.detail), m);
+    note = "quadric polygonized within the scene's bounds";
   } else {
     note = "internal: shape kind handled by the caller";
     return false;

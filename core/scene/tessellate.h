@@ -51,6 +51,9 @@ struct TessellateOptions {
   // Flat and straight parts (box faces, caps, cylinder sides) split finely,
   // so that culling triangles by their centres (CSG) follows the cut closely.
   bool fine = false;
+  // Where an unbounded implicit surface (quadric) is polygonized, in object
+  // space; empty: such shapes are skipped.
+  Bounds region;
 };
 
 // The number of segments around a full circle at `detail` (32 * detail, capped).
@@ -58,7 +61,8 @@ int circle_segments(int detail);
 
 // Tessellates `shape` in its object space into `out` (appended). Returns
 // false when the shape kind is not tessellated here (CSG and mesh references
-// are the caller's; blob and quadric are skipped), with the reason in `note`.
+// are the caller's; a quadric without a region is skipped), with the reason in
+// `note`. Blobs and quadrics are polygonized (isosurface.h).
 // A non-empty `note` with true is an approximation worth a warning (a plane's
 // finite square, a polygon's holes). Throws Error for malformed parameters.
 bool tessellate_shape(const ShapeDesc& shape, const TessellateOptions& options, TriMesh& out,

@@ -391,6 +391,29 @@ TEST(CApiExport, IntersectionKeepsTheLens) {
   EXPECT_NEAR(signed_volume(o), 5.0 * kPi / 12.0, 0.15);
 }
 
+TEST(CApiExport, BlobsAndQuadricsArePolygonized) {
+  // One spherical component: the field 2 (1 - (d / 2)^2)^2 equals 0.5 at d = 2 sqrt(1 - sqrt(1/4)).
+  auto s = from_pov(
+      "blob { threshold 0.5 sphere { <0, 0, 0>, 2, 2 } }\n"
+      "quadric { <1, 1, 1>, <0, 0, 0>, <0, 0, 0>, -1 translate <0, 0, 4> }\n"
+      "sphere { <0, 0, 9>, 1 }");
+  ASSERT_EQ(object_count(*s), 3);
+  LucentExportObject b = object(*s, 0);
+  ASSERT_GT(b.triangle_count, 100u);
+  double r = 2.0 * std::sqrt(0.5);
+  for (size_t i = 0; i < b.vertex_count; ++i) {
+    EXPECT_NEAR(glm::length(vertex(b, i)), r, 0.02 * r);
+    EXPECT_GT(glm::dot(normal(b, i), glm::normalize(vertex(b, i))), 0.99);
+  }
+  EXPECT_NEAR(signed_volume(b), 4.0 / 3.0 * kPi * r * r * r, 0.05 * 4.0 / 3.0 * kPi * r * r * r);
+  EXPECT_EQ(b.exact, 0);
+  EXPECT_TRUE(any_contains(warnings(*s), "blob polygonized"));
+  LucentExportObject q = object(*s, 1);  // the unit sphere quadric, within the scene's bounds
+  ASSERT_GT(q.triangle_count, 100u);
+  for (size_t i = 0; i < q.vertex_count; ++i) EXPECT_NEAR(glm::length(vertex(q, i) - Vec3(0, 0, -4)), 1.0, 0.03);
+  EXPECT_GT(signed_volume(q), 0.9 * 4.0 / 3.0 * kPi);
+}
+
 TEST(CApiExport, GltfMaterialsMapDirectly) {
   std::string path = LUCENT_SOURCE_DIR "/reference/cycles/scenes/spheres.glb";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
