@@ -68,7 +68,7 @@ class Exporter {
           it = by_material.find(p.material);
         }
         ExportedObject& e = out_.objects[it->second];
-        e.mesh.append(p.mesh);
+        e.mesh.append(std::move(p.mesh));
         e.exact = e.exact && p.exact;
       }
     }
@@ -220,7 +220,7 @@ class Exporter {
       if (!note.empty()) warn(o.loc, note);
       if (!made) return pieces;
       p.exact = note.empty();
-      p.mesh.transform(to_world);
+      if (!to_world.is_identity()) p.mesh.transform(to_world);
       pieces.push_back(std::move(p));
     }
     if (!o.clipped_by.empty()) {

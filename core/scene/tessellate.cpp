@@ -54,6 +54,8 @@ void compute_normals(TriMesh& m, size_t first_vertex, size_t first_index) {
 void add_surface(TriMesh& m, int cols, int rows, bool wrap_rows, const std::function<Vec3(int, int)>& f,
                  const std::function<bool(int)>& pole) {
   size_t first_v = m.positions.size(), first_i = m.indices.size();
+  m.positions.reserve(m.positions.size() + size_t(cols) * size_t(rows));
+  m.indices.reserve(m.indices.size() + 6 * size_t(cols) * size_t(rows));
   std::vector<uint32_t> start(static_cast<size_t>(rows));
   std::vector<bool> is_pole(static_cast<size_t>(rows));
   for (int j = 0; j < rows; ++j) {
@@ -104,7 +106,7 @@ Transform frame_to(const Vec3& origin, const Vec3& axis) {
 
 void append_moved(TriMesh& out, TriMesh part, const Transform& t) {
   part.transform(t);
-  out.append(part);
+  out.append(std::move(part));
 }
 
 // Flips a closed part built with an unknown orientation so it faces outward.
@@ -191,7 +193,7 @@ void tessellate_superellipsoid(const SuperellipsoidDesc& s, int segs, TriMesh& m
   };
   add_surface(part, segs, rows, false, f, [&](int j) { return j == 0 || j == rows - 1; });
   orient_outward(part);
-  m.append(part);
+  m.append(std::move(part));
 }
 
 void tessellate_polygon(const PolygonDesc& p, TriMesh& m, std::string& note) {
@@ -304,7 +306,7 @@ void tessellate_prism(const PrismDesc& p, int detail, TriMesh& m, std::string& n
     add_flat(part, top, Vec3(0.0, 1.0, 0.0));
   }
   if (!p.open && signed_volume(part) < 0.0) part.flip();
-  m.append(part);
+  m.append(std::move(part));
   if (holes > 0 && !p.open) note = "prism: holes in its outline are filled in its caps";
 }
 
@@ -321,7 +323,7 @@ void tessellate_lathe(const LatheDesc& l, int detail, int segs, TriMesh& m) {
     }
   }
   orient_outward(part);
-  m.append(part);
+  m.append(std::move(part));
 }
 
 void tessellate_sor(const SorDesc& s, int detail, int segs, TriMesh& m) {
@@ -350,7 +352,7 @@ void tessellate_sor(const SorDesc& s, int detail, int segs, TriMesh& m) {
     if (prof.front().x > 0.0) revolve(part, {{0.0, prof.front().y}, prof.front()}, segs);
     if (prof.back().x > 0.0) revolve(part, {prof.back(), {0.0, prof.back().y}}, segs);
   }
-  m.append(part);
+  m.append(std::move(part));
 }
 
 void tessellate_height_field(const HeightFieldDesc& hf, TriMesh& m) {
@@ -384,6 +386,15 @@ void TriMesh::append(const TriMesh& o) {
   normals.insert(normals.end(), o.normals.begin(), o.normals.end());
   normals.resize(positions.size(), Vec3(0.0, 1.0, 0.0));
   for (uint32_t i : o.indices) indices.push_back(base + i);
+}
+
+void TriMesh::append(TriMesh&& o) {
+  if (positions.empty() && indices.empty()) {
+    *this = std::move(o);
+    normals.resize(positions.size(), Vec3(0.0, 1.0, 0.0));
+  } else {
+    append(static_cast<const TriMesh&>(o));
+  }
 }
 
 void TriMesh::transform(const Transform& t) {

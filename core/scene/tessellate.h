@@ -20,8 +20,10 @@ struct TriMesh {
   std::vector<uint32_t> indices;  // 3 per triangle
 
   size_t triangle_count() const { return indices.size() / 3; }
-  // Appends `other` (its indices shifted).
+  // Appends `other` (its indices shifted); the second form takes it over when
+  // this mesh is empty.
   void append(const TriMesh& other);
+  void append(TriMesh&& other);
   // Moves the mesh by `t`: points, normals (inverse transpose, renormalised)
   // and, when `t` mirrors (negative determinant), the triangles' winding so
   // they stay outward-facing.
