@@ -15,12 +15,13 @@ Frames: the export is right-handed with y up (the ABI world; a left-handed
 POV-Ray scene is already mirrored by the export). Lucent (x, y, z) is
 Blender (x, -z, y), the inverse of the addon's Blender -> Lucent axis change.
 
-Light units are Cycles' on both sides (lucent.h): a point or spot light of
-intensity I W/sr is a Blender light of power 4 pi I W (Cycles gives a P watt
-point light the intensity P / (4 pi)); a directional light's irradiance E
-W/m^2 is a sun of strength E; a rectangle or disk of radiance L W/(m^2 sr)
-and area A is an area light of power pi L A. Spot cones: spot_size = 2 outer,
-spot_blend = 1 - inner / outer.
+Light units are Cycles' on both sides (lucent.h), the inverse of the addon's
+lights.py: a point or spot light of intensity I W/sr is a Blender light of
+power 4 pi I W (Cycles gives a P watt point light the intensity P / (4 pi));
+a directional light's irradiance E W/m^2 is a sun of strength E; a rectangle
+or disk of radiance L W/(m^2 sr) and area A is an area light of power 4 L A
+(Cycles' L = P / (4 A)). Spot cones: spot_size = 2 outer and spot_blend =
+(cos inner - cos outer) / (1 - cos outer), lights.py's inner cone inverted.
 
 Every export warning is reported (self.report WARNING and the console); a
 file that does not load fails with the library's message (file:line).
@@ -185,7 +186,7 @@ def _build_light(index, l):
             'SQUARE' if rect else 'DISK')
         data.size, data.size_y = l.size[0], l.size[1]
         area = l.size[0] * l.size[1] * (1.0 if rect else math.pi / 4.0)
-        data.energy = math.pi * peak * area
+        data.energy = 4.0 * peak * area
     else:
         spot = l.kind == capi.LIGHT_SPOT
         data = bpy.data.lights.new("POV-Ray light %d" % index, 'SPOT' if spot else 'POINT')
@@ -194,7 +195,9 @@ def _build_light(index, l):
         if spot:
             outer = max(l.outer_cone, 1e-4)
             data.spot_size = min(math.pi, 2.0 * outer)
-            data.spot_blend = min(1.0, max(0.0, 1.0 - l.inner_cone / outer))
+            cos_outer = math.cos(data.spot_size / 2.0)
+            blend = (math.cos(min(l.inner_cone, outer)) - cos_outer) / max(1e-9, 1.0 - cos_outer)
+            data.spot_blend = min(1.0, max(0.0, blend))
     data.color = color
     ob = bpy.data.objects.new(data.name, data)
     if l.kind == capi.LIGHT_POINT:
