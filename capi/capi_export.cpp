@@ -11,6 +11,7 @@
 #include "core/scene/scene_export.h"
 
 struct LucentExport {
+  std::shared_ptr<lucent::capi::DeviceState> device;  // the scene's (for the error callback)
   lucent::SceneExport data;
   std::vector<float> positions_f, normals_f;  // every object's arrays, packed
   std::vector<size_t> offsets;                // per object: first float in positions_f
@@ -20,6 +21,7 @@ namespace {
 
 using lucent::capi::fail;
 using lucent::capi::guarded;
+using lucent::capi::report;
 
 void copy3(float out[3], const lucent::Vec3& v) {
   for (int i = 0; i < 3; ++i) out[i] = float(v[i]);
@@ -51,10 +53,13 @@ LucentStatus bad_export(const LucentExport* exp) {
   return exp ? LUCENT_OK : fail(LUCENT_ERROR_INVALID_ARGUMENT, "export is null");
 }
 
-LucentStatus bad_index(int32_t index, size_t count, const char* what) {
+// A failed argument check on an export, passed to its device's error callback.
+LucentStatus bad_index(const LucentExport* exp, int32_t index, size_t count, const char* what) {
   if (index >= 0 && size_t(index) < count) return LUCENT_OK;
-  return fail(LUCENT_ERROR_INVALID_ARGUMENT, std::string(what) + " index " + std::to_string(index) +
-                                                 " out of range (the export has " + std::to_string(count) + ")");
+  return report(exp->device.get(),
+                fail(LUCENT_ERROR_INVALID_ARGUMENT, std::string(what) + " index " + std::to_string(index) +
+                                                        " out of range (the export has " + std::to_string(count) +
+                                                        ")"));
 }
 
 }  // namespace
@@ -65,9 +70,12 @@ LucentStatus lucent_scene_export(const LucentScene* scene, int32_t detail, Lucen
   if (!out) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "out_export is null");
   *out = nullptr;
   if (!scene) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "scene is null");
-  if (detail < 1 || detail > 64) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "detail must be 1 to 64");
-  return guarded(LUCENT_ERROR_SCENE, [&] {
+  const lucent::capi::DeviceState* device = scene->device.get();
+  if (detail < 1 || detail > 64)
+    return report(device, fail(LUCENT_ERROR_INVALID_ARGUMENT, "detail must be 1 to 64"));
+  return report(device, guarded(LUCENT_ERROR_SCENE, [&] {
     auto exp = std::make_unique<LucentExport>();
+    exp->device = scene->device;
     exp->data = scene->desc ? lucent::export_scene(*scene->desc, detail) : lucent::SceneExport{};
     size_t floats = 0;
     for (const lucent::ExportedObject& o : exp->data.objects) {
@@ -84,7 +92,7 @@ LucentStatus lucent_scene_export(const LucentScene* scene, int32_t detail, Lucen
     }
     *out = exp.release();
     return LUCENT_OK;
-  });
+  }));
 }
 
 LucentStatus lucent_export_object_count(const LucentExport* exp, int32_t* out_count) {
@@ -97,7 +105,7 @@ LucentStatus lucent_export_object_count(const LucentExport* exp, int32_t* out_co
 LucentStatus lucent_export_object(const LucentExport* exp, int32_t index, LucentExportObject* out) {
   if (LucentStatus st = bad_export(exp)) return st;
   if (!out) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "out_object is null");
-  if (LucentStatus st = bad_index(index, exp->data.objects.size(), "object")) return st;
+  if (LucentStatus st = bad_index(exp, index, exp->data.objects.size(), "object")) return st;
   const lucent::ExportedObject& o = exp->data.objects[size_t(index)];
   size_t first = exp->offsets[size_t(index)];
   *out = LucentExportObject{};
@@ -121,7 +129,7 @@ LucentStatus lucent_export_warning_count(const LucentExport* exp, int32_t* out_c
 
 const char* lucent_export_warning(const LucentExport* exp, int32_t index) {
   if (bad_export(exp) != LUCENT_OK) return "";
-  if (bad_index(index, exp->data.warnings.size(), "warning") != LUCENT_OK) return "";
+  if (bad_index(exp, index, exp->data.warnings.size(), "warning") != LUCENT_OK) return "";
   return exp->data.warnings[size_t(index)].c_str();
 }
 
@@ -164,7 +172,7 @@ LucentStatus lucent_export_light_count(const LucentExport* exp, int32_t* out_cou
 LucentStatus lucent_export_light(const LucentExport* exp, int32_t index, LucentLight* out) {
   if (LucentStatus st = bad_export(exp)) return st;
   if (!out) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "out_light is null");
-  if (LucentStatus st = bad_index(index, exp->data.lights.size(), "light")) return st;
+  if (LucentStatus st = bad_index(exp, index, exp->data.lights.size(), "light")) return st;
   const lucent::PhysicalLightDesc& l = exp->data.lights[size_t(index)];
   using Kind = lucent::PhysicalLightDesc::Kind;
   *out = LucentLight{};
