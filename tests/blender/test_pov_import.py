@@ -16,6 +16,7 @@ a syntax error, which must fail with file:line.
 """
 
 import argparse
+import ctypes
 import math
 import os
 import shutil
@@ -89,6 +90,7 @@ def principled(ob):
 def run_in_blender():
     import bpy
     from bpy_extras.object_utils import world_to_camera_view
+    from mathutils import Vector
 
     args = parse(sys.argv[sys.argv.index("--") + 1:])
     os.environ["LUCENT_LIBRARY"] = args.library
@@ -165,6 +167,46 @@ def run_in_blender():
     text = "\n".join(info["warnings"])
     for what in ("plane: a finite square", "difference approximated", "whitted_classic.pov:"):
         check(what in text, "no warning with %r" % what)
+
+    # Spot and parallel lights; where the addon's own light conversion (lights.py) is
+    # there, the imported lights must convert back to the export's LucentLights.
+    spot = os.path.join(tempfile.gettempdir(), "spot_import.pov")
+    with open(spot, "w") as f:
+        f.write("light_source { <0, 5, 0> color rgb <1, 0.5, 0.25> spotlight point_at <0, 0, 1> "
+                "radius 10 falloff 20 }\n"
+                "light_source { <0, 10, 10> color rgb 2 parallel point_at <0, 0, 0> }\n"
+                "sphere { 0, 1 }\n")
+    check(bpy.ops.import_scene.lucent_pov(filepath=spot, set_camera=False) == {'FINISHED'}, "spot import")
+    info = pov_import.last_import_info()
+    s_ob, p_ob = (bpy.data.objects[n] for n in info["lights"])
+    check(s_ob.data.type == 'SPOT' and abs(math.degrees(s_ob.data.spot_size) - 40.0) < 1e-3, "spot size")
+    check(p_ob.data.type == 'SUN' and abs(p_ob.data.energy - 2 * 0.6 * math.pi) < 1e-4, "sun strength")
+    # POV-Ray <0, -5, 1> -> mirrored <0, -5, -1> -> Blender (0, 1, -5).
+    down = s_ob.matrix_world.to_3x3() @ Vector((0.0, 0.0, -1.0))
+    check(close(down.normalized(), Vector((0.0, 1.0, -5.0)).normalized(), 1e-4), "spot aims %s" % (tuple(down),))
+    try:
+        from lucent import lights as addon_lights  # the addon engineer's module (may be absent here)
+    except ImportError:
+        print("[pov-import] round trip through lucent.lights skipped: not on this branch", flush=True)
+    else:
+        from lucent import capi
+        lib = capi.load()
+        sc, ex = ctypes.c_void_p(), ctypes.c_void_p()
+        lib.check(lib.lucent_scene_load_file(None, spot.encode(), 320, 240, ctypes.byref(sc)))
+        lib.check(lib.lucent_scene_export(sc, 1, ctypes.byref(ex)))
+        for i, ob in enumerate((s_ob, p_ob)):
+            want = capi.LucentLight()
+            lib.check(lib.lucent_export_light(ex, i, ctypes.byref(want)))
+            got = addon_lights.convert(ob, ob.matrix_world, [])
+            for field in ("position", "direction", "intensity"):
+                check(close(getattr(got, field), getattr(want, field), 1e-3 * max(1.0, max(getattr(want, field)))),
+                      "light %d %s: %s vs %s" % (i, field, tuple(getattr(got, field)), tuple(getattr(want, field))))
+            if want.kind == capi.LIGHT_SPOT:
+                check(abs(got.inner_cone - want.inner_cone) < 1e-4 and abs(got.outer_cone - want.outer_cone) < 1e-4,
+                      "spot cones %s vs %s" % ((got.inner_cone, got.outer_cone), (want.inner_cone, want.outer_cone)))
+        lib.lucent_export_release(ex)
+        lib.lucent_scene_release(sc)
+        print("[pov-import] lights round trip through lucent.lights: OK", flush=True)
 
     # A file with an error fails with its file:line.
     bad = os.path.join(tempfile.gettempdir(), "bad_import.pov")
