@@ -1,6 +1,6 @@
 // export_scene: walks a SceneDesc's objects (CSG trees, clipped_by, mesh
-// references), tessellates each shape into world space, culls the triangles
-// of CSG parts by the solids' inside tests, maps materials and lights and
+// references), tessellates each shape into world space, cuts the triangles
+// of CSG parts along the other parts' surfaces (the solids' inside tests), maps materials and lights and
 // mirrors a left-handed scene (see scene_export.h).
 #include "core/scene/scene_export.h"
 
@@ -10,6 +10,7 @@
 
 #include "core/base/error.h"
 #include "core/scene/export_mapping.h"
+#include "core/scene/mesh_clip.h"
 #include "core/scene/scene.h"
 
 namespace lucent {
@@ -146,18 +147,17 @@ class Exporter {
 
   bool inside(int solid, const Vec3& p) const { return solid >= 0 && solids_->inside_object(solid, p); }
 
-  // Keeps the triangles whose centre is inside every solid of `in` and
-  // outside every solid of `out`.
+  // Keeps the parts of the pieces inside every solid of `in` and outside
+  // every solid of `out`, cut along their surfaces (mesh_clip.h).
   void cull(Pieces& pieces, const std::vector<int>& in, const std::vector<int>& out) const {
-    for (Piece& p : pieces)
-      p.mesh.filter_triangles([&](size_t t) {
-        Vec3 c = p.mesh.centroid(t);
-        for (int s : in)
-          if (s >= 0 && !inside(s, c)) return false;
-        for (int s : out)
-          if (inside(s, c)) return false;
-        return true;
-      });
+    auto keep = [&](const Vec3& c) {
+      for (int s : in)
+        if (s >= 0 && !inside(s, c)) return false;
+      for (int s : out)
+        if (inside(s, c)) return false;
+      return true;
+    };
+    for (Piece& p : pieces) clip_mesh(p.mesh, keep);
   }
 
   Pieces walk(const ObjectDesc& o, const Transform& parent, int inherited, bool fine = false) {
@@ -194,7 +194,7 @@ class Exporter {
       }
       if (cut) {
         static const char* names[] = {"union", "merge", "intersection", "difference"};
-        warn(o.loc, std::string(names[int(csg->op)]) + " approximated: triangles kept or dropped by their centre" +
+        warn(o.loc, std::string(names[int(csg->op)]) + " approximated: its parts cut along the others' surfaces at the tessellation's resolution" +
                         (solids_ ? "" : " (not cut: no solids)"));
       }
       for (Pieces& k : kids)
@@ -228,7 +228,7 @@ class Exporter {
       for (const ObjectDesc& c : o.clipped_by) clips.push_back(solid(c));
       cull(pieces, clips, {});
       for (Piece& p : pieces) p.exact = false;
-      warn(o.loc, "clipped_by approximated: triangles kept or dropped by their centre");
+      warn(o.loc, "clipped_by approximated: cut along the clipping surfaces at the tessellation's resolution");
     }
     if (o.inverse)
       for (Piece& p : pieces) p.mesh.flip();

@@ -11,10 +11,10 @@
 // e.g. glTF, or a .pov written with `right -x*...`) is passed as it is.
 //
 // CSG: union children are tessellated as they are; merge, intersection,
-// difference and clipped_by keep each triangle of a part whose centre lies
-// where the operation keeps that part's surface (inside or outside the
-// others, by the solids' own inside tests): the cut edges are as ragged as
-// the tessellation (a warning says so).
+// difference and clipped_by keep the part of each part's triangles where the
+// operation keeps that part's surface (inside or outside the others, by the
+// solids' own inside tests), cut along the boundary (mesh_clip.h): the cut is
+// as fine as the tessellation (a warning says so).
 #pragma once
 
 #include <string>

@@ -183,8 +183,8 @@ TEST(CApiExport, CsgDifferenceCullsAndWarns) {
     }
   }
   EXPECT_GT(cavity, 50u);  // an eighth of the sphere remains as the cavity
-  EXPECT_GT(signed_volume(o), 8.0 - 4.19 / 8.0 - 0.2);
-  EXPECT_LT(signed_volume(o), 8.0 - 4.19 / 8.0 + 0.2);
+  // Cut along the sphere, the surface is closed: measured 7.4810 at detail 1 (exact 7.4764).
+  EXPECT_NEAR(signed_volume(o), 8.0 - 4.0 / 3.0 * kPi / 8.0, 0.01);
 }
 
 TEST(CApiExport, MaterialsMapToTheNearestPbr) {
@@ -388,7 +388,8 @@ TEST(CApiExport, IntersectionKeepsTheLens) {
   LucentExportObject o = object(*s, 0);
   for (size_t t = 0; t < o.triangle_count; ++t) EXPECT_LT(std::abs(centroid(o, t).x), 0.5 + 1e-9);
   // The lens of two unit spheres 1 apart: 2 * pi * (2 - 0.5)^2 * (4 + 0.5) / 12 ~ 5 pi / 12.
-  EXPECT_NEAR(signed_volume(o), 5.0 * kPi / 12.0, 0.15);
+  // Measured 1.285 at detail 1, 1.3075 at detail 4 (the spheres' chords).
+  EXPECT_NEAR(signed_volume(o), 5.0 * kPi / 12.0, 0.03);
 }
 
 TEST(CApiExport, BlobsAndQuadricsArePolygonized) {
