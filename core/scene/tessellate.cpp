@@ -196,30 +196,6 @@ void tessellate_superellipsoid(const SuperellipsoidDesc& s, int segs, TriMesh& m
   m.append(std::move(part));
 }
 
-void tessellate_polygon(const PolygonDesc& p, TriMesh& m, std::string& note) {
-  // Sub-polygons end with a copy of their first point.
-  std::vector<std::vector<Vec3>> subs;
-  for (size_t start = 0; start < p.points.size();) {
-    size_t end = start + 1;
-    while (end < p.points.size() && p.points[end] != p.points[start]) ++end;
-    std::vector<Vec3> sub(p.points.begin() + long(start), p.points.begin() + long(std::min(end, p.points.size())));
-    if (sub.size() >= 3) subs.push_back(std::move(sub));
-    start = end + 1;
-  }
-  if (subs.empty()) throw Error("polygon needs at least three points");
-  Vec3 n(0.0);  // Newell's normal of the first sub-polygon
-  const auto& s0 = subs.front();
-  for (size_t i = 0; i < s0.size(); ++i) {
-    const Vec3& a = s0[i];
-    const Vec3& b = s0[(i + 1) % s0.size()];
-    n += Vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-  }
-  if (!(glm::length(n) > 0.0)) throw Error("polygon points are collinear");
-  for (const auto& sub : subs) add_flat(m, sub, n);
-  if (subs.size() > 1) note = "polygon: its " + std::to_string(subs.size()) +
-                              " sub-polygons are filled each (holes are not cut)";
-}
-
 bool in_loop(const std::vector<Vec2>& loop, const Vec2& q) {
   bool in = false;
   for (size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++)
@@ -252,7 +228,106 @@ std::vector<std::vector<Vec2>> sample_runs(const std::vector<CubicSegment2>& seg
   return runs;
 }
 
-void tessellate_prism(const PrismDesc& p, int detail, TriMesh& m, std::string& note) {
+// True when segments a-b and c-d cross at a point inside both (touching ends
+// do not count).
+bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  if (a == c || a == d || b == c || b == d) return false;
+  auto orient = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+    return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+  };
+  double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  return ((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0)) && o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0;
+}
+
+bool crosses_any(const Vec2& a, const Vec2& b, const std::vector<Vec2>& loop) {
+  for (size_t i = 0; i < loop.size(); ++i)
+    if (segments_cross(a, b, loop[i], loop[(i + 1) % loop.size()])) return true;
+  return false;
+}
+
+// Joins hole loops (wound against `outer`) into `outer` by a bridge each, from
+// the hole's vertex of largest x to the nearest outer vertex it sees, so that
+// ear clipping fills the area between them (the bridge's ends are doubled).
+std::vector<Vec2> bridge_holes(std::vector<Vec2> outer, std::vector<std::vector<Vec2>> holes) {
+  auto max_x = [](const std::vector<Vec2>& l) {
+    return size_t(std::max_element(l.begin(), l.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x; }) -
+                  l.begin());
+  };
+  std::sort(holes.begin(), holes.end(), [&](const auto& a, const auto& b) { return a[max_x(a)].x > b[max_x(b)].x; });
+  for (size_t k = 0; k < holes.size(); ++k) {
+    const auto& h = holes[k];
+    size_t hi = max_x(h);
+    Vec2 hp = h[hi];
+    std::vector<size_t> order(outer.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(),
+              [&](size_t a, size_t b) { return glm::length(outer[a] - hp) < glm::length(outer[b] - hp); });
+    size_t best = order.front();
+    for (size_t i : order) {
+      bool clear = !crosses_any(hp, outer[i], outer);
+      for (size_t j = k; clear && j < holes.size(); ++j) clear = !crosses_any(hp, outer[i], holes[j]);
+      if (clear) {
+        best = i;
+        break;
+      }
+    }
+    std::vector<Vec2> merged(outer.begin(), outer.begin() + long(best) + 1);
+    for (size_t i = 0; i <= h.size(); ++i) merged.push_back(h[(hi + i) % h.size()]);
+    merged.insert(merged.end(), outer.begin() + long(best), outer.end());
+    outer.swap(merged);
+  }
+  return outer;
+}
+
+// POV-Ray's polygon: sub-polygons (each closed by a copy of its first point)
+// filled by the even-odd rule, so one inside another is a hole.
+void tessellate_polygon(const PolygonDesc& p, TriMesh& m) {
+  std::vector<std::vector<Vec3>> subs;
+  for (size_t start = 0; start < p.points.size();) {
+    size_t end = start + 1;
+    while (end < p.points.size() && p.points[end] != p.points[start]) ++end;
+    std::vector<Vec3> sub(p.points.begin() + long(start), p.points.begin() + long(std::min(end, p.points.size())));
+    if (sub.size() >= 3) subs.push_back(std::move(sub));
+    start = end + 1;
+  }
+  if (subs.empty()) throw Error("polygon needs at least three points");
+  Vec3 n(0.0);  // Newell's normal of the first sub-polygon
+  const auto& s0 = subs.front();
+  for (size_t i = 0; i < s0.size(); ++i) {
+    const Vec3& a = s0[i];
+    const Vec3& b = s0[(i + 1) % s0.size()];
+    n += Vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+  }
+  if (!(glm::length(n) > 0.0)) throw Error("polygon points are collinear");
+  n = glm::normalize(n);
+  if (subs.size() == 1) return add_flat(m, subs.front(), n);
+  // In the plane's 2D frame: depths, windings, then each outer loop with its holes.
+  Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);
+  Vec3 u = glm::normalize(glm::cross(helper, n)), v = glm::cross(n, u);
+  double d = glm::dot(s0.front(), n);
+  std::vector<std::vector<Vec2>> loops;
+  for (const auto& sub : subs) {
+    loops.emplace_back();
+    for (const Vec3& q : sub) loops.back().push_back(Vec2(glm::dot(q, u), glm::dot(q, v)));
+  }
+  std::vector<int> depth(loops.size(), 0);
+  for (size_t a = 0; a < loops.size(); ++a)
+    for (size_t b = 0; b < loops.size(); ++b)
+      if (a != b && in_loop(loops[b], loops[a].front())) ++depth[a];
+  for (size_t a = 0; a < loops.size(); ++a)
+    if ((loop_area(loops[a]) > 0.0) == (depth[a] % 2 == 1)) std::reverse(loops[a].begin(), loops[a].end());
+  for (size_t a = 0; a < loops.size(); ++a) {
+    if (depth[a] % 2 == 1) continue;
+    std::vector<std::vector<Vec2>> inner;
+    for (size_t b = 0; b < loops.size(); ++b)
+      if (depth[b] == depth[a] + 1 && in_loop(loops[a], loops[b].front())) inner.push_back(loops[b]);
+    std::vector<Vec3> pts;
+    for (const Vec2& q : bridge_holes(loops[a], inner)) pts.push_back(u * q.x + v * q.y + n * d);
+    add_flat(m, pts, n);
+  }
+}
+
+void tessellate_prism(const PrismDesc& p, int detail, TriMesh& m) {
   int steps = p.spline == SplineKind::Linear ? 1 : 8 * detail;
   auto loops = sample_runs(prism_segments(p.spline, p.points), steps);
   for (auto& l : loops)
@@ -263,15 +338,15 @@ void tessellate_prism(const PrismDesc& p, int detail, TriMesh& m, std::string& n
     return p.conic ? Vec3(q.x * y, y, q.y * y) : Vec3(q.x, y, q.y);
   };
   TriMesh part;
-  int holes = 0;
-  for (size_t li = 0; li < loops.size(); ++li) {
-    auto& l = loops[li];
-    int depth = 0;  // even-odd: loops inside an odd number of others are holes
+  std::vector<int> depth(loops.size(), 0);  // even-odd: loops inside an odd number of others are holes
+  for (size_t li = 0; li < loops.size(); ++li)
     for (size_t o = 0; o < loops.size(); ++o)
-      if (o != li && in_loop(loops[o], l.front())) ++depth;
-    bool hole = depth % 2 == 1;
-    holes += hole;
-    if ((loop_area(l) > 0.0) == hole) std::reverse(l.begin(), l.end());
+      if (o != li && in_loop(loops[o], loops[li].front())) ++depth[li];
+  for (size_t li = 0; li < loops.size(); ++li)
+    if ((loop_area(loops[li]) > 0.0) == (depth[li] % 2 == 1)) std::reverse(loops[li].begin(), loops[li].end());
+  for (size_t li = 0; li < loops.size(); ++li) {
+    const auto& l = loops[li];
+    bool hole = depth[li] % 2 == 1;
     size_t n = l.size();
     size_t first_v = part.positions.size(), first_i = part.indices.size();
     if (p.spline != SplineKind::Linear) {  // smooth sides: one shared ring, bottom then top
@@ -297,8 +372,11 @@ void tessellate_prism(const PrismDesc& p, int detail, TriMesh& m, std::string& n
       }
     }
     if (p.open || hole) continue;
+    std::vector<std::vector<Vec2>> inner;  // the holes directly inside this loop
+    for (size_t o = 0; o < loops.size(); ++o)
+      if (depth[o] == depth[li] + 1 && in_loop(l, loops[o].front())) inner.push_back(loops[o]);
     std::vector<Vec3> bottom, top;
-    for (const Vec2& q : l) {
+    for (const Vec2& q : bridge_holes(l, inner)) {
       bottom.push_back(at(q, ylo));
       top.push_back(at(q, yhi));
     }
@@ -307,7 +385,6 @@ void tessellate_prism(const PrismDesc& p, int detail, TriMesh& m, std::string& n
   }
   if (!p.open && signed_volume(part) < 0.0) part.flip();
   m.append(std::move(part));
-  if (holes > 0 && !p.open) note = "prism: holes in its outline are filled in its caps";
 }
 
 void tessellate_lathe(const LatheDesc& l, int detail, int segs, TriMesh& m) {
@@ -450,7 +527,7 @@ void triangulate_polygon(const std::vector<Vec3>& pts, const Vec3& normal, std::
       if (cross2(a, b, c) <= 0.0) continue;  // reflex or flat corner
       bool empty = true;
       for (uint32_t o : ring) {
-        if (o == a || o == b || o == c) continue;
+        if (o == a || o == b || o == c || q[o] == q[a] || q[o] == q[b] || q[o] == q[c]) continue;
         if (cross2(a, b, o) >= 0.0 && cross2(b, c, o) >= 0.0 && cross2(c, a, o) >= 0.0) {
           empty = false;
           break;
@@ -549,9 +626,9 @@ bool tessellate_shape(const ShapeDesc& shape, const TessellateOptions& o, TriMes
     }
     m.indices.insert(m.indices.end(), {b, b + 1, b + 2});
   } else if (const auto* s = std::get_if<PolygonDesc>(&shape)) {
-    tessellate_polygon(*s, m, note);
+    tessellate_polygon(*s, m);
   } else if (const auto* s = std::get_if<PrismDesc>(&shape)) {
-    tessellate_prism(*s, o.detail, m, note);
+    tessellate_prism(*s, o.detail, m);
   } else if (const auto* s = std::get_if<LatheDesc>(&shape)) {
     tessellate_lathe(*s, o.detail, segs, m);
   } else if (const auto* s = std::get_if<SorDesc>(&shape)) {

@@ -371,6 +371,35 @@ TEST(CApiExport, EveryShapeTessellatesOutwards) {
   EXPECT_EQ(object(*s, 9).triangle_count, 2u);
 }
 
+TEST(CApiExport, PrismHolesStayOpenInTheCaps) {
+  // A 4 x 4 square with a 2 x 2 square hole, 1 high: volume 12, cap area 12 each.
+  auto s = from_pov(
+      "prism { linear_sweep linear_spline 0, 1, 10, <-2, -2>, <2, -2>, <2, 2>, <-2, 2>, <-2, -2>, "
+      "<-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1> }");
+  LucentExportObject o = object(*s, 0);
+  EXPECT_NEAR(signed_volume(o), 12.0, 1e-6);
+  double top = 0.0;
+  for (size_t t = 0; t < o.triangle_count; ++t) {
+    Vec3 n = glm::cross(tri_point(o, t, 1) - tri_point(o, t, 0), tri_point(o, t, 2) - tri_point(o, t, 0));
+    if (n.y > 0.0 && centroid(o, t).y > 0.99) top += 0.5 * n.y;
+    if (std::abs(centroid(o, t).y - 1.0) < 1e-9) {
+      EXPECT_FALSE(std::abs(centroid(o, t).x) < 1.0 && std::abs(centroid(o, t).z) < 1.0) << "a cap over the hole";
+    }
+  }
+  EXPECT_NEAR(top, 12.0, 1e-6);
+
+  // The same outline as a polygon: area 12, nothing over the hole.
+  auto p = from_pov(
+      "polygon { 10, <-2, -2>, <2, -2>, <2, 2>, <-2, 2>, <-2, -2>, <-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1> }");
+  LucentExportObject g = object(*p, 0);
+  double area = 0.0;
+  for (size_t t = 0; t < g.triangle_count; ++t) {
+    area += 0.5 * glm::length(glm::cross(tri_point(g, t, 1) - tri_point(g, t, 0), tri_point(g, t, 2) - tri_point(g, t, 0)));
+    EXPECT_FALSE(std::abs(centroid(g, t).x) < 1.0 && std::abs(centroid(g, t).y) < 1.0) << "a face over the hole";
+  }
+  EXPECT_NEAR(area, 12.0, 1e-6);
+}
+
 TEST(CApiExport, PlanesAreFiniteSquaresWithAWarning) {
   auto s = from_pov("plane { y, -1 pigment { rgb 1 } }\nsphere { 0, 1 }");
   ASSERT_EQ(object_count(*s), 2);
