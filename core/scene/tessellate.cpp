@@ -16,6 +16,7 @@
 #include "core/geometry/quadric.h"
 #include "core/geometry/spline2d.h"
 #include "core/scene/isosurface.h"
+#include "core/scene/mesh_clip.h"
 
 namespace lucent {
 
@@ -279,9 +280,21 @@ std::vector<Vec2> bridge_holes(std::vector<Vec2> outer, std::vector<std::vector<
   return outer;
 }
 
+bool self_intersects(const std::vector<Vec2>& l) {
+  size_t n = l.size();
+  if (n > 2000) return false;  // not checked (quadratic)
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // neighbours through the closing edge
+      if (segments_cross(l[i], l[(i + 1) % n], l[j], l[(j + 1) % n])) return true;
+    }
+  return false;
+}
+
 // POV-Ray's polygon: sub-polygons (each closed by a copy of its first point)
-// filled by the even-odd rule, so one inside another is a hole.
-void tessellate_polygon(const PolygonDesc& p, TriMesh& m) {
+// filled by the even-odd rule, so one inside another is a hole; an outline
+// that crosses itself (a pentagram) is filled on a grid cut along it.
+void tessellate_polygon(const PolygonDesc& p, int detail, TriMesh& m, std::string& note) {
   std::vector<std::vector<Vec3>> subs;
   for (size_t start = 0; start < p.points.size();) {
     size_t end = start + 1;
@@ -300,16 +313,39 @@ void tessellate_polygon(const PolygonDesc& p, TriMesh& m) {
   }
   if (!(glm::length(n) > 0.0)) throw Error("polygon points are collinear");
   n = glm::normalize(n);
-  if (subs.size() == 1) return add_flat(m, subs.front(), n);
   // In the plane's 2D frame: depths, windings, then each outer loop with its holes.
   Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);
   Vec3 u = glm::normalize(glm::cross(helper, n)), v = glm::cross(n, u);
   double d = glm::dot(s0.front(), n);
   std::vector<std::vector<Vec2>> loops;
+  bool crossing = false;
   for (const auto& sub : subs) {
     loops.emplace_back();
     for (const Vec3& q : sub) loops.back().push_back(Vec2(glm::dot(q, u), glm::dot(q, v)));
+    crossing = crossing || self_intersects(loops.back());
   }
+  if (crossing) {
+    Vec2 lo(kInfinity), hi(-kInfinity);
+    for (const auto& l : loops)
+      for (const Vec2& q : l) {
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+      }
+    int cells = std::min(1024, 64 * detail);
+    TriMesh part;
+    add_grid_face(part, u * lo.x + v * lo.y + n * d, u * (hi.x - lo.x), v * (hi.y - lo.y), cells);
+    clip_mesh(part, [&](const Vec3& q) {
+      Vec2 p2(glm::dot(q, u), glm::dot(q, v));
+      bool in = false;
+      for (const auto& l : loops) in = in != in_loop(l, p2);
+      return in;
+    });
+    m.append(std::move(part));
+    note = "polygon: its self-crossing outline filled on a " + std::to_string(cells) + " x " +
+           std::to_string(cells) + " grid (corners rounded)";
+    return;
+  }
+  if (subs.size() == 1) return add_flat(m, subs.front(), n);
   std::vector<int> depth(loops.size(), 0);
   for (size_t a = 0; a < loops.size(); ++a)
     for (size_t b = 0; b < loops.size(); ++b)
@@ -626,7 +662,7 @@ bool tessellate_shape(const ShapeDesc& shape, const TessellateOptions& o, TriMes
     }
     m.indices.insert(m.indices.end(), {b, b + 1, b + 2});
   } else if (const auto* s = std::get_if<PolygonDesc>(&shape)) {
-    tessellate_polygon(*s, m);
+    tessellate_polygon(*s, o.detail, m, note);
   } else if (const auto* s = std::get_if<PrismDesc>(&shape)) {
     tessellate_prism(*s, o.detail, m);
   } else if (const auto* s = std::get_if<LatheDesc>(&shape)) {

@@ -400,6 +400,27 @@ TEST(CApiExport, PrismHolesStayOpenInTheCaps) {
   EXPECT_NEAR(area, 12.0, 1e-6);
 }
 
+TEST(CApiExport, SelfCrossingPolygonFillsEvenOdd) {
+  // A pentagram (points 0, 2, 4, 1, 3 of a pentagon): its centre pentagon is outside.
+  std::string pts;
+  for (int k : {0, 2, 4, 1, 3, 0}) {
+    double a = kPi / 2.0 + 2.0 * kPi * k / 5.0;
+    pts += ", <" + std::to_string(std::cos(a)) + ", " + std::to_string(std::sin(a)) + ">";
+  }
+  auto s = from_pov("polygon { 6" + pts + " }");
+  LucentExportObject o = object(*s, 0);
+  ASSERT_GT(o.triangle_count, 100u);
+  double area = 0.0;
+  for (size_t t = 0; t < o.triangle_count; ++t) {
+    Vec3 c = centroid(o, t);
+    EXPECT_GT(std::hypot(c.x, c.y), 0.3) << "a face over the centre pentagon";
+    area += 0.5 * glm::length(glm::cross(tri_point(o, t, 1) - tri_point(o, t, 0), tri_point(o, t, 2) - tri_point(o, t, 0)));
+  }
+  // Five tips of the unit pentagram: 1.1226 - 0.3469 (the centre pentagon) = 0.7757.
+  EXPECT_NEAR(area, 0.7757, 0.01);
+  EXPECT_TRUE(any_contains(warnings(*s), "self-crossing"));
+}
+
 TEST(CApiExport, PlanesAreFiniteSquaresWithAWarning) {
   auto s = from_pov("plane { y, -1 pigment { rgb 1 } }\nsphere { 0, 1 }");
   ASSERT_EQ(object_count(*s), 2);
