@@ -33,9 +33,10 @@ std::vector<int> pass_sizes(int spp, bool progressive) {
 
 }  // namespace
 
-Film render_path(const Scene& scene, const RenderSettings& settings, int threads, RenderStats& stats) {
+Film render_path(const Scene& scene, const RenderSettings& settings, int threads, RenderStats& stats,
+                 const CameraDesc* camera_desc) {
   const int w = settings.width, h = settings.height;
-  Camera camera(scene.camera(), w, h);
+  Camera camera(camera_desc ? *camera_desc : scene.camera(), w, h);
   PathIntegrator integrator(scene, settings.path);
   AovAccumulator aovs(settings.aovs, w, h);
   std::vector<glm::dvec4> sum(size_t(w) * size_t(h), glm::dvec4(0.0));

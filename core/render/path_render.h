@@ -10,6 +10,8 @@
 namespace lucent {
 
 // Renders `scene` with the path tracer; fills the path part of `stats`.
-Film render_path(const Scene& scene, const RenderSettings& settings, int threads, RenderStats& stats);
+// `camera` (null: the scene's) replaces the scene's camera.
+Film render_path(const Scene& scene, const RenderSettings& settings, int threads, RenderStats& stats,
+                 const CameraDesc* camera = nullptr);
 
 }  // namespace lucent

@@ -77,16 +77,26 @@ void working_to_linear(const GlobalSettings& g, Film& film) {
 
 }  // namespace
 
-Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, RenderStats* stats_out) {
+Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderStats* stats_out) {
+  check_settings(settings);
+  auto t_build = Clock::now();
+  std::unique_ptr<Scene> built = Scene::build(desc);
+  double build_seconds = seconds_since(t_build);
+  Film film = render_built(desc, *built, built->camera(), settings, stats_out);
+  if (stats_out) stats_out->build_seconds = build_seconds;
+  return film;
+}
+
+Film render_built(const SceneDesc& desc, const Scene& built, const CameraDesc& camera_desc,
+                  const RenderSettings& settings_in, RenderStats* stats_out) {
   check_settings(settings_in);
   RenderSettings settings = settings_in;
   // POV-Ray compares AA colours as working values decoded by assumed_gamma
   // and encoded by the antialias gamma: one power law g / G.
   if (!desc.globals.gamma_off && desc.globals.assumed_gamma > 0.0 && settings.aa.gamma > 0.0)
     settings.aa.gamma /= desc.globals.assumed_gamma;
-  auto t_build = Clock::now();
-  std::unique_ptr<Scene> scene = Scene::build(desc);
-  double build_seconds = seconds_since(t_build);
+  const Scene* scene = &built;
+  const double build_seconds = 0.0;  // render_scene fills it in
 
   IntegratorChoice choice = choose_integrator(desc, settings.integrator);
   int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
@@ -99,7 +109,7 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
     tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
     RenderStats st;
     auto t_render = Clock::now();
-    Film film = render_path(*scene, settings, threads, st);
+    Film film = render_path(*scene, settings, threads, st, &camera_desc);
     st.seconds = seconds_since(t_render);
     st.build_seconds = build_seconds;
     st.width = settings.width;
@@ -114,7 +124,7 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings_in, Rend
 
   const int w = settings.width, h = settings.height, bs = settings.aa.block_size;
   Film film(w, h);
-  Camera camera(scene->camera(), w, h);
+  Camera camera(camera_desc, w, h);
   WhittedIntegrator integrator(*scene, settings.max_depth,
                                {settings.radiosity_samples, settings.radiosity_deeper_samples});
 

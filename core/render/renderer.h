@@ -89,4 +89,13 @@ struct RenderStats {
 // Renders `desc` (throws lucent::Error on a bad scene or settings).
 Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderStats* stats = nullptr);
 
+class Scene;
+// Renders `scene`, already built from `desc` (Scene::build), through `camera`
+// instead of the scene's own: a host that only moved the camera keeps the
+// acceleration structure (the C ABI's viewport path). `scene` may be shared
+// by several renders at once. Whitted's interiors at the eye are those of
+// the camera the scene was built with.
+Film render_built(const SceneDesc& desc, const Scene& scene, const CameraDesc& camera, const RenderSettings& settings,
+                  RenderStats* stats = nullptr);
+
 }  // namespace lucent

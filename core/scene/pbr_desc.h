@@ -28,6 +28,8 @@ struct ImageDesc {
   std::string name;  // file name or "data:" / "bufferView N" for embedded ones
   int width = 0, height = 0, channels = 0;
   std::vector<float> pixels;  // width * height * channels, interleaved
+  // Data, even in a colour slot: never decoded from sRGB (the C ABI's linear textures).
+  bool linear = false;
   SourceLoc loc;
 };
 

@@ -97,7 +97,8 @@ void build_physical_side(const SceneDesc& desc, Scene& s) {
     int& slot = (srgb ? s.srgb_textures_ : s.linear_textures_)[size_t(ref.image)];
     if (slot >= 0) return;
     slot = int(s.textures_.size());
-    s.textures_.emplace_back(desc.images[size_t(ref.image)], srgb);
+    const ImageDesc& image = desc.images[size_t(ref.image)];
+    s.textures_.emplace_back(image, srgb && !image.linear);  // a linear image stays as stored
   };
   for (const Material& m : s.materials_) {
     if (!m.pbr) continue;
