@@ -16,17 +16,11 @@
 namespace {
 
 using lucent::capi::fail;
+using lucent::capi::finite;
+using lucent::capi::vec3;
 using lucent::capi::in;
 using lucent::capi::kBad;
 using lucent::Vec3;
-
-bool finite(const float* v, size_t n) {
-  for (size_t i = 0; i < n; ++i)
-    if (!std::isfinite(v[i])) return false;
-  return true;
-}
-
-Vec3 vec3(const float* v) { return Vec3(v[0], v[1], v[2]); }
 
 // Checks `c`; returns LUCENT_OK or an error with a message naming the field.
 LucentStatus check(const LucentCamera& c) {

@@ -76,7 +76,12 @@ LucentStatus lucent_scene_export(const LucentScene* scene, int32_t detail, Lucen
   return report(device, guarded(LUCENT_ERROR_SCENE, [&] {
     auto exp = std::make_unique<LucentExport>();
     exp->device = scene->device;
-    exp->data = scene->desc ? lucent::export_scene(*scene->desc, detail) : lucent::SceneExport{};
+    std::shared_ptr<const lucent::SceneDesc> desc;
+    {
+      std::lock_guard<std::mutex> lock(scene->mutex);  // the scene's tables -> its SceneDesc snapshot
+      desc = scene->desc();
+    }
+    exp->data = lucent::export_scene(*desc, detail);
     size_t floats = 0;
     for (const lucent::ExportedObject& o : exp->data.objects) {
       exp->offsets.push_back(floats);

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <memory>
 #include <mutex>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "capi/include/lucent.h"
 #include "core/base/error.h"
 #include "core/render/renderer.h"
+#include "core/scene/scene.h"
 #include "importers/pov/pov_diagnostics.h"
 
 namespace lucent::capi {
@@ -33,21 +36,73 @@ struct LucentDevice {
   std::shared_ptr<lucent::capi::DeviceState> state;
 };
 
+namespace lucent::capi {
+
+// A physically based material may own derived images (metallic and roughness
+// combined, alpha folded into the base colour); its TextureRefs name scene
+// textures by index, and its own images by kOwnImage + k.
+constexpr int kOwnImage = 1 << 30;
+struct MaterialRecord {
+  MaterialDesc desc;
+  std::vector<std::shared_ptr<const ImageDesc>> own;
+};
+
+struct InstanceRecord {
+  int mesh = -1;
+  Transform transform;
+};
+
+// What renders of one scene state share: the SceneDesc and, built on first
+// use by a run, the render-ready Scene (Embree BVH). An edit other than the
+// camera makes the scene start a new snapshot; a camera edit keeps it, so a
+// viewport that only moves the camera never rebuilds geometry.
+class Snapshot {
+ public:
+  explicit Snapshot(std::shared_ptr<const SceneDesc> desc);
+  const SceneDesc& desc() const { return *desc_; }
+  // The built scene for `camera` (thread-safe; built once). A scene with
+  // POV-Ray solids is rebuilt when the eye moves (Whitted's interiors at the
+  // eye depend on it); `built_now` says whether this call built it.
+  std::shared_ptr<const Scene> scene_for(const CameraDesc& camera, bool* built_now);
+
+ private:
+  std::shared_ptr<const SceneDesc> desc_;
+  bool eye_dependent_ = false;
+  std::mutex mutex_;
+  std::shared_ptr<const Scene> built_;
+  Vec3 built_eye_{0.0};
+};
+
+}  // namespace lucent::capi
+
 struct LucentScene {
   std::shared_ptr<lucent::capi::DeviceState> device;
-  // Copy on write: a render shares the description it was created with, and
-  // an edit after that copies it first (desc_for_edit).
-  std::shared_ptr<const lucent::SceneDesc> desc;
-  lucent::SceneDesc& desc_for_edit() {
-    if (!desc || desc.use_count() > 1)
-      desc = std::make_shared<lucent::SceneDesc>(desc ? *desc : lucent::SceneDesc{});
-    return const_cast<lucent::SceneDesc&>(*desc);
-  }
+  // Everything outside the tables: the camera, the world, and what a loaded
+  // file has besides meshes, materials, images and physical lights (its
+  // objects name meshes by table index, which equals the file's index).
+  lucent::SceneDesc base;
+  int world_texture = -1;  // the world's texture (-1: none)
+  std::shared_ptr<const lucent::ImageDesc> world_decoded;  // an sRGB world texture, decoded
+  // The tables; an index is an id, a null / empty entry a removed one.
+  std::vector<lucent::capi::MaterialRecord> materials;
+  std::vector<std::shared_ptr<const lucent::ImageDesc>> textures;
+  std::vector<std::shared_ptr<const lucent::MeshDesc>> meshes;
+  std::vector<std::optional<lucent::capi::InstanceRecord>> instances;
+  std::vector<std::optional<lucent::PhysicalLightDesc>> lights;
+
+  // The snapshot of the current state, made when a render needs it.
+  std::shared_ptr<lucent::capi::Snapshot> snapshot();
+  // Called by every edit except the camera's.
+  void edited() { snapshot_.reset(); }
+
+ private:
+  std::shared_ptr<lucent::capi::Snapshot> snapshot_;
 };
 
 struct LucentRender {
   std::shared_ptr<lucent::capi::DeviceState> device;
-  std::shared_ptr<const lucent::SceneDesc> desc;
+  std::shared_ptr<lucent::capi::Snapshot> snapshot;
+  lucent::CameraDesc camera;  // the scene's camera when the render was created
   lucent::RenderSettings settings;
   uint32_t passes = 0;
   LucentPassFn pass_fn = nullptr;
@@ -60,6 +115,7 @@ struct LucentRender {
   std::vector<float> pixels;  // RGBA, row 0 at the bottom (guarded by pixels_mutex)
   lucent::AovBuffers aovs;
   std::atomic<const char*> integrator{""};  // a string literal
+  double build_seconds = 0.0;                // the last run's scene build (0: reused)
 };
 
 namespace lucent::capi {
@@ -83,6 +139,21 @@ struct BadArgument : std::runtime_error {
 };
 
 inline bool in(int32_t v, int32_t lo, int32_t hi) { return v >= lo && v <= hi; }
+
+inline bool finite(const float* v, size_t n) {
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+inline Vec3 vec3(const float* v) { return Vec3(v[0], v[1], v[2]); }
+
+// Shared by the source files (each defined where its comment says).
+CameraDesc camera_desc(const LucentCamera& c);              // capi_camera.cpp
+LucentStatus check_camera(const LucentCamera* c);           // capi_camera.cpp
+MeshDesc mesh_desc(const LucentMeshData* m, int material_count);  // capi_mesh.cpp
+// Moves a loaded file's meshes, materials, images and lights into the tables.
+void adopt(LucentScene& scene, SceneDesc&& desc);           // capi_snapshot.cpp
 
 // Calls the device's error callback for a failed status; returns the status.
 inline LucentStatus report(const DeviceState* device, LucentStatus status) {

@@ -3,9 +3,14 @@
 // flipped to Lucent's v = 0 at the top, normals and tangents normalised
 // (zero-length normals repaired with the face normal, degenerate tangents
 // dropped so that they are generated). When every attribute is per vertex
-// the mesh is copied as it is; when the others are per loop the loops become
-// the vertices; any per-corner attribute de-indexes the mesh to corners.
+// the mesh is copied as it is; otherwise corners are welded into one vertex
+// per distinct (position index, attribute values).
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "capi/capi_internal.h"
@@ -32,8 +37,13 @@ struct Attribute {
   const char* domain_field;
 };
 
-// Where a mesh's output vertices come from.
-enum class Layout { Vertices, Loops, Corners };
+// Runs f(i) for i in [0, n) on all cores (big meshes are memory-bound copies).
+template <class F>
+void parallel(size_t n, F&& f) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i < r.end(); ++i) f(i);
+  });
+}
 
 }  // namespace
 
@@ -70,7 +80,6 @@ MeshDesc mesh_desc(const LucentMeshData* m, int material_count) {
     any_loop = any_loop || a.domain == LUCENT_DOMAIN_LOOP;
     any_corner = any_corner || a.domain == LUCENT_DOMAIN_CORNER;
   }
-  std::vector<uint32_t> loop_vertex;  // Layout::Loops: the vertex of each loop
   if (any_loop) {
     if (!m->loop_indices) bad("loop_indices is null, but some data is per loop");
     if (m->loop_count == 0) bad("loop_count is 0, but some data is per loop");
@@ -84,62 +93,79 @@ MeshDesc mesh_desc(const LucentMeshData* m, int material_count) {
     size_t n = a.domain == LUCENT_DOMAIN_VERTEX ? nv : a.domain == LUCENT_DOMAIN_CORNER ? nc : m->loop_count;
     check_finite(a.data, n * size_t(a.components), a.name);
   }
-  Layout layout = any_corner ? Layout::Corners : any_loop ? Layout::Loops : Layout::Vertices;
-  if (layout == Layout::Loops) {
-    // The loops become the vertices if every loop belongs to one vertex.
-    constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
-    loop_vertex.assign(m->loop_count, kNone);
-    for (size_t i = 0; i < nc && layout == Layout::Loops; ++i) {
-      uint32_t& v = loop_vertex[m->loop_indices[i]];
-      if (v == kNone) v = m->indices[i];
-      else if (v != m->indices[i]) layout = Layout::Corners;
-    }
-    if (layout == Layout::Loops)
-      for (uint32_t& v : loop_vertex)
-        if (v == kNone) v = 0;  // a loop no triangle uses
-  }
-  // Output vertex o takes attribute data from entry source(a, o).
-  const size_t out_n = layout == Layout::Vertices ? nv : layout == Layout::Loops ? m->loop_count : nc;
-  auto position_of = [&](size_t o) -> size_t {
-    return layout == Layout::Vertices ? o : layout == Layout::Loops ? loop_vertex[o] : m->indices[o];
-  };
-  auto source = [&](const Attribute& a, size_t o) -> size_t {
-    if (layout == Layout::Vertices) return o;
-    if (layout == Layout::Loops) return a.domain == LUCENT_DOMAIN_LOOP ? o : loop_vertex[o];
+  // Attribute entry of corner c.
+  auto entry = [&](const Attribute& a, size_t c) -> size_t {
     switch (a.domain) {
-      case LUCENT_DOMAIN_VERTEX: return m->indices[o];
-      case LUCENT_DOMAIN_CORNER: return o;
-      default: return m->loop_indices[o];
+      case LUCENT_DOMAIN_VERTEX: return m->indices[c];
+      case LUCENT_DOMAIN_CORNER: return c;
+      default: return m->loop_indices[c];
     }
   };
-
   MeshDesc d;
+  // Output vertex o takes its data from corner corner_of[o] (or is vertex o
+  // when every attribute is per vertex). Otherwise corners are welded: one
+  // output vertex per distinct (vertex, attribute values), so a smooth mesh
+  // given per loop or per corner comes out with its vertex count, and seams
+  // split only where the values differ.
+  std::vector<uint32_t> corner_of;
+  const bool welded = any_loop || any_corner;
+  if (welded) {
+    constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+    std::vector<uint32_t> head(nv, kNone), next;
+    corner_of.reserve(nv + nv / 4);
+    next.reserve(nv + nv / 4);
+    d.indices.resize(nc);
+    auto same = [&](size_t c0, size_t c1) {
+      for (const Attribute& a : attrs) {
+        if (!a.data || a.domain == LUCENT_DOMAIN_VERTEX) continue;
+        size_t e0 = entry(a, c0), e1 = entry(a, c1);
+        if (e0 != e1 && std::memcmp(a.data + e0 * size_t(a.components), a.data + e1 * size_t(a.components),
+                                    sizeof(float) * size_t(a.components)) != 0)
+          return false;
+      }
+      return true;
+    };
+    for (size_t c = 0; c < nc; ++c) {
+      const uint32_t v = m->indices[c];
+      uint32_t o = head[v];
+      // A vertex with very many distinct variants (a flat-shaded fan) stops
+      // welding after a few tries rather than getting quadratic.
+      for (int tries = 0; o != kNone && !same(corner_of[o], c); ++tries) o = tries < 32 ? next[o] : kNone;
+      if (o == kNone) {
+        o = uint32_t(corner_of.size());
+        corner_of.push_back(uint32_t(c));
+        next.push_back(head[v]);
+        head[v] = o;
+      }
+      d.indices[c] = o;
+    }
+  } else {
+    d.indices.assign(m->indices, m->indices + nc);
+  }
+  const size_t out_n = welded ? corner_of.size() : nv;
+  auto position_of = [&](size_t o) -> size_t { return welded ? m->indices[corner_of[o]] : o; };
+  auto source = [&](const Attribute& a, size_t o) -> size_t { return welded ? entry(a, corner_of[o]) : o; };
+
   d.positions.resize(out_n);
-  for (size_t o = 0; o < out_n; ++o) {
+  parallel(out_n, [&](size_t o) {
     const float* p = m->positions + 3 * position_of(o);
     d.positions[o] = Vec3(p[0], p[1], p[2]);
-  }
-  if (layout == Layout::Vertices) d.indices.assign(m->indices, m->indices + nc);
-  else if (layout == Layout::Loops) d.indices.assign(m->loop_indices, m->loop_indices + nc);
-  else {
-    d.indices.resize(nc);
-    for (size_t i = 0; i < nc; ++i) d.indices[i] = uint32_t(i);
-  }
+  });
   if (m->materials) d.triangle_materials.assign(m->materials, m->materials + nt);
 
   if (const Attribute& a = attrs[0]; a.data) {
     d.normals.resize(out_n);
-    bool degenerate = false;
-    for (size_t o = 0; o < out_n; ++o) {
+    std::atomic<bool> degenerate{false};
+    parallel(out_n, [&](size_t o) {
       const float* n = a.data + 3 * source(a, o);
       Vec3 v(n[0], n[1], n[2]);
       double len = glm::length(v);
       if (len > 1e-20) d.normals[o] = v / len;
       else {
         d.normals[o] = Vec3(0.0);
-        degenerate = true;
+        degenerate.store(true, std::memory_order_relaxed);
       }
-    }
+    });
     if (degenerate) {
       // Repair: a zero normal takes the normal of a triangle using it.
       for (size_t t = 0; t < nt; ++t) {
@@ -156,27 +182,29 @@ MeshDesc mesh_desc(const LucentMeshData* m, int material_count) {
   }
   if (const Attribute& a = attrs[1]; a.data) {
     d.uvs.resize(out_n);
-    for (size_t o = 0; o < out_n; ++o) {
+    parallel(out_n, [&](size_t o) {
       const float* uv = a.data + 2 * source(a, o);
       d.uvs[o] = Vec2(uv[0], 1.0 - double(uv[1]));  // Blender's v = 0 is the bottom
-    }
+    });
   }
   if (const Attribute& a = attrs[2]; a.data) {
     d.tangents.resize(out_n);
-    for (size_t o = 0; o < out_n && !d.tangents.empty(); ++o) {
+    std::atomic<bool> degenerate{false};
+    parallel(out_n, [&](size_t o) {
       const float* t = a.data + 4 * source(a, o);
       Vec3 v(t[0], t[1], t[2]);
       double len = glm::length(v);
-      if (!(len > 1e-20)) d.tangents.clear();  // degenerate: let the builder generate them
+      if (!(len > 1e-20)) degenerate.store(true, std::memory_order_relaxed);
       else d.tangents[o] = Vec4(v / len, t[3] < 0.0f ? -1.0 : 1.0);
-    }
+    });
+    if (degenerate) d.tangents.clear();  // let the scene builder generate them
   }
   if (const Attribute& a = attrs[3]; a.data) {
     d.colors.resize(out_n);
-    for (size_t o = 0; o < out_n; ++o) {
+    parallel(out_n, [&](size_t o) {
       const float* c = a.data + 4 * source(a, o);
       d.colors[o] = Vec4(c[0], c[1], c[2], c[3]);
-    }
+    });
   }
   return d;
 }

@@ -67,7 +67,8 @@ LucentStatus lucent_render_create(const LucentScene* scene, const LucentRenderSe
     if (LucentStatus st = check(*settings); st != LUCENT_OK) return st;
     auto r = std::make_unique<LucentRender>();
     r->device = scene->device;
-    r->desc = scene->desc;
+    r->snapshot = const_cast<LucentScene*>(scene)->snapshot();  // a cache: logically const
+    r->camera = scene->base.camera;
     lucent::RenderSettings& s = r->settings;
     s.width = settings->width;
     s.height = settings->height;
@@ -129,7 +130,12 @@ LucentStatus lucent_render_run(LucentRender* r, LucentProgressFn progress, void*
       if (r->pass_fn) r->pass_fn(r->pass_user, done, staging.data(), film.width(), film.height());
     };
     lucent::RenderStats stats;
-    lucent::Film film = lucent::render_scene(*r->desc, s, &stats);
+    auto t_build = std::chrono::steady_clock::now();
+    bool built_now = false;
+    std::shared_ptr<const lucent::Scene> built = r->snapshot->scene_for(r->camera, &built_now);
+    r->build_seconds =
+        built_now ? std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count() : 0.0;
+    lucent::Film film = lucent::render_built(r->snapshot->desc(), *built, r->camera, s, &stats);
     film_to_rgba(film, staging);
     {
       std::lock_guard<std::mutex> lock(r->pixels_mutex);

@@ -3,7 +3,7 @@
 // runs inside capi::guarded, so no exception crosses the boundary (Embree's C
 // API does the same). Scene verbs are in capi_scene.cpp, meshes in
 // capi_mesh.cpp, textures and materials in capi_materials.cpp, the camera in
-// capi_camera.cpp, rendering in capi_render.cpp.
+// capi_camera.cpp, snapshots in capi_snapshot.cpp, rendering in capi_render.cpp.
 #include "capi/capi_internal.h"
 
 #include <cctype>
@@ -131,7 +131,7 @@ LucentStatus lucent_scene_load_file(LucentDevice* device, const char* path, int3
     }
     auto scene = std::make_unique<LucentScene>();
     if (device) scene->device = device->state;
-    scene->desc = std::move(desc);
+    lucent::capi::adopt(*scene, std::move(*desc));
     *out = scene.release();
     return LUCENT_OK;
   }));

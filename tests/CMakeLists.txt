@@ -106,7 +106,8 @@ add_library(capi_header_c99 OBJECT capi/header_c99.c)
 set_target_properties(capi_header_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(capi_header_c99 PRIVATE -Wall -Wextra -pedantic-errors)
 target_include_directories(capi_header_c99 PRIVATE ${PROJECT_SOURCE_DIR})
-add_executable(test_capi capi/test_capi.cpp $<TARGET_OBJECTS:capi_header_c99>)
+file(GLOB capi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/test_capi*.cpp)
+add_executable(test_capi ${capi_tests} $<TARGET_OBJECTS:capi_header_c99>)
 target_link_libraries(test_capi PRIVATE lucent_capi GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_capi PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -119,7 +120,8 @@ set_tests_properties(capi.exports_only_lucent_symbols PROPERTIES LABELS capi)
 # The export for host importers (capi/capi_export.cpp) tested over the core
 # and the POV-Ray importer directly, so it builds apart from the rest of the
 # library.
-add_executable(test_capi_export capi/test_capi_export.cpp ${PROJECT_SOURCE_DIR}/capi/capi_export.cpp)
+add_executable(test_capi_export capi/test_capi_export.cpp ${PROJECT_SOURCE_DIR}/capi/capi_export.cpp
+               ${PROJECT_SOURCE_DIR}/capi/capi_snapshot.cpp)
 target_link_libraries(test_capi_export PRIVATE lucent_pov lucent_gltf lucent_render GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_capi_export PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -132,3 +134,8 @@ add_test(NAME blender.pov_import
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_pov_import.py
                  --library $<TARGET_SONAME_FILE:lucent_capi> --source ${PROJECT_SOURCE_DIR})
 set_tests_properties(blender.pov_import PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The camera conversion's arithmetic, tested on its own (capi_camera.cpp).
+add_executable(test_capi_camera_math capi/camera_math.cpp ${PROJECT_SOURCE_DIR}/capi/capi_camera.cpp)
+target_link_libraries(test_capi_camera_math PRIVATE lucent_render GTest::gtest GTest::gtest_main)
+target_include_directories(test_capi_camera_math PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(test_capi_camera_math DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi)

@@ -35,7 +35,7 @@ struct Scene {
 
 std::unique_ptr<Scene> from_desc(const lucent::SceneDesc& d, int detail = 1) {
   auto s = std::make_unique<Scene>();
-  s->scene->desc = std::make_shared<const lucent::SceneDesc>(d);
+  lucent::capi::adopt(*s->scene, lucent::SceneDesc(d));
   EXPECT_EQ(lucent_scene_export(s->scene.get(), detail, &s->exp), LUCENT_OK) << lucent_last_error();
   return s;
 }
@@ -327,7 +327,7 @@ TEST(CApiExport, BadArgumentsGiveErrors) {
   bad.loc = {"x.pov", 7, 3};
   d.objects.push_back(bad);
   Scene b;
-  b.scene->desc = std::make_shared<const lucent::SceneDesc>(d);
+  lucent::capi::adopt(*b.scene, lucent::SceneDesc(d));
   EXPECT_EQ(lucent_scene_export(b.scene.get(), 1, &b.exp), LUCENT_ERROR_SCENE);
   EXPECT_NE(std::string(lucent_last_error()).find("x.pov:7"), std::string::npos) << lucent_last_error();
 }
