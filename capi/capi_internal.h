@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "capi/include/lucent.h"
@@ -60,6 +61,7 @@ class Snapshot {
  public:
   explicit Snapshot(std::shared_ptr<const SceneDesc> desc);
   const SceneDesc& desc() const { return *desc_; }
+  const std::shared_ptr<const SceneDesc>& desc_ptr() const { return desc_; }
   // The built scene for `camera` (thread-safe; built once). A scene with
   // POV-Ray solids is rebuilt when the eye moves (Whitted's interiors at the
   // eye depend on it); `built_now` says whether this call built it.
@@ -90,13 +92,19 @@ struct LucentScene {
   std::vector<std::optional<lucent::capi::InstanceRecord>> instances;
   std::vector<std::optional<lucent::PhysicalLightDesc>> lights;
 
-  // The snapshot of the current state, made when a render needs it.
-  std::shared_ptr<lucent::capi::Snapshot> snapshot();
+  // The snapshot of the current state, made when a render needs it (a cache:
+  // const). Call these inside on_scene(), which holds `mutex`.
+  std::shared_ptr<lucent::capi::Snapshot> snapshot() const;
+  std::shared_ptr<const lucent::SceneDesc> desc() const { return snapshot()->desc_ptr(); }
   // Called by every edit except the camera's.
   void edited() { snapshot_.reset(); }
 
+  // Held by on_scene() around every call on the scene: edits, render
+  // creation and export may come from different threads.
+  mutable std::mutex mutex;
+
  private:
-  std::shared_ptr<lucent::capi::Snapshot> snapshot_;
+  mutable std::shared_ptr<lucent::capi::Snapshot> snapshot_;
 };
 
 struct LucentRender {
@@ -109,6 +117,8 @@ struct LucentRender {
   void* pass_user = nullptr;
   std::atomic<bool> cancel{false};
   std::atomic<bool> running{false};
+  std::atomic<std::thread::id> run_thread{};  // the thread in lucent_render_run
+  bool release_in_run = false;                // released by a callback of the run
   std::atomic<double> done{0.0};
   std::atomic<int32_t> samples{0};
   mutable std::mutex pixels_mutex;
@@ -188,7 +198,12 @@ LucentStatus guarded(LucentStatus error_status, F&& f) {
 template <class F>
 LucentStatus on_scene(const LucentScene* scene, F&& f) {
   if (!scene) return fail(kBad, "scene is null");
-  return report(scene->device.get(), guarded(kBad, std::forward<F>(f)));
+  LucentStatus status;
+  {
+    std::lock_guard<std::mutex> lock(scene->mutex);
+    status = guarded(kBad, std::forward<F>(f));
+  }
+  return report(scene->device.get(), status);
 }
 
 template <class F>

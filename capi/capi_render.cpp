@@ -5,6 +5,8 @@
 // bottom.
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <thread>
 
 #include "capi/capi_internal.h"
@@ -54,6 +56,48 @@ void film_to_rgba(const lucent::Film& film, std::vector<float>& out) {
     }
 }
 
+// A scene build running on its own thread, so that a cancel need not wait
+// for it: the build goes on and leaves its result in the snapshot's cache.
+struct BuildJob {
+  std::mutex mutex;
+  std::condition_variable done_cv;
+  bool done = false;
+  bool built_now = false;
+  std::shared_ptr<const lucent::Scene> scene;
+  std::exception_ptr error;
+};
+
+// The render's built scene; null when cancelled first. Exceptions of the
+// build come through.
+std::shared_ptr<const lucent::Scene> build(LucentRender& r, bool* built_now) {
+  if (r.cancel) return nullptr;
+  auto job = std::make_shared<BuildJob>();
+  std::thread([job, snapshot = r.snapshot, camera = r.camera] {
+    std::shared_ptr<const lucent::Scene> scene;
+    bool now = false;
+    std::exception_ptr error;
+    try {
+      scene = snapshot->scene_for(camera, &now);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lock(job->mutex);
+    job->scene = std::move(scene);
+    job->built_now = now;
+    job->error = error;
+    job->done = true;
+    job->done_cv.notify_all();
+  }).detach();
+  std::unique_lock<std::mutex> lock(job->mutex);
+  while (!job->done) {
+    job->done_cv.wait_for(lock, std::chrono::milliseconds(5));
+    if (!job->done && r.cancel) return nullptr;
+  }
+  if (job->error) std::rethrow_exception(job->error);
+  *built_now = job->built_now;
+  return job->scene;
+}
+
 }  // namespace
 
 extern "C" {
@@ -67,7 +111,7 @@ LucentStatus lucent_render_create(const LucentScene* scene, const LucentRenderSe
     if (LucentStatus st = check(*settings); st != LUCENT_OK) return st;
     auto r = std::make_unique<LucentRender>();
     r->device = scene->device;
-    r->snapshot = const_cast<LucentScene*>(scene)->snapshot();  // a cache: logically const
+    r->snapshot = scene->snapshot();
     r->camera = scene->base.camera;
     lucent::RenderSettings& s = r->settings;
     s.width = settings->width;
@@ -102,6 +146,7 @@ LucentStatus lucent_render_set_pass_callback(LucentRender* r, LucentPassFn fn, v
 LucentStatus lucent_render_run(LucentRender* r, LucentProgressFn progress, void* user) {
   if (!r) return fail(kBad, "render is null");
   if (r->running.exchange(true)) return report(r->device.get(), fail(kBad, "the render is already running"));
+  r->run_thread = std::this_thread::get_id();
   std::shared_ptr<lucent::capi::DeviceState> device = r->device;
   LucentStatus status = guarded(LUCENT_ERROR_SCENE, [&] {
     r->done = 0.0;
@@ -132,7 +177,8 @@ LucentStatus lucent_render_run(LucentRender* r, LucentProgressFn progress, void*
     lucent::RenderStats stats;
     auto t_build = std::chrono::steady_clock::now();
     bool built_now = false;
-    std::shared_ptr<const lucent::Scene> built = r->snapshot->scene_for(r->camera, &built_now);
+    std::shared_ptr<const lucent::Scene> built = build(*r, &built_now);
+    if (!built) return fail(LUCENT_ERROR_CANCELLED, "the render was cancelled (while its scene was being built)");
     r->build_seconds =
         built_now ? std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count() : 0.0;
     lucent::Film film = lucent::render_built(r->snapshot->desc(), *built, r->camera, s, &stats);
@@ -150,7 +196,12 @@ LucentStatus lucent_render_run(LucentRender* r, LucentProgressFn progress, void*
     return cancelled ? fail(LUCENT_ERROR_CANCELLED, "the render was cancelled") : LUCENT_OK;
   });
   r->cancel = false;  // the next run starts afresh
-  r->running = false;  // the last touch of *r: a waiting release may delete it now
+  if (r->release_in_run) {
+    delete r;  // released from one of this run's callbacks
+  } else {
+    r->run_thread = std::thread::id();
+    r->running = false;  // the last touch of *r: a waiting release may delete it now
+  }
   return report(device.get(), status);
 }
 
@@ -216,7 +267,13 @@ const char* lucent_render_integrator(const LucentRender* r) { return r ? r->inte
 
 void lucent_render_release(LucentRender* r) {
   if (!r) return;
-  // Misuse (releasing a running render): stop it and wait for its run to end.
+  // Misuse (releasing a running render): stop it and wait for its run to
+  // end; from a callback of the run itself, the run frees it when it ends.
+  if (r->running && r->run_thread.load() == std::this_thread::get_id()) {
+    r->cancel = true;
+    r->release_in_run = true;
+    return;
+  }
   if (r->running) {
     r->cancel = true;
     while (r->running) std::this_thread::sleep_for(std::chrono::milliseconds(1));

@@ -58,7 +58,7 @@ void adopt(LucentScene& s, SceneDesc&& d) {
 
 }  // namespace lucent::capi
 
-std::shared_ptr<lucent::capi::Snapshot> LucentScene::snapshot() {
+std::shared_ptr<lucent::capi::Snapshot> LucentScene::snapshot() const {
   using namespace lucent;
   if (snapshot_) return snapshot_;
   auto d = std::make_shared<SceneDesc>(base);

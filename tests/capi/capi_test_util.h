@@ -44,6 +44,25 @@ struct Quad {
   LucentMeshData data(const int32_t* materials = nullptr) const { return mesh(positions, indices, materials); }
 };
 
+// An n x n grid of quads (2 n^2 triangles) over [-1, 1]^2 in the z = 0 plane.
+struct Grid {
+  std::vector<float> positions;
+  std::vector<uint32_t> indices;
+  explicit Grid(int n) {
+    positions.reserve(size_t(n + 1) * size_t(n + 1) * 3);
+    indices.reserve(size_t(n) * size_t(n) * 6);
+    for (int y = 0; y <= n; ++y)
+      for (int x = 0; x <= n; ++x)
+        positions.insert(positions.end(), {-1.0f + 2.0f * float(x) / float(n), -1.0f + 2.0f * float(y) / float(n), 0.0f});
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        uint32_t a = uint32_t(y * (n + 1) + x), b = a + 1, c = a + uint32_t(n + 1), d = c + 1;
+        indices.insert(indices.end(), {a, b, d, a, d, c});
+      }
+  }
+  LucentMeshData data() const { return mesh(positions, indices); }
+};
+
 // A perspective camera at (0, 0, z) looking down -Z.
 inline LucentCamera camera_at(float z, float yfov, float aspect) {
   LucentCamera c;

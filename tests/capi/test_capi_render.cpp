@@ -272,4 +272,70 @@ TEST(CApiRender, LensAndOrthographicCamerasFrameAsBlender) {
   lucent_scene_release(s);
 }
 
+// A cancel while the scene's acceleration structure is still being built
+// (a 2M-triangle mesh) returns at once; the build finishes on its own and
+// the next render uses it.
+TEST(CApiRender, CancelDuringTheBuildReturnsWithin100ms) {
+  LucentScene* s = make_scene(0.0f);
+  LucentPbrMaterial g = glow(1, 1, 1);
+  ASSERT_EQ(lucent_scene_add_material(s, &g, nullptr), LUCENT_OK);
+  Grid grid(1000);
+  LucentMeshData d = grid.data();
+  int32_t mesh = -1;
+  ASSERT_EQ(lucent_scene_add_mesh(s, &d, &mesh), LUCENT_OK);
+  ASSERT_EQ(lucent_scene_add_instance(s, mesh, kIdentity, nullptr), LUCENT_OK);
+  LucentRenderSettings st = settings(32, 32);
+  LucentRender* r = nullptr;
+  ASSERT_EQ(lucent_render_create(s, &st, &r), LUCENT_OK);
+  using Clock = std::chrono::steady_clock;
+  std::atomic<Clock::time_point> cancelled_at{Clock::time_point{}};
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    cancelled_at = Clock::now();
+    lucent_render_cancel(r);
+  });
+  auto t0 = Clock::now();
+  LucentStatus st1 = lucent_render_run(r, nullptr, nullptr);
+  auto t1 = Clock::now();
+  stopper.join();
+  double latency = std::chrono::duration<double>(t1 - cancelled_at.load()).count();
+  std::printf("cancel during the build: run took %.1f ms, returned %.1f ms after the cancel\n",
+              std::chrono::duration<double>(t1 - t0).count() * 1e3, latency * 1e3);
+  EXPECT_EQ(st1, LUCENT_ERROR_CANCELLED);
+  EXPECT_LT(latency, 0.1);
+  // The same render runs again; the build it waits for is the one already under way.
+  EXPECT_EQ(lucent_render_run(r, nullptr, nullptr), LUCENT_OK) << last_error();
+  std::vector<float> px(32 * 32 * 4);
+  ASSERT_EQ(lucent_render_read_pixels(r, px.data(), px.size()), LUCENT_OK);
+  EXPECT_EQ(at(px, 32, 16, 16)[0], 1.0f);
+  lucent_render_release(r);
+  lucent_scene_release(s);
+}
+
+// Releasing a render from its own pass callback does not deadlock: the run
+// frees it when it returns.
+TEST(CApiRender, ReleaseFromItsOwnCallback) {
+  LucentScene* s = lit_scene();
+  LucentRenderSettings st = settings(16, 16, 1 << 12);
+  st.progressive = 1;
+  LucentRender* r = nullptr;
+  ASSERT_EQ(lucent_render_create(s, &st, &r), LUCENT_OK);
+  int calls = 0;
+  struct Ctx {
+    LucentRender* r;
+    int* calls;
+  } ctx{r, &calls};
+  ASSERT_EQ(lucent_render_set_pass_callback(
+                r,
+                [](void* u, int32_t, const float*, int32_t, int32_t) {
+                  auto* c = static_cast<Ctx*>(u);
+                  if (++*c->calls == 2) lucent_render_release(c->r);
+                },
+                &ctx),
+            LUCENT_OK);
+  EXPECT_EQ(lucent_render_run(r, nullptr, nullptr), LUCENT_ERROR_CANCELLED);
+  EXPECT_EQ(calls, 2);
+  lucent_scene_release(s);
+}
+
 }  // namespace
