@@ -239,7 +239,7 @@ TEST(CApiRender, ReleaseWhileRunningDoesNotCrash) {
 
 // The camera end to end: a 50 mm lens on a 36 mm sensor 5 m away sees 3.6 m
 // across; an orthographic scale of 4 sees 4 m. A quad 1.8 m wide then spans
-// the middle half (resp. 45 %) of the image.
+// the middle half (resp. 45 %) of the image; lens shift moves it.
 TEST(CApiRender, LensAndOrthographicCamerasFrameAsBlender) {
   LucentScene* s = make_scene(0.0f);
   LucentPbrMaterial g = glow(1, 1, 1);
@@ -261,6 +261,25 @@ TEST(CApiRender, LensAndOrthographicCamerasFrameAsBlender) {
   EXPECT_EQ(at(px, 40, 30, 20)[0], 0.0f);
   EXPECT_EQ(at(px, 40, 20, 9)[0], 0.0f);
   EXPECT_EQ(at(px, 40, 20, 11)[0], 1.0f);
+  // Blender's shift, in units of the larger image dimension: 0.25 of the
+  // width moves the view 0.9 m right, so the quad fills the left half.
+  c.shift_x = 0.25f;
+  ASSERT_EQ(lucent_scene_set_camera(s, &c), LUCENT_OK);
+  px = render(s, settings(40, 40));
+  EXPECT_EQ(at(px, 40, 1, 20)[0], 1.0f);
+  EXPECT_EQ(at(px, 40, 19, 20)[0], 1.0f);
+  EXPECT_EQ(at(px, 40, 21, 20)[0], 0.0f);
+  // Landscape 2:1 (3.6 m x 1.8 m at 5 m): shift_y 0.25 is 0.9 m, half the height.
+  c.shift_x = 0.0f;
+  c.shift_y = 0.25f;
+  c.aspect = 2.0f;
+  ASSERT_EQ(lucent_scene_set_camera(s, &c), LUCENT_OK);
+  px = render(s, settings(40, 20));
+  EXPECT_EQ(at(px, 40, 20, 1)[0], 1.0f);
+  EXPECT_EQ(at(px, 40, 20, 8)[0], 1.0f);
+  EXPECT_EQ(at(px, 40, 20, 11)[0], 0.0f);
+  c.shift_y = 0.0f;
+  c.aspect = 1.0f;
   c.kind = LUCENT_CAMERA_ORTHOGRAPHIC;
   c.ortho_scale = 4;
   ASSERT_EQ(lucent_scene_set_camera(s, &c), LUCENT_OK);
