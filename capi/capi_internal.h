@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -60,17 +61,25 @@ struct InstanceRecord {
 class Snapshot {
  public:
   explicit Snapshot(std::shared_ptr<const SceneDesc> desc);
+  ~Snapshot();  // waits for a build under way
   const SceneDesc& desc() const { return *desc_; }
   const std::shared_ptr<const SceneDesc>& desc_ptr() const { return desc_; }
-  // The built scene for `camera` (thread-safe; built once). A scene with
-  // POV-Ray solids is rebuilt when the eye moves (Whitted's interiors at the
-  // eye depend on it); `built_now` says whether this call built it.
-  std::shared_ptr<const Scene> scene_for(const CameraDesc& camera, bool* built_now);
+  // The built scene for `camera`, built once on a thread of its own so that
+  // `cancel` is answered at once (null then; the build goes on into the
+  // cache). A scene with POV-Ray solids is rebuilt when the eye moves
+  // (Whitted's interiors at the eye depend on it); `built_now` says whether
+  // this call waited for a build. A failed build throws its error.
+  std::shared_ptr<const Scene> scene_for(const CameraDesc& camera, const std::atomic<bool>& cancel,
+                                         bool* built_now);
 
  private:
   std::shared_ptr<const SceneDesc> desc_;
   bool eye_dependent_ = false;
   std::mutex mutex_;
+  std::condition_variable done_cv_;
+  std::thread builder_;
+  bool building_ = false;
+  std::exception_ptr error_;
   std::shared_ptr<const Scene> built_;
   Vec3 built_eye_{0.0};
 };

@@ -5,8 +5,6 @@
 // bottom.
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <exception>
 #include <thread>
 
 #include "capi/capi_internal.h"
@@ -54,48 +52,6 @@ void film_to_rgba(const lucent::Film& film, std::vector<float>& out) {
       o[2] = p.b;
       o[3] = p.a;
     }
-}
-
-// A scene build running on its own thread, so that a cancel need not wait
-// for it: the build goes on and leaves its result in the snapshot's cache.
-struct BuildJob {
-  std::mutex mutex;
-  std::condition_variable done_cv;
-  bool done = false;
-  bool built_now = false;
-  std::shared_ptr<const lucent::Scene> scene;
-  std::exception_ptr error;
-};
-
-// The render's built scene; null when cancelled first. Exceptions of the
-// build come through.
-std::shared_ptr<const lucent::Scene> build(LucentRender& r, bool* built_now) {
-  if (r.cancel) return nullptr;
-  auto job = std::make_shared<BuildJob>();
-  std::thread([job, snapshot = r.snapshot, camera = r.camera] {
-    std::shared_ptr<const lucent::Scene> scene;
-    bool now = false;
-    std::exception_ptr error;
-    try {
-      scene = snapshot->scene_for(camera, &now);
-    } catch (...) {
-      error = std::current_exception();
-    }
-    std::lock_guard<std::mutex> lock(job->mutex);
-    job->scene = std::move(scene);
-    job->built_now = now;
-    job->error = error;
-    job->done = true;
-    job->done_cv.notify_all();
-  }).detach();
-  std::unique_lock<std::mutex> lock(job->mutex);
-  while (!job->done) {
-    job->done_cv.wait_for(lock, std::chrono::milliseconds(5));
-    if (!job->done && r.cancel) return nullptr;
-  }
-  if (job->error) std::rethrow_exception(job->error);
-  *built_now = job->built_now;
-  return job->scene;
 }
 
 }  // namespace
@@ -177,7 +133,7 @@ LucentStatus lucent_render_run(LucentRender* r, LucentProgressFn progress, void*
     lucent::RenderStats stats;
     auto t_build = std::chrono::steady_clock::now();
     bool built_now = false;
-    std::shared_ptr<const lucent::Scene> built = build(*r, &built_now);
+    std::shared_ptr<const lucent::Scene> built = r->snapshot->scene_for(r->camera, r->cancel, &built_now);
     if (!built) return fail(LUCENT_ERROR_CANCELLED, "the render was cancelled (while its scene was being built)");
     r->build_seconds =
         built_now ? std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count() : 0.0;

@@ -5,6 +5,7 @@
 // stay valid after other removals.
 #include "capi/capi_internal.h"
 
+#include <chrono>
 #include <variant>
 
 namespace lucent::capi {
@@ -26,22 +27,59 @@ void remap(TextureRef& ref, int own_base) {
 
 Snapshot::Snapshot(std::shared_ptr<const SceneDesc> desc) : desc_(std::move(desc)), eye_dependent_(eye_dependent(*desc_)) {}
 
-std::shared_ptr<const Scene> Snapshot::scene_for(const CameraDesc& camera, bool* built_now) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (built_now) *built_now = false;
-  if (built_ && (!eye_dependent_ || built_eye_ == camera.location)) return built_;
-  std::shared_ptr<const Scene> scene;
-  if (eye_dependent_) {
-    SceneDesc d = *desc_;
-    d.camera = camera;
-    scene = Scene::build(d);
-  } else {
-    scene = Scene::build(*desc_);
+Snapshot::~Snapshot() {
+  if (builder_.joinable()) builder_.join();
+}
+
+std::shared_ptr<const Scene> Snapshot::scene_for(const CameraDesc& camera, const std::atomic<bool>& cancel,
+                                                 bool* built_now) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  *built_now = false;
+  for (;;) {
+    if (built_ && (!eye_dependent_ || built_eye_ == camera.location)) return built_;
+    if (!building_) {
+      if (error_) {
+        std::exception_ptr e = error_;
+        error_ = nullptr;  // the next render tries again
+        std::rethrow_exception(e);
+      }
+      if (builder_.joinable()) builder_.join();  // a finished build for another eye
+      building_ = true;
+      *built_now = true;
+      builder_ = std::thread([this, camera] {
+        std::shared_ptr<const Scene> scene;
+        std::exception_ptr error;
+        try {
+          if (eye_dependent_) {
+            SceneDesc d = *desc_;
+            d.camera = camera;
+            scene = Scene::build(d);
+          } else {
+            scene = Scene::build(*desc_);
+          }
+        } catch (...) {
+          error = std::current_exception();
+        }
+        std::lock_guard<std::mutex> done(mutex_);
+        if (scene) {
+          built_ = std::move(scene);
+          built_eye_ = camera.location;
+        }
+        error_ = error;
+        building_ = false;
+        done_cv_.notify_all();
+      });
+    }
+    while (building_) {
+      if (cancel.load()) return nullptr;
+      done_cv_.wait_for(lock, std::chrono::milliseconds(5));
+    }
+    if (error_ && *built_now) {
+      std::exception_ptr e = error_;
+      error_ = nullptr;
+      std::rethrow_exception(e);
+    }
   }
-  built_ = scene;
-  built_eye_ = camera.location;
-  if (built_now) *built_now = true;
-  return scene;
 }
 
 void adopt(LucentScene& s, SceneDesc&& d) {
