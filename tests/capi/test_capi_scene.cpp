@@ -3,6 +3,7 @@
 // reach, the device's error callback, and bad arguments for every verb.
 #include <chrono>
 #include <cmath>
+#include <fstream>
 
 #include "tests/capi/capi_test_util.h"
 
@@ -328,8 +329,40 @@ TEST(CApiScene, BadArgumentsForEveryVerb) {
   EXPECT_EQ(lucent_scene_set_world_texture(s, id, 1, nan9), kBad);
   EXPECT_EQ(lucent_scene_set_world_texture(s, id, 1, sing9), kBad);
   EXPECT_EQ(lucent_scene_set_world_texture(s, id, 1, nullptr), LUCENT_OK) << last_error();
+  // The render verbs.
+  LucentRenderSettings st = settings(8, 8);
+  LucentRender* r = reinterpret_cast<LucentRender*>(1);
+  EXPECT_EQ(lucent_render_create(s, nullptr, &r), kBad);
+  EXPECT_EQ(r, nullptr);
+  EXPECT_EQ(lucent_render_create(s, &st, nullptr), kBad);
+  EXPECT_EQ(lucent_render_set_pass_callback(nullptr, nullptr, nullptr), kBad);
+  EXPECT_EQ(lucent_render_poll(nullptr, nullptr, nullptr, nullptr), kBad);
+  EXPECT_EQ(lucent_render_read_pass(nullptr, 0, nullptr, 0), kBad);
+  EXPECT_STREQ(lucent_render_integrator(nullptr), "");
+  for (auto bad : {+[](LucentRenderSettings& x) { x.height = 70000; }, +[](LucentRenderSettings& x) { x.threads = -2; },
+                   +[](LucentRenderSettings& x) { x.clamp_indirect = INFINITY; },
+                   +[](LucentRenderSettings& x) { x.max_bounces = 2000; }, +[](LucentRenderSettings& x) { x.passes = 16; }}) {
+    LucentRenderSettings b = st;
+    bad(b);
+    EXPECT_EQ(lucent_render_create(s, &b, &r), kBad);
+    EXPECT_EQ(r, nullptr);
+  }
+  ASSERT_EQ(lucent_render_create(s, &st, &r), LUCENT_OK);
+  EXPECT_STREQ(lucent_render_integrator(r), "") << "before a run";
+  std::vector<float> out(8 * 8 * 4);
+  EXPECT_EQ(lucent_render_read_pixels(r, out.data(), out.size()), LUCENT_OK);
+  EXPECT_EQ(out[0], 0.0f) << "zeros before the first pass";
+  EXPECT_EQ(lucent_render_read_pixels(r, out.data(), 0), kBad);
+  lucent_render_release(r);
   lucent_scene_release(s);
   lucent_scene_release(nullptr);
+  // Loading: a device is optional, a bad extension is refused.
+  LucentScene* loaded = reinterpret_cast<LucentScene*>(1);
+  std::string txt = std::string(LUCENT_BINARY_DIR) + "/capi_scene.txt";
+  std::ofstream(txt) << "hello";
+  EXPECT_EQ(lucent_scene_load_file(nullptr, txt.c_str(), 8, 8, &loaded), kBad);
+  EXPECT_EQ(loaded, nullptr);
+  EXPECT_NE(last_error().find("not a .pov"), std::string::npos) << last_error();
 }
 
 }  // namespace
