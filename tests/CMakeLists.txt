@@ -107,6 +107,7 @@ set_target_properties(capi_header_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIR
 target_compile_options(capi_header_c99 PRIVATE -Wall -Wextra -pedantic-errors)
 target_include_directories(capi_header_c99 PRIVATE ${PROJECT_SOURCE_DIR})
 file(GLOB capi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/test_capi*.cpp)
+list(FILTER capi_tests EXCLUDE REGEX "test_capi_export\\.cpp$")  # its own executable, below
 add_executable(test_capi ${capi_tests} $<TARGET_OBJECTS:capi_header_c99>)
 target_link_libraries(test_capi PRIVATE lucent_capi GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_capi PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
