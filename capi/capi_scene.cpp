@@ -59,6 +59,10 @@ lucent::PhysicalLightDesc light_desc(const LucentLight* l) {
   p.inner_cone = l->inner_cone;
   p.outer_cone = l->outer_cone;
   p.size = lucent::Vec2(l->size[0], l->size[1]);
+  if (!lucent::capi::in(l->spot_falloff, 0, 1)) throw BadArgument("light.spot_falloff must be 0 or 1");
+  p.spot_falloff = l->spot_falloff ? lucent::PhysicalLightDesc::SpotFalloff::Cycles
+                                   : lucent::PhysicalLightDesc::SpotFalloff::Gltf;
+  p.visible_to_camera = l->camera_invisible == 0;
   if (l->kind != LUCENT_LIGHT_POINT) {
     double len = glm::length(p.direction);
     if (!(len > 1e-20)) throw BadArgument("light.direction must not be zero");

@@ -188,6 +188,8 @@ typedef struct LucentLight {
   float radius, angle, inner_cone, outer_cone;
   float axis_u[3];         /* rectangle, disk: the direction of size[0] (perpendicular to direction) */
   float size[2];           /* rectangle, disk: extent along axis_u and along direction x axis_u */
+  int32_t spot_falloff;    /* spot edge: 0 glTF's (a^2), 1 Cycles' (cos to the axis x smoothstep(a)) */
+  int32_t camera_invisible; /* rectangle, disk: non-zero hides the light from camera rays */
 } LucentLight;
 
 /* A triangle mesh's arrays, copied by lucent_scene_add_mesh / update_mesh. Per-vertex data is

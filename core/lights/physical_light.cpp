@@ -48,6 +48,8 @@ double PhysicalLight::spot_factor(const Vec3& wi) const {
   if (d_.kind != PhysicalLightDesc::Kind::Spot) return 1.0;
   double cd = glm::dot(d_.direction, -wi);
   double a = std::clamp(cd * angle_scale_ + angle_offset_, 0.0, 1.0);
+  if (d_.spot_falloff == PhysicalLightDesc::SpotFalloff::Cycles)
+    return cd <= cos_outer_ ? 0.0 : cd * a * a * (3.0 - 2.0 * a);
   return a * a;
 }
 

@@ -4,7 +4,8 @@
 // sampled by the cone it subtends; a directional light with an angle is a
 // cone of directions of radiance E / (pi sin^2(angle / 2)). Both give the
 // same light as the sharp light far away, with soft shadows near. Spots use
-// glTF's smooth cone falloff between the inner and outer angles. Rectangle
+// glTF's smooth cone falloff between the inner and outer angles, or Cycles'
+// (cos to the axis times a smoothstep) when the description asks. Rectangle
 // and disk lights are AreaLight's (area_light.h), the only kind camera rays
 // see (Cycles 3.4 shows area lights to the camera).
 #pragma once
@@ -34,8 +35,9 @@ class PhysicalLight {
   // sample() would have had for that direction from the ray's origin.
   bool hit(const Ray& ray, double tmax, double& t, Color& radiance, double& pdf) const;
   bool can_be_hit() const;
-  // Whether camera rays see the light itself (only rectangle and disk lights).
-  bool visible_to_camera() const { return is_area_; }
+  // Whether camera rays see the light itself (rectangle and disk lights,
+  // unless their description hides them).
+  bool visible_to_camera() const { return is_area_ && d_.visible_to_camera; }
   // A rough power for choosing between lights (W).
   double power(double scene_radius) const;
   PhysicalLightDesc::Kind kind() const { return d_.kind; }

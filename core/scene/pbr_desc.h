@@ -104,6 +104,13 @@ struct PhysicalLightDesc {
   double angle = 0.0;              // directional: angular diameter, radians (0 = sharp)
   Vec3 axis_u{1.0, 0.0, 0.0};      // rectangle, disk: unit, perpendicular to direction
   Vec2 size{1.0, 1.0};             // rectangle, disk: extents (diameters) in metres
+  // Spot edge: glTF's (a^2 with a linear in cos between the cones) or
+  // Cycles 3.4's (cos to the axis times smoothstep(a)), which Blender scenes use.
+  enum class SpotFalloff { Gltf, Cycles };
+  SpotFalloff spot_falloff = SpotFalloff::Gltf;
+  // Rectangle and disk lights: whether camera rays see them (Blender's
+  // visible_camera; Cycles hides lights from the camera unless it is set).
+  bool visible_to_camera = true;
   std::string name;
   SourceLoc loc;
 };

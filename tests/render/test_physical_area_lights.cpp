@@ -22,6 +22,7 @@
 
 #include "core/base/error.h"
 #include "core/lights/area_light.h"
+#include "core/lights/physical_light.h"
 #include "core/render/renderer.h"
 
 namespace lucent {
@@ -234,8 +235,8 @@ TEST(PathAreaLight, OneSided) {
 }
 
 TEST(PathAreaLight, SeenByCameraFromTheFrontOnly) {
-  // Cycles 3.4 shows area lights to camera rays (object visible_camera is on
-  // by default): the camera below a downward light sees its radiance, the
+  // Camera rays see area lights unless told otherwise (Cycles 3.4 follows
+  // the light object's visible_camera): the camera below a downward light sees its radiance, the
   // camera above sees through its back.
   SceneDesc d;
   d.physical_lights.push_back(area_light(PhysicalLightDesc::Kind::Disk, 1.0, Vec2(1.0, 1.0), 7.0));
@@ -246,6 +247,43 @@ TEST(PathAreaLight, SeenByCameraFromTheFrontOnly) {
   d.camera.direction = Vec3(0, 1, 0);
   Film f = render_scene(d, s);
   for (const glm::vec4& p : f.pixels()) EXPECT_NEAR(p.g, 7.0, 1e-5);
+}
+
+TEST(PathAreaLight, HiddenFromTheCameraWhenAsked) {
+  // Blender's visible_camera off: the camera sees through the light, which
+  // still lights the scene.
+  SceneDesc d;
+  PhysicalLightDesc l = area_light(PhysicalLightDesc::Kind::Disk, 1.0, Vec2(1.0, 1.0), 7.0);
+  l.visible_to_camera = false;
+  d.physical_lights.push_back(l);
+  look_down(d, 3.0, 0.5);
+  d.camera.location = Vec3(0, -3, 0);
+  d.camera.direction = Vec3(0, 1, 0);
+  Film f = render_scene(d, path_settings(4, 4));
+  for (const glm::vec4& p : f.pixels()) EXPECT_EQ(p.g, 0.0f);
+  EXPECT_TRUE(PhysicalLight(area_light(PhysicalLightDesc::Kind::Disk, 1.0, Vec2(1.0), 7.0)).visible_to_camera());
+  EXPECT_FALSE(PhysicalLight(l).visible_to_camera());
+}
+
+TEST(SpotFalloff, CyclesIsCosineTimesSmoothstepGltfIsSquare) {
+  // A spot at the origin shining down -y with a 60 degree half angle and the
+  // blend edge from cos 0.5 to 0.8: at angle t to the axis, Cycles gives
+  // cos t * smoothstep((cos t - 0.5) / 0.3) of the point light's intensity,
+  // glTF ((cos t - 0.5) / 0.3)^2 (1 inside the inner cone).
+  PhysicalLightDesc d;
+  d.kind = PhysicalLightDesc::Kind::Spot;
+  d.direction = Vec3(0, -1, 0);
+  d.intensity = Color(1.0);
+  d.outer_cone = std::acos(0.5);
+  d.inner_cone = std::acos(0.8);
+  for (double c : {0.95, 0.8, 0.7, 0.55, 0.45}) {
+    Vec3 p(std::sqrt(1.0 - c * c), -c, 0.0);  // unit distance
+    double a = std::clamp((c - 0.5) / 0.3, 0.0, 1.0);
+    d.spot_falloff = PhysicalLightDesc::SpotFalloff::Cycles;
+    EXPECT_NEAR(PhysicalLight(d).sample(p, Vec2(0.5)).radiance.g, c > 0.5 ? c * a * a * (3 - 2 * a) : 0.0, 1e-9) << c;
+    d.spot_falloff = PhysicalLightDesc::SpotFalloff::Gltf;
+    EXPECT_NEAR(PhysicalLight(d).sample(p, Vec2(0.5)).radiance.g, a * a, 1e-9) << c;
+  }
 }
 
 TEST(PathAreaLight, InvalidLightsAreErrors) {
