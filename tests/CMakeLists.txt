@@ -140,3 +140,6 @@ add_executable(test_capi_camera_math capi/camera_math.cpp ${PROJECT_SOURCE_DIR}/
 target_link_libraries(test_capi_camera_math PRIVATE lucent_render GTest::gtest GTest::gtest_main)
 target_include_directories(test_capi_camera_math PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(test_capi_camera_math DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi)
+
+# The headless-Blender tests of the addon (label blender).
+add_subdirectory(blender)
