@@ -11,7 +11,8 @@ the factory cube scene with engine LUCENT at 64x48 to an EXR, reads it back
 and asserts the cube is lit (non-black pixels, a bright centre, dark corners
 above the horizon's grey world), the operator FINISHED and
 last_render_info() says OK. Then the Depth, Normal and Albedo passes are
-switched on and checked to be written.
+switched on, written to a multilayer EXR and checked with oiiotool (normals
+back in Blender's Z-up axes, depth along the view axis, albedo 0.8).
 """
 
 import os
@@ -46,7 +47,45 @@ def outside(argv):
                "--python", os.path.abspath(__file__), "--",
                "--zip", os.path.abspath(args.zip), "--tmp", tmp]
         proc = subprocess.run(cmd, env=env, timeout=300)
-        return proc.returncode
+        if proc.returncode != 0:
+            return proc.returncode
+        return check_passes(os.path.join(tmp, "passes.exr"))
+
+
+def channel_range(path, channel):
+    """(min, max) of one EXR channel through oiiotool --stats."""
+    out = subprocess.run(["oiiotool", path, "--ch", channel, "--printinfo:stats=1"],
+                         capture_output=True, text=True, check=True).stdout
+    lo = hi = None
+    for line in out.splitlines():
+        if "Stats Min:" in line:
+            lo = float(line.split(":")[1].split()[0])
+        if "Stats Max:" in line:
+            hi = float(line.split(":")[1].split()[0])
+    return lo, hi
+
+
+def check_passes(path):
+    """The default camera sees the cube's +X, -Y and +Z faces: Blender-space
+    normals have x >= 0, y <= 0, z >= 0 with each face's +-1 present; depth
+    is about 9.6 m at the nearest corner and 1e10 on the world; albedo 0.8."""
+    if shutil.which("oiiotool") is None:
+        print("passes not checked: oiiotool is not installed")
+        return 0
+    ok = True
+    expect = {"ViewLayer.Normal.X": (0.0, 1.0), "ViewLayer.Normal.Y": (-1.0, 0.0),
+              "ViewLayer.Normal.Z": (0.0, 1.0), "ViewLayer.Albedo.R": (0.0, 0.8)}
+    for ch, (lo, hi) in expect.items():
+        got = channel_range(path, ch)
+        good = abs(got[0] - lo) < 1e-3 and abs(got[1] - hi) < 1e-3
+        print("%s range %s, expected %s: %s" % (ch, got, (lo, hi), "ok" if good else "WRONG"))
+        ok = ok and good
+    zlo, zhi = channel_range(path, "ViewLayer.Depth.Z")
+    good = 8.5 < zlo < 10.5 and zhi >= 1e9
+    print("Depth range (%s, %s): %s" % (zlo, zhi, "ok" if good else "WRONG"))
+    ok = ok and good
+    print("PASS" if ok else "FAIL: passes")
+    return 0 if ok else 1
 
 
 def fail(msg):
@@ -119,9 +158,12 @@ def inside(argv):
     vl.use_pass_z = True
     vl.use_pass_normal = True
     vl.lucent.use_pass_albedo = True
-    r = bpy.ops.render.render()
+    sc.render.image_settings.file_format = "OPEN_EXR_MULTILAYER"
+    sc.render.filepath = os.path.join(tmp, "passes.exr")
+    r = bpy.ops.render.render(write_still=True)
     info = engine.last_render_info()
     print("render with passes:", r, info, flush=True)
+    check(not info["warnings"], "passes rendered without warnings: %s" % info["warnings"])
     check(r == {"FINISHED"} and info["status"] == "OK", "render with passes: %s %s" % (r, info))
     print("PASS", flush=True)
     sys.exit(0)
