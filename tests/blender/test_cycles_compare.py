@@ -11,6 +11,7 @@ entry is removed). The error against Cycles' own Principled BSDF
   run.py test_cycles_compare.py -- --zip Z --lucent CLI --out DIR NAME
 """
 
+import json
 import os
 import re
 import sys
@@ -35,6 +36,21 @@ def known_figure(name):
             if m:
                 return float(m.group(1))
     return None
+
+
+def num(value, digits=2):
+    return "?" if value is None else f"{value:.{digits}f}"
+
+
+def cycles_seconds(name):
+    """The Cycles reference's render time and samples (refs/times.json)."""
+    path = os.path.join(HERE, "refs", "times.json")
+    try:
+        with open(path) as f:
+            t = json.load(f)["gltf"][name]
+        return f"{t['seconds']:.2f} ({t['spp']} spp, {t['threads']} threads, reference)"
+    except (OSError, KeyError, ValueError):
+        return "?"
 
 
 def main():
@@ -76,9 +92,9 @@ def main():
                    + (", known difference" if known is not None else "") + ")")
     harness.figure(f"cycles.{name}.bias", f"{result['bias']:+.4f}")
     harness.figure(f"cycles.{name}.lucent_seconds",
-                   f"{seconds:.2f} (render {info.get('seconds', float('nan')):.2f}, "
-                   f"sync {info.get('export_seconds', float('nan')):.3f}, "
-                   f"{spec.lucent_spp} spp)")
+                   f"{seconds:.2f} operator (render {num(info.get('seconds'))}, "
+                   f"sync {num(info.get('export_seconds'), 3)}, {spec.lucent_spp} spp)")
+    harness.figure(f"cycles.{name}.cycles_seconds", cycles_seconds(name))
     principled = os.path.join(HERE, "refs", "principled", name + ".exr")
     if os.path.isfile(principled):
         _, pr = harness.lucent_diff(args.lucent, out, principled, block=4)
