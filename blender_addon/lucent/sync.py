@@ -1,0 +1,241 @@
+"""Depsgraph -> LucentScene: meshes, instances, lights, world (and re-sync of changes).
+
+One ABI mesh per distinct evaluated mesh, keyed by (object name, mesh name):
+an object, every collection instance of it, geometry-node instances and
+particles of it share that mesh and become instances (lucent_scene_add_instance
+with the instance's matrix_world through the axis change), never copies.
+The key maps (Blender names -> ABI ids) stay in the SceneSync object so that
+a later sync (the viewport) only re-exports meshes whose geometry changed,
+moves instances whose matrix changed, and adds / removes what appeared or
+went away.
+
+Mesh objects are read from their evaluated data (modifiers applied, no copy);
+other geometry (curves, text, metaballs, ...) through evaluated to_mesh().
+The arrays come from meshes.extract (foreach_get into array.array).
+"""
+
+import ctypes
+import time
+from array import array
+
+import bpy
+
+from . import axes, capi, lights, meshes
+from .materials import MaterialConverter
+from .textures import TextureCache
+from .world import sync_world
+
+_GEOMETRY = {"MESH", "CURVE", "SURFACE", "FONT", "META", "CURVES"}
+
+
+def _mesh_key(obj):
+    data = obj.data
+    return (obj.name, data.name if data is not None else "")
+
+
+def _instance_key(inst):
+    obj = inst.object
+    if inst.is_instance:
+        parent = inst.parent.name if inst.parent is not None else ""
+        return (parent, obj.name, tuple(inst.persistent_id))
+    return ("", obj.name, ())
+
+
+def _uses_images(materials):
+    for mat in materials:
+        if mat is not None and mat.use_nodes and mat.node_tree is not None:
+            for node in mat.node_tree.nodes:
+                if node.type == "TEX_IMAGE" and node.image is not None:
+                    return True
+    return False
+
+
+class _Mesh:
+    __slots__ = ("abi", "material_ids", "seen")
+
+    def __init__(self, abi, material_ids):
+        self.abi = abi
+        self.material_ids = material_ids
+        self.seen = True
+
+
+class SceneSync:
+    """Builds and keeps one ABI scene in step with a depsgraph."""
+
+    def __init__(self, lib, scene_handle, warnings):
+        self.lib = lib
+        self.scene = scene_handle
+        self.warnings = warnings
+        self.textures = TextureCache(lib, scene_handle, warnings)
+        self.materials = MaterialConverter(lib, scene_handle, self.textures, warnings)
+        self.meshes = {}     # mesh key -> _Mesh
+        self.instances = {}  # instance key -> [abi instance id, mesh key, matrix tuple]
+        self.lights = {}     # instance key -> [abi light id, struct bytes]
+        self.counters = {"mesh_exports": 0, "mesh_updates": 0, "instance_adds": 0,
+                         "instance_moves": 0, "instance_removes": 0, "light_updates": 0,
+                         "material_updates": 0, "walks": 0}
+        self.triangles = 0
+        self.last_seconds = 0.0
+
+    # --- the whole depsgraph -------------------------------------------------
+    def sync(self, depsgraph, dirty_objects=None):
+        """Walks depsgraph.object_instances; meshes are exported when new or when
+        their object's name is in `dirty_objects` (geometry changed)."""
+        t0 = time.perf_counter()
+        dirty = dirty_objects or set()
+        self.counters["walks"] += 1
+        for m in self.meshes.values():
+            m.seen = False
+        seen_instances = set()
+        seen_lights = set()
+        exported = set()
+        for inst in depsgraph.object_instances:
+            obj = inst.object
+            if obj is None:
+                continue
+            if obj.type == "LIGHT":
+                key = _instance_key(inst)
+                seen_lights.add(key)
+                self._light(key, obj, inst.matrix_world)
+                continue
+            if obj.type not in _GEOMETRY:
+                continue
+            mkey = _mesh_key(obj)
+            entry = self.meshes.get(mkey)
+            if entry is None or (obj.name in dirty and mkey not in exported):
+                entry = self._export_mesh(obj, mkey, entry)
+                exported.add(mkey)
+            if entry is None:
+                continue
+            entry.seen = True
+            key = _instance_key(inst)
+            seen_instances.add(key)
+            self._instance(key, mkey, entry, inst.matrix_world)
+        self._remove_unseen(seen_instances, seen_lights)
+        sync_world(self.lib, self.scene, depsgraph.scene.world, self.textures, self.warnings)
+        self.last_seconds = time.perf_counter() - t0
+        return self.last_seconds
+
+    def _remove_unseen(self, seen_instances, seen_lights):
+        for key in [k for k in self.instances if k not in seen_instances]:
+            abi, mkey, _ = self.instances.pop(key)
+            if mkey in self.meshes:
+                self.lib.check(self.lib.lucent_scene_remove_instance(self.scene, abi))
+            self.counters["instance_removes"] += 1
+        for mkey in [k for k, m in self.meshes.items() if not m.seen]:
+            self.lib.check(self.lib.lucent_scene_remove_mesh(self.scene, self.meshes.pop(mkey).abi))
+        for key in [k for k in self.lights if k not in seen_lights]:
+            self.lib.check(self.lib.lucent_scene_remove_light(self.scene, self.lights.pop(key)[0]))
+
+    # --- meshes --------------------------------------------------------------
+    def _export_mesh(self, obj, mkey, entry):
+        mats = [slot.material for slot in obj.material_slots]
+        temp = obj.type != "MESH"
+        mesh = None
+        try:
+            mesh = obj.to_mesh() if temp else obj.data
+        except RuntimeError as e:
+            self.warnings.add("Object %s could not be converted to a mesh: %s" % (obj.name, e))
+        if mesh is None:
+            return None
+        try:
+            arrays = meshes.extract(mesh, want_uvs=_uses_images(mats))
+            if arrays is None:
+                if entry is not None:
+                    self.lib.check(self.lib.lucent_scene_remove_mesh(self.scene, entry.abi))
+                    del self.meshes[mkey]
+                return None
+            ids = [self.materials.material_id(m) for m in mats] or [self.materials.default_id()]
+            mat_ids = self._material_array(arrays, ids)
+            data = arrays.mesh_data(mat_ids)
+            if entry is None:
+                out = ctypes.c_int32(-1)
+                self.lib.check(self.lib.lucent_scene_add_mesh(self.scene, ctypes.byref(data),
+                                                              ctypes.byref(out)))
+                entry = _Mesh(out.value, ids)
+                self.meshes[mkey] = entry
+                self.counters["mesh_exports"] += 1
+            else:
+                self.lib.check(self.lib.lucent_scene_update_mesh(self.scene, entry.abi,
+                                                                 ctypes.byref(data)))
+                entry.material_ids = ids
+                self.counters["mesh_updates"] += 1
+            self.triangles += arrays.triangle_count
+            return entry
+        finally:
+            if temp:
+                obj.to_mesh_clear()
+
+    @staticmethod
+    def _material_array(arrays, ids):
+        n = arrays.triangle_count
+        if len(ids) == 1 or arrays.materials is None:
+            return array("i", [ids[0]]) * n
+        last = len(ids) - 1
+        return array("i", [ids[i if i <= last else last] for i in arrays.materials])
+
+    def _instance(self, key, mkey, entry, matrix):
+        m = axes.matrix(matrix)
+        mt = tuple(m)
+        old = self.instances.get(key)
+        if old is not None and old[1] == mkey:
+            if old[2] != mt:
+                self.lib.check(self.lib.lucent_scene_set_instance_matrix(
+                    self.scene, old[0], (ctypes.c_float * 16)(*m)))
+                old[2] = mt
+                self.counters["instance_moves"] += 1
+            return
+        if old is not None:
+            self.lib.check(self.lib.lucent_scene_remove_instance(self.scene, old[0]))
+        out = ctypes.c_int32(-1)
+        self.lib.check(self.lib.lucent_scene_add_instance(self.scene, entry.abi,
+                                                          (ctypes.c_float * 16)(*m),
+                                                          ctypes.byref(out)))
+        self.instances[key] = [out.value, mkey, mt]
+        self.counters["instance_adds"] += 1
+
+    # --- lights and materials -----------------------------------------------
+    def _light(self, key, obj, matrix):
+        light = lights.convert(obj, matrix, self.warnings)
+        old = self.lights.get(key)
+        if light is None:
+            if old is not None:
+                self.lib.check(self.lib.lucent_scene_remove_light(self.scene, old[0]))
+                del self.lights[key]
+            return
+        raw = bytes(light)
+        if old is None:
+            out = ctypes.c_int32(-1)
+            self.lib.check(self.lib.lucent_scene_add_light(self.scene, ctypes.byref(light),
+                                                           ctypes.byref(out)))
+            self.lights[key] = [out.value, raw]
+        elif old[1] != raw:
+            self.lib.check(self.lib.lucent_scene_update_light(self.scene, old[0], ctypes.byref(light)))
+            old[1] = raw
+            self.counters["light_updates"] += 1
+
+    def update_material(self, material):
+        """Re-converts an edited material (only if the scene uses it)."""
+        if material.name in self.materials.ids:
+            self.materials.update(material)
+            self.counters["material_updates"] += 1
+
+
+def dirty_from_updates(depsgraph):
+    """(dirty object names, changed materials, anything else changed) from depsgraph.updates."""
+    dirty = set()
+    mats = []
+    other = False
+    for update in depsgraph.updates:
+        idb = update.id
+        if isinstance(idb, bpy.types.Object):
+            if update.is_updated_geometry:
+                dirty.add(idb.name)
+            other = other or update.is_updated_transform
+        elif isinstance(idb, bpy.types.Material):
+            mats.append(idb)
+        elif isinstance(idb, bpy.types.Mesh):
+            other = True
+        else:
+            other = True
+    return dirty, mats, other
