@@ -99,6 +99,11 @@ LucentProgressFn = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_double, ctyp
 LucentPassFn = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int32, c_float_p,
                                 ctypes.c_int32, ctypes.c_int32)
 
+# Null callbacks (ctypes does not accept None for a CFUNCTYPE argument).
+NO_ERROR_FN = LucentErrorFn()
+NO_PROGRESS_FN = LucentProgressFn()
+NO_PASS_FN = LucentPassFn()
+
 
 class LucentRenderSettings(ctypes.Structure):
     """Render settings; fill with lucent_render_settings_init."""
@@ -342,6 +347,17 @@ def buffer_address(buf):
     return addr
 
 
+def _optional(name):
+    return name.startswith("lucent_export_") or name == "lucent_scene_export"
+
+
+def _missing_function(name):
+    def call(*_args):
+        raise LucentError(ERROR_INTERNAL, "%s is not in this Lucent library" % name)
+    call.__name__ = name
+    return call
+
+
 class Library:
     """A loaded liblucent: every lucent_* function as an attribute, plus helpers."""
 
@@ -354,6 +370,7 @@ class Library:
                 fn = getattr(cdll, name)
             except AttributeError:
                 missing.append(name)
+                setattr(self, name, _missing_function(name))
                 continue
             fn.restype = restype
             fn.argtypes = argtypes
@@ -433,8 +450,11 @@ def load(path=None):
             "Lucent library %s has version %s; this addon needs %d.%d or a later %d.x"
             % (path, version_string(found), VERSION_MAJOR, VERSION_MINOR, VERSION_MAJOR))
     lib = Library(cdll, path)
-    if lib.missing:
+    # The host-import functions are optional (a call to a missing one raises
+    # LucentError); every other function must be there.
+    required = [n for n in lib.missing if not _optional(n)]
+    if required:
         raise LucentLoadError("Lucent library %s lacks functions: %s"
-                              % (path, ", ".join(lib.missing)))
+                              % (path, ", ".join(required)))
     _module_check_lib = lib
     return lib

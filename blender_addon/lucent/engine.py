@@ -77,7 +77,7 @@ class RenderJob:
 
     def _run(self):
         try:
-            self.status = int(self.lib.lucent_render_run(self.handle, None, None))
+            self.status = int(self.lib.lucent_render_run(self.handle, capi.NO_PROGRESS_FN, None))
             if self.status not in (capi.OK, capi.ERROR_CANCELLED):
                 self.error = self.lib.last_error()
         except Exception as e:  # noqa: BLE001 (the thread must never die silently)

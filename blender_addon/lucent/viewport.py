@@ -1,0 +1,227 @@
+"""Viewport rendering: a progressive render on a thread, drawn with the gpu module.
+
+ViewportSession holds everything that is not drawing, so tests drive it
+headless (no GPU needed):
+- sync(depsgraph): the first call exports the whole depsgraph; later calls
+  look at depsgraph.updates and re-export only meshes whose geometry
+  changed, update changed materials, move changed instances and lights.
+  Any change restarts sampling.
+- set_view(view_matrix, projection, width, height): a camera move or a
+  resize only calls lucent_scene_set_camera (no geometry export) and
+  restarts sampling.
+- latest(): (samples, width, height, array('f') RGBA) of the newest pass.
+- counters: full_syncs, camera_sets, restarts, plus SceneSync's
+  mesh_exports / mesh_updates / instance_moves / material_updates.
+Restarting never waits for the old render: it is cancelled and its thread
+releases it when run returns (within ~100 ms), so the UI never blocks.
+
+draw(engine, context, depsgraph) is view_draw: it feeds the region's view to
+the session, uploads the newest pixels into a GPUTexture when they changed,
+draws it with the display-space shader bound (Blender's colour management)
+and tags a redraw while the render refines.
+"""
+
+import ctypes
+import threading
+from array import array
+
+from . import camera, capi
+from .engine import RenderJob, render_settings
+from .report import Warnings
+from .sync import SceneSync, dirty_from_updates
+
+
+class _ViewJob(RenderJob):
+    """A viewport render that releases itself when its run ends."""
+
+    def __init__(self, lib, handle, width, height):
+        super().__init__(lib, handle)
+        self.width, self.height = width, height
+        self.released = threading.Event()
+        self.lock = threading.Lock()  # held while reading pixels; release waits for it
+        self.final = None
+
+    def _run(self):
+        super()._run()
+        if self.status == capi.OK:
+            # Keep the finished image: the handle is released right after.
+            _, samples, _ = self.poll()
+            px = array("f", [0.0]) * (4 * self.width * self.height)
+            if self.lib.lucent_render_read_pixels(self.handle, capi.buffer_address(px),
+                                                  len(px)) == capi.OK:
+                self.final = (samples, self.width, self.height, px)
+        self.finish_async()
+
+    def cancel(self):
+        with self.lock:
+            if not self.released.is_set():
+                super().cancel()
+
+    def finish_async(self):
+        from . import engine
+        with engine._lock:
+            engine._active.discard(self)
+        with self.lock:
+            self.released.set()
+            self.lib.lucent_render_release(self.handle)
+
+
+class ViewportSession:
+    def __init__(self, lib):
+        self.lib = lib
+        self.handle = ctypes.c_void_p()
+        lib.check(lib.lucent_scene_create(None, ctypes.byref(self.handle)))
+        self.warnings = Warnings()
+        self.syncer = SceneSync(lib, self.handle, self.warnings)
+        self.scene = None
+        self.view = None
+        self.size = (0, 0)
+        self.job = None
+        self.counters = {"full_syncs": 0, "incremental_syncs": 0, "camera_sets": 0, "restarts": 0}
+        self._pixels = None
+        self._pixels_samples = -1
+        self._stopped = False
+
+    # --- scene -------------------------------------------------------------
+    def sync(self, depsgraph):
+        self.scene = depsgraph.scene
+        if self.counters["full_syncs"] == 0:
+            self.syncer.sync(depsgraph)
+            self.counters["full_syncs"] += 1
+        else:
+            dirty, mats, other = dirty_from_updates(depsgraph)
+            for mat in mats:
+                self.syncer.update_material(mat)
+            if dirty or other or mats:
+                if dirty or other:
+                    self.syncer.sync(depsgraph, dirty_objects=dirty)
+                self.counters["incremental_syncs"] += 1
+            else:
+                return
+        self.restart()
+
+    def set_view(self, view_matrix, projection, width, height, clip=(0.01, 1000.0)):
+        """Sets the viewport camera; restarts only when the view or size changed."""
+        key = (tuple(tuple(float(x) for x in row) for row in view_matrix),
+               tuple(tuple(float(x) for x in row) for row in projection), int(width), int(height))
+        if key == self.view:
+            return False
+        self.view = key
+        self.size = (max(1, int(width)), max(1, int(height)))
+        cam = camera.from_view(self.lib, view_matrix, projection, width, height, clip)
+        self.lib.check(self.lib.lucent_scene_set_camera(self.handle, ctypes.byref(cam)))
+        self.counters["camera_sets"] += 1
+        self.restart()
+        return True
+
+    # --- rendering -----------------------------------------------------------
+    def restart(self):
+        """Cancels the running render (without waiting) and starts a new one."""
+        if self._stopped or self.scene is None or self.view is None:
+            return
+        self._cancel_current()
+        w, h = self.size
+        settings = render_settings(self.lib, self.scene, w, h, preview=True)
+        handle = ctypes.c_void_p()
+        self.lib.check(self.lib.lucent_render_create(self.handle, ctypes.byref(settings),
+                                                     ctypes.byref(handle)))
+        self.job = _ViewJob(self.lib, handle, w, h)
+        self.job.total = settings.samples
+        self._pixels_samples = -1
+        self.counters["restarts"] += 1
+        self.job.start()
+
+    def _cancel_current(self):
+        job = self.job
+        self.job = None
+        if job is not None and not job.released.is_set():
+            job.cancel()
+
+    def running(self):
+        return self.job is not None and self.job.thread.is_alive()
+
+    def latest(self):
+        """(samples, width, height, pixels) of the newest finished pass, or None."""
+        job = self.job
+        if job is None:
+            return self._pixels
+        with job.lock:
+            if job.released.is_set():
+                if job.final is not None and job.final[0] != self._pixels_samples:
+                    self._pixels = job.final
+                    self._pixels_samples = job.final[0]
+                return self._pixels
+            _, samples, _ = job.poll()
+            if samples != self._pixels_samples and samples > 0:
+                px = array("f", [0.0]) * (4 * job.width * job.height)
+                status = self.lib.lucent_render_read_pixels(job.handle, capi.buffer_address(px),
+                                                           len(px))
+                if status == capi.OK:
+                    self._pixels = (samples, job.width, job.height, px)
+                    self._pixels_samples = samples
+        return self._pixels
+
+    def wait(self, timeout=None):
+        """Waits for the current render to end (tests)."""
+        job = self.job
+        if job is not None:
+            job.released.wait(timeout)
+
+    def stop(self):
+        self._stopped = True
+        self._cancel_current()
+
+    def close(self):
+        """Stops rendering and releases the scene (renders keep their snapshot)."""
+        job = self.job
+        self.stop()
+        if job is not None:
+            job.released.wait(2.0)
+        if self.handle.value:
+            self.lib.lucent_scene_release(self.handle)
+            self.handle = ctypes.c_void_p()
+
+
+# --- drawing (needs a GPU context; not run headless) ---------------------------
+
+class _Texture:
+    def __init__(self):
+        self.key = None
+        self.texture = None
+
+
+def draw(engine, context, depsgraph):
+    session = getattr(engine, "viewport", None)
+    if session is None:
+        return
+    region = context.region
+    rv3d = context.region_data
+    scene = depsgraph.scene
+    try:
+        clip = (context.space_data.clip_start, context.space_data.clip_end)
+        session.set_view(rv3d.view_matrix, rv3d.window_matrix, region.width, region.height, clip)
+        latest = session.latest()
+    except capi.LucentError as e:
+        print("Lucent: viewport: %s" % e)
+        return
+    if latest is None:
+        engine.tag_redraw()
+        return
+    import gpu
+    from gpu_extras.presets import draw_texture_2d
+    samples, w, h, px = latest
+    cache = getattr(engine, "_lucent_texture", None)
+    if cache is None:
+        cache = _Texture()
+        engine._lucent_texture = cache
+    if cache.key != (samples, w, h, id(px)):
+        buf = gpu.types.Buffer("FLOAT", w * h * 4, px)
+        cache.texture = gpu.types.GPUTexture((w, h), format="RGBA16F", data=buf)
+        cache.key = (samples, w, h, id(px))
+    gpu.state.blend_set("ALPHA_PREMULT")
+    engine.bind_display_space_shader(scene)
+    draw_texture_2d(cache.texture, (0, 0), region.width, region.height)
+    engine.unbind_display_space_shader()
+    gpu.state.blend_set("NONE")
+    if session.running():
+        engine.tag_redraw()
