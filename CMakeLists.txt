@@ -48,6 +48,7 @@ add_subdirectory(reference)
 add_subdirectory(importers)
 add_subdirectory(apps)
 add_subdirectory(capi)
+add_subdirectory(blender_addon)
 
 enable_testing()
 add_subdirectory(tests)

@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 REPORT_ARGS ?=
 
-.PHONY: deps configure build demo test reference report reference-report clean
+.PHONY: deps configure build addon demo test reference report reference-report clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -15,6 +15,10 @@ configure: deps
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
+
+# The Blender addon: $(BUILD)/lucent-blender.zip (lucent/*.py + lucent/liblucent.so.0).
+addon: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target addon
 
 demo: build
 	@mkdir -p out

@@ -115,3 +115,6 @@ add_test(NAME capi.exports_only_lucent_symbols
          COMMAND sh -c "nm -D --defined-only \"$1\" | awk '{print $3}' | grep -v '^lucent_' | grep -v '^LUCENT_0$' | grep . && exit 1 || exit 0"
                  sh $<TARGET_FILE:lucent_capi>)
 set_tests_properties(capi.exports_only_lucent_symbols PROPERTIES LABELS capi)
+
+# The headless-Blender tests of the addon (label blender).
+add_subdirectory(blender)

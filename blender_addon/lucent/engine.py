@@ -156,6 +156,7 @@ class LucentRenderEngine(bpy.types.RenderEngine):
 
     def __init__(self):
         self.viewport = None
+        self._warnings = None
 
     def __del__(self):
         vp = getattr(self, "viewport", None)
@@ -176,6 +177,7 @@ class LucentRenderEngine(bpy.types.RenderEngine):
     def render(self, depsgraph):
         t0 = time.perf_counter()
         warnings = Warnings()
+        self._warnings = warnings
         info = {"status": "ERROR", "seconds": 0.0, "cancel_latency_s": None, "integrator": "",
                 "warnings": [], "export_seconds": 0.0}
         lib = None
@@ -278,7 +280,14 @@ class LucentRenderEngine(bpy.types.RenderEngine):
         if final:
             for pid, name, ch in extra:
                 buf = array("f", [0.0]) * (ch * n)
-                lib.check(lib.lucent_render_read_pass(handle, pid, capi.buffer_address(buf), len(buf)))
+                status = lib.lucent_render_read_pass(handle, pid, capi.buffer_address(buf), len(buf))
+                if status != capi.OK:
+                    msg = "the %s pass could not be read (%s); it is left empty" % (
+                        name, lib.last_error())
+                    self.report({"WARNING"}, "Lucent: " + msg)
+                    if self._warnings is not None:
+                        self._warnings.add(msg)
+                    continue
                 by_name[name] = normals_to_blender(buf) if pid == capi.PASS_NORMAL else buf
         parts = []
         for p in layer.passes:
