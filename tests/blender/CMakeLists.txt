@@ -53,3 +53,10 @@ lucent_blender_test(library_broken test_library_errors.py ARGS broken)
 lucent_blender_test(bad_material test_bad_material.py)
 lucent_blender_test(export_speed test_export_speed.py)
 lucent_blender_test(animation test_animation.py)
+
+# The addon's own smoke test: install build/lucent-blender.zip into a fresh
+# user-scripts folder, render the default cube with LUCENT, check pixels.
+add_test(NAME blender.addon_smoke
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_addon_smoke.py
+                 --blender ${BLENDER_EXECUTABLE} --zip ${PROJECT_BINARY_DIR}/lucent-blender.zip)
+set_tests_properties(blender.addon_smoke PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 300)
