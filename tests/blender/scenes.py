@@ -128,7 +128,12 @@ def scene_cornell():
         rot=(0, 0, math.radians(18)), scale=(0.6, 0.6, 1.2), size=1.0)
     add(bpy.ops.mesh.primitive_cube_add, "Short", white, loc=(0.4, -0.3, 0.3),
         rot=(0, 0, math.radians(-17)), scale=(0.6, 0.6, 0.6), size=1.0)
-    light("Panel", 'AREA', (0, 0, 1.98), 40.0, shape='SQUARE', size=0.5)
+    panel = light("Panel", 'AREA', (0, 0, 1.98), 40.0, shape='SQUARE', size=0.5)
+    # Blender 3.4 creates light objects with visible_camera False, and Cycles
+    # then hides the lamp from camera rays; Lucent always shows area lights
+    # to the camera (the ABI has no flag for it, known_differences.md), so
+    # the lamp is made visible to compare everything else.
+    panel.visible_camera = True
     camera((0.0, -2.7, 1.0), (0.0, 0.0, 1.0), lens=32)
 
 
@@ -224,13 +229,15 @@ def scene_instances():
     add(bpy.ops.mesh.primitive_plane_add, "Ground",
         principled("Ground", (0.55, 0.55, 0.55), roughness=0.8), size=30)
     bpy.ops.mesh.primitive_grid_add(x_subdivisions=39, y_subdivisions=24, size=1.0,
-                                    location=(0, 0, 0.25))
+                                    location=(0, 0, 0.14))
     grid = bpy.context.active_object
     grid.name = "Emitter"
     grid.scale = (12.0, 7.5, 1.0)
     grid.instance_type = 'VERTS'
+    grid.show_instancer_for_render = False  # only the instances, not the grid
+    grid.show_instancer_for_viewport = False
     ico = add(bpy.ops.mesh.primitive_ico_sphere_add, "Pebble",
-              principled("Pebble", (0.75, 0.3, 0.1), roughness=0.4), radius=0.12,
+              principled("Pebble", (0.75, 0.3, 0.1), roughness=0.4), radius=0.14,
               subdivisions=2, smooth=True)
     ico.parent = grid
     ico.matrix_parent_inverse = grid.matrix_world.inverted()
@@ -238,7 +245,7 @@ def scene_instances():
     harness.check(check == 1000, f"the instance grid has {check} vertices, not 1000")
     light("Sun", 'SUN', (0, 0, 5), 3.0, rot=(math.radians(40), 0, math.radians(20)),
           angle=math.radians(3.0))
-    camera((0.0, -9.0, 5.0), (0.0, 0.0, 0.0), lens=35)
+    camera((0.0, -8.0, 8.0), (0.0, -0.3, 0.0), lens=35)
 
 
 def scene_subdivided():
@@ -370,17 +377,17 @@ class Spec:
 
 SCENES = {
     "cornell": Spec(scene_cornell, 256, 256, 0.05),
-    "spheres": Spec(scene_spheres, 256, 256, 0.05),
+    "spheres": Spec(scene_spheres, 256, 256, 0.045),
     "textured": Spec(scene_textured, 128, 128, 0.04),
-    "light_point": Spec(scene_light_point, 128, 128, 0.04),
-    "light_sun": Spec(scene_light_sun, 128, 128, 0.04),
+    "light_point": Spec(scene_light_point, 128, 128, 0.024),
+    "light_sun": Spec(scene_light_sun, 128, 128, 0.024),
     "light_spot": Spec(scene_light_spot, 128, 128, 0.04),
-    "light_area_square": Spec(scene_light_area_square, 128, 128, 0.04),
-    "light_area_rectangle": Spec(scene_light_area_rectangle, 128, 128, 0.04),
-    "light_area_disk": Spec(scene_light_area_disk, 128, 128, 0.04),
-    "light_area_ellipse": Spec(scene_light_area_ellipse, 128, 128, 0.04),
-    "instances": Spec(scene_instances, 128, 128, 0.04),
-    "subdivided": Spec(scene_subdivided, 128, 128, 0.04),
+    "light_area_square": Spec(scene_light_area_square, 128, 128, 0.025),
+    "light_area_rectangle": Spec(scene_light_area_rectangle, 128, 128, 0.025),
+    "light_area_disk": Spec(scene_light_area_disk, 128, 128, 0.025),
+    "light_area_ellipse": Spec(scene_light_area_ellipse, 128, 128, 0.025),
+    "instances": Spec(scene_instances, 128, 128, 0.028),
+    "subdivided": Spec(scene_subdivided, 128, 128, 0.026),
 }
 
 

@@ -4,7 +4,10 @@ memory (VmRSS) must not grow beyond noise after the first render.
 The first render loads the library and warms allocators, so growth is
 measured from after render 1: render 1 -> render 20 must stay under
 GROWTH_BAR_MIB, and the second half alone (render 10 -> 20) under
-HALF_BAR_MIB, so a steady leak of even ~0.5 MiB a render is caught. The
+HALF_BAR_MIB, so a steady leak of even ~0.4 MiB a render is caught.
+Measured: Blender alone (a stub engine that only writes pixels) grows
++1.0 MiB over 20 renders; with Lucent +1.7 MiB, with swings of up to
+6 MiB between renders (allocator caches), hence the bars. The
 scene (spheres, 160x120) is re-synced every render (the depsgraph is
 unchanged, so a leak would come from the sync or the library). Each RSS
 figure is printed.
@@ -22,8 +25,8 @@ import harness  # noqa: E402
 import scenes  # noqa: E402
 
 RENDERS = 20
-GROWTH_BAR_MIB = 16.0
-HALF_BAR_MIB = 5.0
+GROWTH_BAR_MIB = 8.0
+HALF_BAR_MIB = 4.0
 
 
 def main():
