@@ -47,6 +47,9 @@ endforeach()
 
 # Robustness.
 lucent_blender_test(cancel test_cancel.py)
+# A latency test: not beside another 2-thread render on a 2-core machine
+# (measured: 2 ms alone, up to 127 ms next to another blender test at -j2).
+set_tests_properties(blender.cancel PROPERTIES RUN_SERIAL TRUE)
 lucent_blender_test(memory test_memory.py)
 lucent_blender_test(library_missing test_library_errors.py ARGS missing)
 lucent_blender_test(library_broken test_library_errors.py ARGS broken)
