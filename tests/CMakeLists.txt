@@ -116,5 +116,22 @@ add_test(NAME capi.exports_only_lucent_symbols
                  sh $<TARGET_FILE:lucent_capi>)
 set_tests_properties(capi.exports_only_lucent_symbols PROPERTIES LABELS capi)
 
+# The export for host importers (capi/capi_export.cpp) tested over the core
+# and the POV-Ray importer directly, so it builds apart from the rest of the
+# library.
+add_executable(test_capi_export capi/test_capi_export.cpp ${PROJECT_SOURCE_DIR}/capi/capi_export.cpp)
+target_link_libraries(test_capi_export PRIVATE lucent_pov lucent_gltf lucent_render GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_capi_export PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(test_capi_export DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi)
+
+# The addon's File > Import > POV-Ray operator (blender_addon/lucent/pov_import.py)
+# in headless Blender, over the built library; the script starts Blender
+# itself and exits 77 (skip) without it.
+add_test(NAME blender.pov_import
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_pov_import.py
+                 --library $<TARGET_SONAME_FILE:lucent_capi> --source ${PROJECT_SOURCE_DIR})
+set_tests_properties(blender.pov_import PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # The headless-Blender tests of the addon (label blender).
 add_subdirectory(blender)
