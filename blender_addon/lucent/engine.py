@@ -27,7 +27,7 @@ import ctypes
 
 import bpy
 
-from . import axes, camera, capi, library
+from . import camera, capi, library
 from .report import Warnings
 from .sync import SceneSync
 
@@ -73,6 +73,8 @@ class RenderJob:
         self.status = None
         self.cancel_time = None
         self.error = ""
+        self.lock = threading.Lock()  # guards the handle against cancel after release
+        self.released = threading.Event()
         self.thread = threading.Thread(target=self._run, name="lucent-render", daemon=True)
 
     def _run(self):
@@ -90,9 +92,21 @@ class RenderJob:
         self.thread.start()
 
     def cancel(self):
-        if self.cancel_time is None:
-            self.cancel_time = time.perf_counter()
-        self.lib.lucent_render_cancel(self.handle)
+        with self.lock:
+            if self.released.is_set():
+                return
+            if self.cancel_time is None:
+                self.cancel_time = time.perf_counter()
+            self.lib.lucent_render_cancel(self.handle)
+
+    def release(self):
+        """Releases the handle (once); cancel() after this does nothing."""
+        with _lock:
+            _active.discard(self)
+        with self.lock:
+            if not self.released.is_set():
+                self.released.set()
+                self.lib.lucent_render_release(self.handle)
 
     def poll(self):
         done = ctypes.c_double(0.0)
@@ -201,7 +215,7 @@ class LucentRenderEngine(bpy.types.RenderEngine):
                 if job.thread.is_alive():
                     job.cancel()
                 job.finish()
-                lib.lucent_render_release(job.handle)
+                job.release()
                 if job.cancel_time is not None:
                     info["cancel_latency_s"] = time.perf_counter() - job.cancel_time
             if lib is not None and scene_handle.value:

@@ -20,7 +20,7 @@ from array import array
 
 import bpy
 
-from . import axes, capi, lights, meshes
+from . import axes, lights, meshes
 from .materials import MaterialConverter
 from .textures import TextureCache
 from .world import sync_world

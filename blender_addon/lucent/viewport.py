@@ -22,7 +22,6 @@ and tags a redraw while the render refines.
 """
 
 import ctypes
-import threading
 from array import array
 
 from . import camera, capi
@@ -37,8 +36,6 @@ class _ViewJob(RenderJob):
     def __init__(self, lib, handle, width, height):
         super().__init__(lib, handle)
         self.width, self.height = width, height
-        self.released = threading.Event()
-        self.lock = threading.Lock()  # held while reading pixels; release waits for it
         self.final = None
 
     def _run(self):
@@ -50,20 +47,7 @@ class _ViewJob(RenderJob):
             if self.lib.lucent_render_read_pixels(self.handle, capi.buffer_address(px),
                                                   len(px)) == capi.OK:
                 self.final = (samples, self.width, self.height, px)
-        self.finish_async()
-
-    def cancel(self):
-        with self.lock:
-            if not self.released.is_set():
-                super().cancel()
-
-    def finish_async(self):
-        from . import engine
-        with engine._lock:
-            engine._active.discard(self)
-        with self.lock:
-            self.released.set()
-            self.lib.lucent_render_release(self.handle)
+        self.release()
 
 
 class ViewportSession:

@@ -13,7 +13,6 @@
 
 import ctypes
 
-from . import capi
 from .materials import _linked_node, _value
 
 

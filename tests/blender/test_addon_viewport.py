@@ -117,8 +117,12 @@ def inside():
     time.sleep(0.2)
     check(session.running(), "the viewport render runs on its thread")
     check(engine.cancel_active_renders() >= 1, "cancel_active_renders reaches the viewport")
-    session.wait(1.0)
-    check(not session.running(), "the viewport render stopped after cancel")
+    t0 = time.perf_counter()
+    session.wait(5.0)
+    stop_s = time.perf_counter() - t0
+    print("viewport stop after cancel: %.3f s, status %s" % (stop_s, session.job.status))
+    check(not session.running() and stop_s < 0.5,
+          "the viewport render stopped after cancel (%.3f s)" % stop_s)
     sc.lucent.preview_samples = 4
 
     bpy.app.handlers.depsgraph_update_post.append(on_update)
