@@ -376,7 +376,7 @@ class Spec:
 
 
 SCENES = {
-    "cornell": Spec(scene_cornell, 256, 256, 0.032),
+    "cornell": Spec(scene_cornell, 256, 256, 0.024),
     "spheres": Spec(scene_spheres, 256, 256, 0.045),
     "textured": Spec(scene_textured, 128, 128, 0.04),
     "light_point": Spec(scene_light_point, 128, 128, 0.024),
