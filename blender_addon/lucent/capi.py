@@ -208,6 +208,8 @@ class LucentLight(ctypes.Structure):
         ("outer_cone", ctypes.c_float),
         ("axis_u", Float3),
         ("size", ctypes.c_float * 2),
+        ("spot_falloff", ctypes.c_int32),
+        ("camera_invisible", ctypes.c_int32),
     ]
 
 

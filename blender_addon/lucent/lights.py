@@ -10,9 +10,10 @@ sets strength = c * energy and then:
 - SPOT: the same I = c * P / (4 pi) W/sr inside the cone (a spot does not
   concentrate its power). Cycles' cone: half angle spot_size / 2 and a
   smoothstep edge over cos in [cos_half, cos_half + (1 - cos_half) * blend].
+  Inside the cone Cycles also weighs by the cosine to the axis (measured:
+  a spot is a point light times cos t times the smoothstep edge).
   LucentLight: SPOT, outer_cone = spot_size / 2, inner_cone =
-  acos(cos_half + (1 - cos_half) * spot_blend) (the full-intensity edge is
-  exact; the falloff curve between them is the library's, not a smoothstep).
+  acos(cos_half + (1 - cos_half) * spot_blend), spot_falloff 1 (Cycles').
 - SUN, strength S [W/m^2]: irradiance c * S on a surface facing it,
   angular diameter `angle`. LucentLight: DIRECTIONAL, intensity c * S.
 - AREA, power P: Cycles' area eval_fac = 0.25 * invarea, so the emitted
@@ -22,7 +23,9 @@ sets strength = c * energy and then:
   (sizes times the X and Y scale of the object). LucentLight: RECTANGLE or
   DISK, axis_u = the object's X axis, size = (size_u, size_v) in metres,
   intensity L. (Its total flux pi L A = pi P / 4, as in Cycles.) An area
-  spread below 180 degrees is not supported (warning).
+  spread below 180 degrees is not supported (warning). The camera sees an
+  area light only when its object's visible_camera is on (off by default
+  for lights in Blender 3.4), as in Cycles.
 Directions: a light shines along its object's -Z axis; all vectors go
 through the axis change (axes.py).
 """
@@ -61,6 +64,7 @@ def convert(light_obj, matrix, warnings):
             cos_inner = min(1.0, cos_half + (1.0 - cos_half) * float(data.spot_blend))
             out.outer_cone = half
             out.inner_cone = math.acos(cos_inner)
+            out.spot_falloff = 1
     elif kind == "SUN":
         out.kind = capi.LIGHT_DIRECTIONAL
         out.intensity[:] = [x * float(data.energy) for x in c]
@@ -83,6 +87,7 @@ def convert(light_obj, matrix, warnings):
         radiance = float(data.energy) / (4.0 * area)
         out.intensity[:] = [x * radiance for x in c]
         out.axis_u[:] = axes.point(ux)
+        out.camera_invisible = 0 if getattr(light_obj, "visible_camera", True) else 1
         out.size[:] = [size_u, size_v]
         spread = getattr(data, "spread", math.pi)
         if spread < math.pi - 1e-4:

@@ -128,12 +128,11 @@ def scene_cornell():
         rot=(0, 0, math.radians(18)), scale=(0.6, 0.6, 1.2), size=1.0)
     add(bpy.ops.mesh.primitive_cube_add, "Short", white, loc=(0.4, -0.3, 0.3),
         rot=(0, 0, math.radians(-17)), scale=(0.6, 0.6, 0.6), size=1.0)
-    panel = light("Panel", 'AREA', (0, 0, 1.98), 40.0, shape='SQUARE', size=0.5)
     # Blender 3.4 creates light objects with visible_camera False, and Cycles
-    # then hides the lamp from camera rays; Lucent always shows area lights
-    # to the camera (the ABI has no flag for it, known_differences.md), so
-    # the lamp is made visible to compare everything else.
-    panel.visible_camera = True
+    # then hides the lamp from camera rays; so must Lucent (the addon passes
+    # the flag on as LucentLight.camera_invisible).
+    panel = light("Panel", 'AREA', (0, 0, 1.98), 40.0, shape='SQUARE', size=0.5)
+    assert not panel.visible_camera
     camera((0.0, -2.7, 1.0), (0.0, 0.0, 1.0), lens=32)
 
 
