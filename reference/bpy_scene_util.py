@@ -1,6 +1,7 @@
-"""Helpers shared by the bpy scripts that build reference scenes
-(reference/pov/blender/make_scenes.py and reference/cycles/make_scenes.py):
-repeatable exports and the camera. Runs inside Blender (bpy, bmesh)."""
+"""Helpers shared by the bpy scripts that build and render reference scenes
+(reference/pov/blender, reference/cycles and tests/blender): repeatable
+exports, the camera, Cycles as a plain path tracer and render_povray's
+plain settings. Runs inside Blender (bpy, bmesh)."""
 
 import bmesh
 import bpy
@@ -41,3 +42,48 @@ def canonical_face_order(me):
     bm.to_mesh(me)
     bm.free()
     me.update()
+
+
+def plain_cycles(sc, samples, seed=0):
+    """Cycles on the CPU as a plain unbiased path tracer: no denoising, a box
+    pixel filter, no clamping, no glossy filter, caustics on, fixed seed and
+    the light-path depths Lucent's references use (16/8/8/16/8)."""
+    sc.render.engine = 'CYCLES'
+    c = sc.cycles
+    c.device = 'CPU'
+    c.samples = samples
+    c.use_adaptive_sampling = False
+    c.seed = seed
+    c.use_animated_seed = False
+    c.use_denoising = False
+    c.use_preview_denoising = False
+    c.pixel_filter_type = 'BOX'
+    c.filter_width = 1.0
+    c.sample_clamp_direct = 0.0
+    c.sample_clamp_indirect = 0.0
+    c.blur_glossy = 0.0
+    c.caustics_reflective = True
+    c.caustics_refractive = True
+    c.max_bounces = 16
+    c.diffuse_bounces = 8
+    c.glossy_bounces = 8
+    c.transmission_bounces = 16
+    c.transparent_max_bounces = 8
+    c.volume_bounces = 0
+    c.light_sampling_threshold = 0.0
+    c.sampling_pattern = 'SOBOL'
+
+
+def plain_povray(sc):
+    """Blender's render_povray exporter without radiosity, photons, media,
+    comments or baking, and POV-Ray's max_trace_level 5."""
+    sc.render.engine = 'POVRAY_RENDER'
+    p = sc.pov
+    p.radio_enable = False
+    p.photon_enable = False
+    p.media_enable = False
+    p.comments_enable = False
+    p.tempfiles_enable = False
+    p.baking_enable = False
+    p.global_settings_advanced = False
+    p.max_trace_level = 5

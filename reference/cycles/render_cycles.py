@@ -39,6 +39,8 @@ if "bool" not in numpy.__dict__:
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, ".."))
+import bpy_scene_util  # noqa: E402 (needs bpy, imported above)
 import gltf_brdf_nodes  # noqa: E402 (needs bpy, imported above)
 
 
@@ -138,29 +140,7 @@ def use_gltf_brdf(scene_file, fresnel):
 
 
 def set_cycles(sc, spp, seed, threads, width, height):
-    sc.render.engine = 'CYCLES'
-    c = sc.cycles
-    c.device = 'CPU'
-    c.samples = spp
-    c.use_adaptive_sampling = False
-    c.seed = seed
-    c.use_animated_seed = False
-    c.use_denoising = False
-    c.pixel_filter_type = 'BOX'
-    c.filter_width = 1.0
-    c.sample_clamp_direct = 0.0
-    c.sample_clamp_indirect = 0.0
-    c.blur_glossy = 0.0
-    c.caustics_reflective = True
-    c.caustics_refractive = True
-    c.max_bounces = 16
-    c.diffuse_bounces = 8
-    c.glossy_bounces = 8
-    c.transmission_bounces = 16
-    c.transparent_max_bounces = 8
-    c.volume_bounces = 0
-    c.light_sampling_threshold = 0.0
-    c.sampling_pattern = 'SOBOL'
+    bpy_scene_util.plain_cycles(sc, spp, seed)
     sc.render.film_transparent = False
     sc.render.resolution_x = width
     sc.render.resolution_y = height

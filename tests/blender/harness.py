@@ -21,6 +21,9 @@ import time
 
 import bpy
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reference"))
+import bpy_scene_util  # noqa: E402 (needs bpy, imported above)
+
 SKIP = 77  # ctest's SKIP_RETURN_CODE for the blender label
 
 
@@ -145,30 +148,7 @@ def use_cycles(sc, samples, seed=0):
     """Cycles on the CPU set up as a plain unbiased path tracer (the settings
     of reference/cycles/render_cycles.py: no denoising, box pixel filter, no
     clamping, no filter glossy, fixed seed)."""
-    sc.render.engine = 'CYCLES'
-    c = sc.cycles
-    c.device = 'CPU'
-    c.samples = samples
-    c.use_adaptive_sampling = False
-    c.seed = seed
-    c.use_animated_seed = False
-    c.use_denoising = False
-    c.use_preview_denoising = False
-    c.pixel_filter_type = 'BOX'
-    c.filter_width = 1.0
-    c.sample_clamp_direct = 0.0
-    c.sample_clamp_indirect = 0.0
-    c.blur_glossy = 0.0
-    c.caustics_reflective = True
-    c.caustics_refractive = True
-    c.max_bounces = 16
-    c.diffuse_bounces = 8
-    c.glossy_bounces = 8
-    c.transmission_bounces = 16
-    c.transparent_max_bounces = 8
-    c.volume_bounces = 0
-    c.light_sampling_threshold = 0.0
-    c.sampling_pattern = 'SOBOL'
+    bpy_scene_util.plain_cycles(sc, samples, seed)
     # Cycles 3.x offsets shadow rays of smooth low-poly meshes; a plain path
     # tracer (Lucent) does not.
     for ob in sc.objects:

@@ -19,7 +19,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import addon_utils  # noqa: E402
 import bpy  # noqa: E402
-import harness  # noqa: E402
+import harness  # noqa: E402 (puts reference/ on the path)
+import bpy_scene_util  # noqa: E402
 import scenes  # noqa: E402
 
 POVRAY_SWITCHES = ["-D", "-V", "+FE", "+A0.05", "+AM2", "+R3", "-J", "+WT2"]
@@ -28,16 +29,7 @@ POVRAY_SWITCHES = ["-D", "-V", "+FE", "+A0.05", "+AM2", "+R3", "-J", "+WT2"]
 def export_pov(sc, path):
     addon_utils.enable("render_povray", default_set=True)
     from render_povray import render  # noqa: E402 (enabled just now)
-    sc.render.engine = 'POVRAY_RENDER'
-    p = sc.pov
-    p.radio_enable = False
-    p.photon_enable = False
-    p.media_enable = False
-    p.comments_enable = False
-    p.tempfiles_enable = False
-    p.baking_enable = False
-    p.global_settings_advanced = False
-    p.max_trace_level = 5
+    bpy_scene_util.plain_povray(sc)
     sc.world.pov.use_sky_blend = False
     sc.world.pov.horizon_color = (0.0, 0.0, 0.0)
     sc.world.pov.ambient_color = (0.0, 0.0, 0.0)

@@ -17,7 +17,7 @@ import addon_utils
 import bpy
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-from bpy_scene_util import camera, canonical_face_order  # noqa: E402
+from bpy_scene_util import camera, canonical_face_order, plain_povray  # noqa: E402
 
 addon_utils.enable("render_povray", default_set=True)
 from render_povray import render  # noqa: E402
@@ -29,19 +29,10 @@ def reset():
     sc = bpy.context.scene
     for ob in list(bpy.data.objects):
         bpy.data.objects.remove(ob, do_unlink=True)
-    sc.render.engine = 'POVRAY_RENDER'
+    plain_povray(sc)
     sc.render.resolution_x = 320
     sc.render.resolution_y = 240
     sc.render.resolution_percentage = 100
-    p = sc.pov
-    p.radio_enable = False
-    p.photon_enable = False
-    p.media_enable = False
-    p.comments_enable = False
-    p.tempfiles_enable = False
-    p.baking_enable = False
-    p.global_settings_advanced = False
-    p.max_trace_level = 5
     if sc.world is None:
         sc.world = bpy.data.worlds.new("World")
     sc.world.pov.use_sky_blend = False
