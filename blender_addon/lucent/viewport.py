@@ -22,6 +22,7 @@ and tags a redraw while the render refines.
 """
 
 import ctypes
+import time
 from array import array
 
 from . import camera, capi
@@ -149,7 +150,12 @@ class ViewportSession:
         """Waits for the current render to end (tests)."""
         job = self.job
         if job is not None:
+            t0 = time.monotonic()
             job.released.wait(timeout)
+            # The handle is released just before the thread ends: join it too,
+            # so running() is false once wait() returns.
+            left = None if timeout is None else max(0.0, timeout - (time.monotonic() - t0))
+            job.thread.join(left)
 
     def stop(self):
         self._stopped = True
