@@ -32,13 +32,17 @@ report: build
 	  --out $(BUILD)/reference/report $(REPORT_ARGS)
 
 # The POV-Ray reference suite (reference/pov): POV-Ray and Lucent side by side;
-# then the Cycles suite (reference/cycles): Cycles and Lucent's path tracer.
+# then the Cycles suite (reference/cycles): Cycles and Lucent's path tracer;
+# then the Blender addon's tests (tests/blender) against Cycles and POV-Ray.
 reference-report: build
 	@python3 reference/pov/suite_report.py --lucent $(BUILD)/bin/lucent \
 	  --out $(BUILD)/reference/pov/report $(REPORT_ARGS); pov=$$?; \
 	python3 reference/cycles/report.py --lucent $(BUILD)/bin/lucent \
 	  --out $(BUILD)/reference/cycles/report; cyc=$$?; \
-	test $$pov = 0 && test $$cyc = 0
+	(cd $(BUILD) && ctest -L blender -j $(JOBS) > /dev/null); \
+	python3 tests/blender/report.py --results $(BUILD)/tests/blender/out \
+	  --out $(BUILD)/reference/blender/report; bl=$$?; \
+	test $$pov = 0 && test $$cyc = 0 && test $$bl = 0
 
 clean:
 	rm -rf $(BUILD) out

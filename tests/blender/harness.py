@@ -41,6 +41,7 @@ def parse_args(extra=None):
         extra(ap)
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
+    _RECORD["out"] = args.out
     return args
 
 
@@ -51,13 +52,37 @@ def log(message):
     print(f"[blender-test] {message}", flush=True)
 
 
+# What the test measured, written to OUT/figures.json when it ends (pass or
+# fail) for the report (tests/blender/report.py).
+_RECORD = {"out": None, "figures": {}, "images": {}}
+
+
 def figure(name, value):
-    """Prints one measured figure (collected for the closing note)."""
+    """Prints one measured figure (collected for the closing note and the report)."""
     print(f"FIGURE {name}: {value}", flush=True)
+    _RECORD["figures"][name] = str(value)
+
+
+def images(**paths):
+    """Names the test's images for the report (e.g. lucent=, reference=, heatmap=)."""
+    _RECORD["images"].update({k: os.path.abspath(v) for k, v in paths.items()})
+
+
+def _write_record(status, message=""):
+    if not _RECORD["out"]:
+        return
+    record = {"status": status, "message": message, "figures": _RECORD["figures"],
+              "images": _RECORD["images"]}
+    try:
+        with open(os.path.join(_RECORD["out"], "figures.json"), "w") as f:
+            json.dump(record, f, indent=1)
+    except OSError as e:
+        log(f"could not write figures.json: {e}")
 
 
 def fail(message):
     log(f"FAIL: {message}")
+    _write_record("fail", message)
     sys.stdout.flush()
     sys.exit(1)
 
@@ -75,6 +100,7 @@ def check(condition, message):
 
 def finish():
     log("PASS")
+    _write_record("pass")
     sys.stdout.flush()
     sys.exit(0)
 

@@ -85,6 +85,7 @@ def main():
     known = known_figure(name)
     bar = known if known is not None else spec.fail_relative
     heatmap = os.path.join(args.out, name + "_heatmap.png")
+    harness.images(lucent=out, reference=ref, heatmap=heatmap)
     passed, result = harness.lucent_diff(args.lucent, out, ref, block=4, fail_relative=bar,
                                          heatmap=heatmap)
     rel = result["relative_l1"]

@@ -97,6 +97,7 @@ def main():
     harness.check(stats["finite"] and max(stats["mean"]) > 0.02, f"Lucent's image: {stats}")
 
     heatmap = os.path.join(args.out, name + "_heatmap.png")
+    harness.images(lucent=out, reference=pov_exr, heatmap=heatmap)
     passed, result = harness.lucent_diff(args.lucent, out, pov_exr, block=4,
                                          fail_relative=bar, heatmap=heatmap)
     rel = result["relative_l1"]
