@@ -29,7 +29,13 @@ _GEOMETRY = {"MESH", "CURVE", "SURFACE", "FONT", "META", "CURVES"}
 
 
 def _mesh_key(obj):
+    """Which ABI mesh an object's geometry goes to. Linked duplicates (objects
+    sharing mesh data, with no modifiers and the same materials) share one
+    ABI mesh, placed once per object; anything with modifiers has its own."""
     data = obj.data
+    if obj.type == "MESH" and data is not None and len(obj.modifiers) == 0:
+        slots = tuple(s.material.name if s.material is not None else "" for s in obj.material_slots)
+        return ("data", data.name, slots)
     return (obj.name, data.name if data is not None else "")
 
 

@@ -68,4 +68,6 @@ set_tests_properties(blender.addon_smoke PROPERTIES LABELS blender SKIP_RETURN_C
 add_test(NAME blender.addon_viewport
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_addon_viewport.py
                  --blender ${BLENDER_EXECUTABLE} --library $<TARGET_FILE:lucent_capi>)
-set_tests_properties(blender.addon_viewport PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Its restart and cancel latencies are timed: not beside another render on 2 cores.
+set_tests_properties(blender.addon_viewport PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 300
+                     RUN_SERIAL TRUE)

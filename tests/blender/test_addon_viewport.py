@@ -83,8 +83,8 @@ def inside():
     dg = bpy.context.evaluated_depsgraph_get()
     session.sync(dg)
     c = session.syncer.counters
-    check(c["mesh_exports"] == 3, "first sync exports 3 meshes (cube, its twin, sphere): %d"
-          % c["mesh_exports"])
+    check(c["mesh_exports"] == 2, "first sync exports 2 meshes (the cube's, shared with its "
+          "linked duplicate, and the sphere's): %d" % c["mesh_exports"])
     check(len(session.syncer.instances) == 3, "3 instances: %d" % len(session.syncer.instances))
 
     cam = sc.camera.evaluated_get(dg)
@@ -113,7 +113,9 @@ def inside():
     t0 = time.perf_counter()
     session.set_view(view, proj, 64, 48)
     restart_s = max(restart_s, time.perf_counter() - t0)
-    check(restart_s < 0.05, "a restart does not wait for the old render (%.4f s)" % restart_s)
+    # The old render has 100,000 samples to go (minutes): a restart that waited
+    # for it would take that long; measured 1-12 ms, the bound leaves room for load.
+    check(restart_s < 0.5, "a restart does not wait for the old render (%.4f s)" % restart_s)
     time.sleep(0.2)
     check(session.running(), "the viewport render runs on its thread")
     check(engine.cancel_active_renders() >= 1, "cancel_active_renders reaches the viewport")
@@ -136,14 +138,17 @@ def inside():
     mod = sphere.modifiers.new("sub", "SUBSURF")
     mod.levels = 1
     bpy.context.view_layer.update()
-    check(c["mesh_updates"] == 1 and c["mesh_exports"] == exports,
-          "a geometry edit of the sphere re-exports only its mesh (updates %d)" % c["mesh_updates"])
+    # The modifier gives the sphere its own key: one export, no other mesh touched.
+    check(c["mesh_updates"] + c["mesh_exports"] - exports == 1,
+          "a geometry edit of the sphere re-exports only its mesh (exports %d, updates %d)"
+          % (c["mesh_exports"] - exports, c["mesh_updates"]))
+    exports, updates = c["mesh_exports"], c["mesh_updates"]
 
     mat = cube.material_slots[0].material
     mat.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = (1, 0, 0, 1)
     bpy.context.view_layer.update()
     check(c["material_updates"] >= 1 and c["mesh_exports"] == exports
-          and c["mesh_updates"] == 1, "a material edit updates the material only")
+          and c["mesh_updates"] == updates, "a material edit updates the material only")
 
     bpy.app.handlers.depsgraph_update_post.remove(on_update)
     session.close()
