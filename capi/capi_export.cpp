@@ -190,6 +190,8 @@ LucentStatus lucent_export_light(const LucentExport* exp, int32_t index, LucentL
   copy3(out->direction, l.direction);
   copy3(out->intensity, l.intensity);
   out->radius = float(l.radius);
+  out->spot_falloff = l.spot_falloff == lucent::PhysicalLightDesc::SpotFalloff::Cycles ? 1 : 0;
+  out->camera_invisible = l.visible_to_camera ? 0 : 1;
   out->angle = float(l.angle);
   out->inner_cone = float(l.inner_cone);
   out->outer_cone = float(l.outer_cone);

@@ -260,7 +260,7 @@ TEST(CApiScene, BadArraysAreRefused) {
   EXPECT_EQ(lucent_scene_add_instance(scene, mesh, identity, nullptr), LUCENT_OK);
   grey.roughness = INFINITY;
   EXPECT_EQ(lucent_scene_add_material(scene, &grey, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);
-  LucentLight light = {LUCENT_LIGHT_SPOT, {0, 1, 0}, {0, 0, 0}, {1, 1, 1}, 0, 0, 0.1f, 0.5f, {1, 0, 0}, {1, 1}};
+  LucentLight light = {LUCENT_LIGHT_SPOT, {0, 1, 0}, {0, 0, 0}, {1, 1, 1}, 0, 0, 0.1f, 0.5f, {1, 0, 0}, {1, 1}, 0, 0};
   EXPECT_EQ(lucent_scene_add_light(scene, &light, nullptr), LUCENT_ERROR_INVALID_ARGUMENT);  // zero direction
   light.direction[1] = -1;
   EXPECT_EQ(lucent_scene_add_light(scene, &light, nullptr), LUCENT_OK) << lucent_last_error();

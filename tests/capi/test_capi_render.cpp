@@ -24,7 +24,7 @@ LucentScene* lit_scene(LucentDevice* dev = nullptr) {
   LucentMeshData d = q.data();
   EXPECT_EQ(lucent_scene_add_mesh(s, &d, &mesh), LUCENT_OK);
   EXPECT_EQ(lucent_scene_add_instance(s, mesh, kIdentity, nullptr), LUCENT_OK);
-  LucentLight l = {LUCENT_LIGHT_POINT, {0, 1, 2}, {0, -1, 0}, {5, 5, 5}, 0.1f, 0, 0, 0.5f, {1, 0, 0}, {1, 1}};
+  LucentLight l = {LUCENT_LIGHT_POINT, {0, 1, 2}, {0, -1, 0}, {5, 5, 5}, 0.1f, 0, 0, 0.5f, {1, 0, 0}, {1, 1}, 0, 0};
   EXPECT_EQ(lucent_scene_add_light(s, &l, nullptr), LUCENT_OK) << last_error();
   return s;
 }

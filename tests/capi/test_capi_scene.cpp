@@ -62,7 +62,7 @@ TEST(CApiScene, IdsAreStableThroughUpdatesAndRemovals) {
   ASSERT_EQ(lucent_scene_add_mesh(t.scene, &d, &next), LUCENT_OK);
   EXPECT_EQ(next, 3) << "ids are never reused";
   // Lights likewise.
-  LucentLight l = {LUCENT_LIGHT_POINT, {0, 2, 0}, {0, -1, 0}, {1, 1, 1}, 0.1f, 0, 0, 0.5f, {1, 0, 0}, {1, 1}};
+  LucentLight l = {LUCENT_LIGHT_POINT, {0, 2, 0}, {0, -1, 0}, {1, 1, 1}, 0.1f, 0, 0, 0.5f, {1, 0, 0}, {1, 1}, 0, 0};
   int32_t l0 = -1, l1 = -1;
   ASSERT_EQ(lucent_scene_add_light(t.scene, &l, &l0), LUCENT_OK) << last_error();
   ASSERT_EQ(lucent_scene_add_light(t.scene, &l, &l1), LUCENT_OK);
@@ -230,7 +230,7 @@ TEST(CApiScene, BadArgumentsForEveryVerb) {
   lucent_pov_material_init(&pov);
   LucentCamera cam;
   lucent_camera_init(&cam);
-  LucentLight l = {LUCENT_LIGHT_POINT, {0, 2, 0}, {0, -1, 0}, {1, 1, 1}, 0.1f, 0, 0, 0.5f, {1, 0, 0}, {1, 1}};
+  LucentLight l = {LUCENT_LIGHT_POINT, {0, 2, 0}, {0, -1, 0}, {1, 1, 1}, 0.1f, 0, 0, 0.5f, {1, 0, 0}, {1, 1}, 0, 0};
   const float c3[3] = {1, 1, 1}, px[4] = {1, 1, 1, 1};
   int32_t id = -1;
   // Null scene.
@@ -301,7 +301,8 @@ TEST(CApiScene, BadArgumentsForEveryVerb) {
                    +[](LucentLight& x) { x.intensity[1] = -1; }, +[](LucentLight& x) { x.radius = INFINITY; },
                    +[](LucentLight& x) { x.kind = LUCENT_LIGHT_SPOT, x.direction[1] = 0; },
                    +[](LucentLight& x) { x.kind = LUCENT_LIGHT_RECTANGLE, x.size[0] = 0; },
-                   +[](LucentLight& x) { x.kind = LUCENT_LIGHT_DISK, x.axis_u[0] = 0, x.axis_u[1] = 1; }}) {
+                   +[](LucentLight& x) { x.kind = LUCENT_LIGHT_DISK, x.axis_u[0] = 0, x.axis_u[1] = 1; },
+                   +[](LucentLight& x) { x.spot_falloff = 2; }, +[](LucentLight& x) { x.spot_falloff = -1; }}) {
     LucentLight x = l;
     bad(x);
     EXPECT_EQ(lucent_scene_add_light(s, &x, &id), kBad);
