@@ -165,6 +165,22 @@ def inside(argv):
     print("render with passes:", r, info, flush=True)
     check(not info["warnings"], "passes rendered without warnings: %s" % info["warnings"])
     check(r == {"FINISHED"} and info["status"] == "OK", "render with passes: %s %s" % (r, info))
+
+    # The settings are saved in the .blend and come back with it.
+    sc.lucent.samples = 37
+    sc.lucent.integrator = "WHITTED"
+    sc.lucent.clamp_indirect = 2.5
+    sc.lucent.max_bounces = 9
+    blend = os.path.join(tmp, "settings.blend")
+    bpy.ops.wm.save_as_mainfile(filepath=blend)
+    sc.lucent.samples = 5  # changed after saving: the file must bring back 37
+    sc.lucent.integrator = "PATH"
+    bpy.ops.wm.open_mainfile(filepath=blend)
+    p = bpy.context.scene.lucent
+    check((p.samples, p.integrator, p.max_bounces) == (37, "WHITTED", 9)
+          and abs(p.clamp_indirect - 2.5) < 1e-6 and bpy.context.scene.render.engine == "LUCENT",
+          "settings after reopening the .blend: %s %s %s %s" % (p.samples, p.integrator,
+                                                               p.max_bounces, p.clamp_indirect))
     print("PASS", flush=True)
     sys.exit(0)
 
