@@ -133,6 +133,7 @@ Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> 
   if (!m.device) throw Error("cannot create the Embree device");
   rtcSetDeviceErrorFunction(m.device, embree_error, nullptr);
   m.scene = rtcNewScene(m.device);
+  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
 
   for (const AccelSolid& s : solids) {
@@ -162,6 +163,11 @@ Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> 
     const auto& pos = *meshes[i].positions;
     const auto& idx = *meshes[i].indices;
     RTCScene ms = rtcNewScene(m.device);
+    // Robust mode: Embree's watertight triangle test, so rays aimed exactly at
+    // shared edges and vertices never slip between triangles
+    // (tests/render/test_stability_watertight.cpp: without it about 1% of such
+    // rays leaked).
+    rtcSetSceneFlags(ms, RTC_SCENE_FLAG_ROBUST);
     RTCGeometry g = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
                                                           RTC_FORMAT_FLOAT3, 3 * sizeof(float), pos.size()));
