@@ -11,5 +11,6 @@ using Args = std::vector<std::string>;
 
 int cmd_render(const Args& args);
 int cmd_diff(const Args& args);
+int cmd_bench(const Args& args);  // execs reference/bench/bench.py
 
 }  // namespace lucent::cli

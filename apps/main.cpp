@@ -22,6 +22,8 @@ void print_usage() {
       "                                      later ones win\n"
       "  diff A B [--json] [--heatmap OUT.png] [--fail-psnr DB] [--fail-fraction F --fail-threshold T]\n"
       "                                      compare two images\n"
+      "  bench [--suite pov] [--scenes A B ...] [--repeats N] [--out DIR] [--quick]\n"
+      "                                      error against time, Lucent vs POV-Ray (needs povray)\n"
       "Run 'lucent <command> --help' for a command's options.\n",
       stdout);
 }
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
     Args all(argv + 1, argv + argc);
     if (looks_like_pov_invocation(all)) return cmd_render(translate_pov_switches(all));
     if (command == "diff") return cmd_diff(args);
+    if (command == "bench") return cmd_bench(args);
     if (command == "--help" || command == "-h" || command == "help") {
       print_usage();
       return 0;
