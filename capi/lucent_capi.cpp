@@ -90,12 +90,15 @@ LucentStatus lucent_pov_material_init(LucentPovMaterial* m) {
   *m = LucentPovMaterial{};
   m->struct_size = sizeof(LucentPovMaterial);
   for (float& c : m->color) c = 1.0f;
-  m->ambient = 0.1f;
-  m->diffuse = 0.6f;
-  m->brilliance = 1.0f;
-  m->phong_size = 40.0f;
-  m->roughness = 0.05f;
-  m->ior = 1.0f;
+  const lucent::FinishDesc f;  // POV-Ray's defaults, as the SDL importer has them
+  m->ambient = float(f.ambient.r);
+  m->diffuse = float(f.diffuse);
+  m->brilliance = float(f.brilliance);
+  m->phong = float(f.phong);
+  m->phong_size = float(f.phong_size);
+  m->specular = float(f.specular);
+  m->roughness = float(f.roughness);
+  m->ior = float(lucent::InteriorDesc{}.ior);
   return LUCENT_OK;
 }
 
