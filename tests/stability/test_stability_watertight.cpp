@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "core/scene/scene.h"
+#include "tests/stability/stability_support.h"
 
 namespace lucent {
 namespace {
@@ -140,6 +141,17 @@ TEST(StabilityWatertight, RaysAtSharedEdgesAndVerticesNeverSlipThrough) {
     EXPECT_EQ(vertex_out.through, 0) << name;
     EXPECT_LE(vertex_in.through, kVertexLeaksFromCentre) << name << " (Embree robust mode's measured rate)";
     rays += edge_out.rays + edge_in.rays + vertex_out.rays + vertex_in.rays;
+    std::string id = std::string("watertight_") + name;
+    stability::record_figure({id + "_edges", "watertight",
+                              std::string("Rays at the shared edges of a closed icosphere (20480 triangles, ") + name + ")",
+                              "rays through", "rays", double(edge_out.through + edge_in.through), std::nullopt, 0.0,
+                              double(edge_out.rays + edge_in.rays), "triangle meshes are not SDL here: Lucent only"});
+    stability::record_figure({id + "_vertices", "watertight",
+                              std::string("Rays at the shared vertices of a closed icosphere (") + name + ")",
+                              "rays through", "rays", double(vertex_out.through + vertex_in.through), std::nullopt,
+                              double(kVertexLeaksFromCentre), double(vertex_out.rays + vertex_in.rays),
+                              "all from the centre outwards: Embree 3.13 robust mode's own rate "
+                              "(reference/stability_known_differences.md)"});
   }
   EXPECT_GE(rays, 1000000);
 }
