@@ -16,7 +16,9 @@
 #include "core/base/error.h"
 #include "core/image/image_io.h"
 #include "core/render/renderer.h"
+#include "core/render/auto_settings.h"
 #include "core/render/integrator_choice.h"
+#include "core/scene/scene.h"
 #include "importers/pov/pov_diagnostics.h"
 #include "importers/gltf/gltf_importer.h"
 #include "importers/pov/pov_importer.h"
@@ -41,7 +43,11 @@ const char* kRenderUsage =
     "  --aa-gamma G          gamma of the adaptive colour test, as POV-Ray +AG<G> (default 2.5)\n"
     "  --integrator whitted|path|auto   how to render (default auto: Whitted when the scene\n"
     "                        needs only what Whitted gives, the path tracer otherwise)\n"
-    "  --explain             print which integrator was chosen and the features that decided\n"
+    "  --auto                let Lucent choose every quality setting not given: integrator,\n"
+    "                        antialiasing (a small pilot render decides), recursion depth,\n"
+    "                        path-tracer samples (a pilot measures the noise); see --explain\n"
+    "  --explain             print each decision (integrator, antialiasing, depth, samples,\n"
+    "                        acceleration, shapes, passes) and its reason\n"
     "  --spp N               samples per pixel: the path tracer's (default 64); for Whitted,\n"
     "                        N stratified samples (implies --aa stratified)\n"
     "  --progressive         path tracer: passes of 1, 1, 2, 4, ... samples, the output file\n"
@@ -87,6 +93,9 @@ struct RenderOptions {
   int bits = 8;
   bool quiet = false;
   bool explain = false;
+  bool auto_settings = false;
+  AutoGiven given;  // what --auto must leave as it is
+  std::vector<AutoDecision> decisions;
 };
 
 // Progress on a terminal: a bar redrawn in place; otherwise a line every few seconds.
@@ -136,6 +145,13 @@ void print_stats(const RenderStats& s, const std::string& output) {
   std::printf("  speed        %.2f Mrays/s\n", s.mrays_per_second());
 }
 
+nlohmann::json decisions_json(const std::vector<AutoDecision>& decisions) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const AutoDecision& d : decisions)
+    out.push_back({{"topic", d.topic}, {"choice", d.choice}, {"reason", d.reason}});
+  return out;
+}
+
 nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o) {
   return {{"scene", o.builtin.empty() ? o.scene : o.builtin},
           {"output", o.output},
@@ -159,7 +175,9 @@ nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o) {
           {"mrays_per_second", s.mrays_per_second()},
           {"integrator", s.integrator},
           {"explanation", s.explanation},
-          {"path_spp", s.path_spp}};
+          {"path_spp", s.path_spp},
+          {"auto", o.auto_settings},
+          {"decisions", decisions_json(o.decisions)}};
 }
 
 // "A:B" for --frames (integers) and --clock-range.
@@ -214,6 +232,7 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
       else if (m == "adaptive") aa.mode = AaSettings::Mode::Adaptive;
       else if (m == "stratified") aa.mode = AaSettings::Mode::Stratified;
       else p.fail("--aa takes none, adaptive or stratified, not '" + m + "'");
+      o.given.aa = true;
     } else if (a == "--aa-threshold") aa.threshold = p.double_value(0.0, 3.0);
     else if (a == "--aa-depth") aa.depth = p.int_value(1, 9);
     else if (a == "--jitter") aa.jitter = true;
@@ -227,21 +246,24 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
     else if (a == "--spp") {
       o.settings.spp = aa.spp = p.int_value(1, 65536);
       aa.mode = AaSettings::Mode::Stratified;
+      o.given.spp = o.given.aa = true;
     } else if (a == "--integrator") {
       std::string m = p.value();
       if (m == "whitted") o.settings.integrator = IntegratorKind::Whitted;
       else if (m == "path") o.settings.integrator = IntegratorKind::Path;
       else if (m == "auto") o.settings.integrator = IntegratorKind::Auto;
       else p.fail("--integrator takes whitted, path or auto, not '" + m + "'");
+      o.given.integrator = m != "auto";
     } else if (a == "--explain") o.explain = true;
+    else if (a == "--auto") o.auto_settings = true;
     else if (a == "--progressive") o.settings.progressive = true;
-    else if (a == "--max-bounces") o.settings.path.max_bounces = p.int_value(0, 1024);
-    else if (a == "--max-diffuse") o.settings.path.max_diffuse = p.int_value(0, 1024);
-    else if (a == "--max-glossy") o.settings.path.max_glossy = p.int_value(0, 1024);
-    else if (a == "--max-transmission") o.settings.path.max_transmission = p.int_value(0, 1024);
-    else if (a == "--max-transparent") o.settings.path.max_transparent = p.int_value(0, 1024);
+    else if (a == "--max-bounces") o.settings.path.max_bounces = p.int_value(0, 1024), o.given.path_depths = true;
+    else if (a == "--max-diffuse") o.settings.path.max_diffuse = p.int_value(0, 1024), o.given.path_depths = true;
+    else if (a == "--max-glossy") o.settings.path.max_glossy = p.int_value(0, 1024), o.given.path_depths = true;
+    else if (a == "--max-transmission") o.settings.path.max_transmission = p.int_value(0, 1024), o.given.path_depths = true;
+    else if (a == "--max-transparent") o.settings.path.max_transparent = p.int_value(0, 1024), o.given.path_depths = true;
     else if (a == "--clamp-indirect") o.settings.path.clamp_indirect = p.double_value(0.0, 1e30);
-    else if (a == "--max-depth") o.settings.max_depth = p.int_value(1, 256);
+    else if (a == "--max-depth") o.settings.max_depth = p.int_value(1, 256), o.given.max_depth = true;
     else if (a == "--threads") o.settings.threads = p.int_value(0, 1024);
     else if (a == "--radiosity-samples") o.settings.radiosity_samples = p.int_value(1, 65536);
     else if (a == "--radiosity-deeper-samples")
@@ -342,10 +364,19 @@ int cmd_render(const Args& args) {
     }
     ProgressReporter progress(!o.quiet);
     o.settings.progress = [&progress](double f) { progress(f); };
-    IntegratorChoice choice = choose_integrator(desc, o.settings.integrator);
+    auto t_build = std::chrono::steady_clock::now();
+    std::unique_ptr<Scene> built = Scene::build(desc);
+    double build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+    if (o.auto_settings) o.decisions = choose_auto_settings(desc, *built, o.settings, o.given);
+    else if (o.explain) o.decisions = describe_settings(desc, *built, o.settings);
     if (o.explain) {
+      IntegratorChoice choice = choose_integrator(desc, o.settings.integrator);
+      if (o.auto_settings) std::printf("auto: Lucent chose the settings not given, as follows\n");
       std::printf("integrator: %s\n", choice.summary.c_str());
       for (const std::string& f : choice.features) std::printf("  - %s\n", f.c_str());
+      for (const AutoDecision& d : o.decisions)
+        if (d.topic != "integrator")
+          std::printf("%s: %s\n  because %s\n", d.topic.c_str(), d.choice.c_str(), d.reason.c_str());
       std::fflush(stdout);
     }
     ImageWriteOptions wo;
@@ -357,7 +388,8 @@ int cmd_render(const Args& args) {
     };
     if (o.settings.progressive) o.settings.on_pass = [&](const Film& f, int) { write_film(f); };
     RenderStats stats;
-    Film film = render_scene(desc, o.settings, &stats);
+    Film film = render_built(desc, *built, built->camera(), o.settings, &stats);
+    stats.build_seconds = build_seconds;
     write_film(film);
     if (!o.quiet) print_stats(stats, o.output);
     if (!o.stats_json.empty()) {

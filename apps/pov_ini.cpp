@@ -98,7 +98,7 @@ void apply_pov_ini_option(PovSettings& s, const std::string& raw_key, const std:
   else if (k == "output_file_name") s.output = v;
   else if (k == "width") s.width = whole();
   else if (k == "height") s.height = whole();
-  else if (k == "antialias") s.aa = b();
+  else if (k == "antialias") s.aa = b(), s.aa_given = true;
   else if (k == "antialias_threshold") s.threshold = num();
   else if (k == "antialias_depth") s.depth = whole();
   else if (k == "antialias_gamma") s.aa_gamma = num();

@@ -18,6 +18,7 @@ struct PovSettings {
   std::string scene, output;
   std::optional<int> width, height;
   bool aa = false;
+  bool aa_given = false;  // +A/-A or Antialias= appeared
   std::optional<double> threshold;
   std::optional<int> depth;
   bool jitter = true;

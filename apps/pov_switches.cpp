@@ -5,6 +5,7 @@
 // the output defaults to the scene's name with .png.
 #include "apps/pov_switches.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -132,6 +133,7 @@ void apply_pov_switch(PovSettings& s, const std::string& sw, const SettingOrigin
     s.height = whole(1);
   } else if (upper[0] == 'A') {
     s.aa = on;
+    s.aa_given = true;
     if (on && upper.size() > 1) s.threshold = num(1);
   } else if (upper[0] == 'R') {
     s.depth = whole(1);
@@ -179,7 +181,10 @@ Args translate_pov_switches(const Args& args) {
   }
   if (s.scene.empty()) throw UsageError("lucent: no scene given (+Iscene.pov, scene.pov or Input_File_Name=)");
 
-  Args result{s.scene, "--aa", s.aa ? "adaptive" : "none"};
+  // With --auto and no +A/-A (or Antialias=), Lucent chooses the antialiasing.
+  bool auto_aa = !s.aa_given && std::find(passed.begin(), passed.end(), "--auto") != passed.end();
+  Args result{s.scene};
+  if (!auto_aa) result.insert(result.end(), {"--aa", s.aa ? "adaptive" : "none"});
   if (s.width) result.insert(result.end(), {"--width", std::to_string(*s.width)});
   if (s.height) result.insert(result.end(), {"--height", std::to_string(*s.height)});
   if (s.threshold) result.insert(result.end(), {"--aa-threshold", std::to_string(std::min(std::max(*s.threshold, 0.0), 3.0))});

@@ -5,6 +5,8 @@
 // not built.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "core/image/image_io.h"
@@ -83,6 +85,47 @@ TEST_F(IntegratorCli, ProgressiveEndsOnTheOnePassImage) {
   for (size_t i = 0; i < a.pixels.size(); ++i)
     worst = std::max(worst, double(std::fabs(a.pixels[i] - b.pixels[i])));
   EXPECT_LT(worst, 1e-3);  // half-float EXR: the same sums, divided once
+}
+
+TEST_F(IntegratorCli, AutoPicksPathSamplesFromAPilotAndExplainsEveryDecision) {
+  ASSERT_EQ(run("render " + test::shell_quote(kGlass) +
+                " -o a.exr --auto --explain --width 40 --height 30 --env-color 0,0,0 --quiet"
+                " --stats-json stats.json"),
+            0)
+      << err_;
+  nlohmann::json js = stats();
+  EXPECT_TRUE(js["auto"].get<bool>());
+  int spp = js["path_spp"].get<int>();
+  EXPECT_GE(spp, 16);
+  EXPECT_LE(spp, 4096);
+  EXPECT_EQ(spp & (spp - 1), 0) << spp;  // a power of two
+  std::vector<std::string> topics;
+  for (const auto& d : js["decisions"]) topics.push_back(d["topic"]);
+  for (const char* t : {"integrator", "samples per pixel", "bounce limits", "acceleration", "shapes", "passes"}) {
+    EXPECT_NE(std::find(topics.begin(), topics.end(), t), topics.end()) << t;
+    EXPECT_NE(out_.find(std::string(t) + ":"), std::string::npos) << t << "\n" << out_;
+  }
+  EXPECT_NE(out_.find("pilots at 16 spp"), std::string::npos) << out_;
+  // Given samples are kept.
+  ASSERT_EQ(run("render " + test::shell_quote(kGlass) + " -o b.exr --auto --stats-json stats.json" + kSmall), 0)
+      << err_;
+  EXPECT_EQ(stats()["path_spp"].get<int>(), 4);
+}
+
+TEST_F(IntegratorCli, AutoInPovRayStyleChoosesAntialiasingUnlessASwitchGivesIt) {
+  const std::string scene = test::shell_quote(LUCENT_SOURCE_DIR "/reference/pov/scenes/whitted_classic.pov");
+  ASSERT_EQ(run(scene + " +W48 +H36 +Oa.png --auto --quiet --stats-json=stats.json"), 0) << err_;
+  nlohmann::json js = stats();
+  std::string aa;
+  for (const auto& d : js["decisions"])
+    if (d["topic"] == "antialiasing") aa = d["choice"];
+  EXPECT_EQ(aa.rfind("adaptive, method 2", 0), 0u) << aa;
+  EXPECT_GT(js["pov_samples"].get<int>(), 0);  // it did supersample
+  ASSERT_EQ(run(scene + " +W48 +H36 -A +Ob.png --auto --quiet --stats-json=stats.json"), 0) << err_;
+  js = stats();
+  for (const auto& d : js["decisions"])
+    if (d["topic"] == "antialiasing") EXPECT_EQ(d["choice"], "as asked");
+  EXPECT_EQ(js["pov_samples"].get<int>(), 0);
 }
 
 }  // namespace
