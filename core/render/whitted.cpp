@@ -20,7 +20,7 @@ namespace lucent {
 
 WhittedIntegrator::WhittedIntegrator(const Scene& scene, int max_depth, RadiositySamples radiosity)
     : scene_(scene),
-      max_level_(max_depth > 0 ? max_depth : scene.globals().max_trace_level),
+      max_level_(std::min(max_depth > 0 ? max_depth : scene.globals().max_trace_level, kMaxTraceLevelLimit)),
       adc_bailout_(scene.globals().adc_bailout),
       ambient_light_(scene.globals().ambient_light),
       radiosity_(scene.globals().radiosity),

@@ -2,6 +2,7 @@
 // source location of anything malformed), resolves material inheritance
 // through CSG trees, composes transforms into each leaf, builds the shapes and
 // hands everything to the accelerator.
+#include <algorithm>
 #include <cmath>
 #include <variant>
 
@@ -36,6 +37,7 @@ class SceneBuilder {
     check_camera();
     s.globals_ = desc_.globals;
     if (s.globals_.max_trace_level < 1) s.globals_.max_trace_level = 1;
+    s.globals_.max_trace_level = std::min(s.globals_.max_trace_level, kMaxTraceLevelLimit);
     for (const LightDesc& l : desc_.lights) {
       if (!is_finite(l.position) || !is_finite(l.color) || !is_finite(l.point_at))
         throw Error(l.loc, "light_source position, colour and point_at must be finite");

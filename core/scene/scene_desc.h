@@ -220,9 +220,13 @@ struct RadiositySettings {
   SourceLoc loc;
 };
 
+// POV-Ray 3.7's largest max_trace_level (it warns and uses 256 above it);
+// the Whitted integrator recurses once per level, so this also bounds its stack.
+constexpr int kMaxTraceLevelLimit = 256;
+
 struct GlobalSettings {
   ColorFT background{};  // POV-Ray default: black
-  int max_trace_level = 5;
+  int max_trace_level = 5;  // 1..kMaxTraceLevelLimit (the scene builder clamps)
   double adc_bailout = 1.0 / 255.0;
   Color ambient_light{1.0};
   double assumed_gamma = 1.0;

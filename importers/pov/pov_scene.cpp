@@ -215,7 +215,14 @@ void Parser::parse_global_settings() {
       else scene_.globals.assumed_gamma = gamma;
       gamma_seen_ = true;
     } else if (k == "max_trace_level") {
-      scene_.globals.max_trace_level = int(parse_float());
+      double level = parse_float();
+      if (level > kMaxTraceLevelLimit) {
+        warn(t.loc, "Maximum max_trace_level is " + std::to_string(kMaxTraceLevelLimit) + " but " +
+                        std::to_string(long(level)) + " was specified: using max_trace_level " +
+                        std::to_string(kMaxTraceLevelLimit) + " (as POV-Ray does)");
+        level = kMaxTraceLevelLimit;
+      }
+      scene_.globals.max_trace_level = int(level);
     } else if (k == "adc_bailout") {
       scene_.globals.adc_bailout = parse_float();
     } else if (k == "ambient_light") {
