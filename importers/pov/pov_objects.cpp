@@ -97,7 +97,8 @@ PovObject Parser::parse_object(const Token& kw) {
     double d = parse_float();
     double len = glm::length(n);
     if (len == 0.0) fail(at.loc, "plane normal is zero");
-    o.desc.shape = PlaneDesc{n / len, d / len};
+    // POV-Ray: the plane lies `d` units along the normalised normal.
+    o.desc.shape = PlaneDesc{n / len, d};
   } else if (k == "quadric") {
     QuadricDesc q;
     q.square = parse_vector();

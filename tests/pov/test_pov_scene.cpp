@@ -18,7 +18,10 @@ TEST(PovScene, PlaneIsNormalisedAndGlobalsRead) {
   ASSERT_EQ(p.scene.objects.size(), 1u);
   const auto& pl = std::get<PlaneDesc>(p.scene.objects[0].shape);
   EXPECT_DOUBLE_EQ(pl.normal.y, 1.0);
-  EXPECT_DOUBLE_EQ(pl.distance, 2.0);
+  // POV-Ray puts the plane 4 units along the normalised normal (y = 4), not
+  // at 4 / |n|: measured with povray 3.7 (plane { <0, 0, 2>, 1 } hides a
+  // sphere at z = 0.75 in Lucent before the fix and not in POV-Ray).
+  EXPECT_DOUBLE_EQ(pl.distance, 4.0);
   EXPECT_EQ(p.scene.globals.max_trace_level, 7);
   EXPECT_DOUBLE_EQ(p.scene.globals.adc_bailout, 0.01);
   EXPECT_DOUBLE_EQ(p.scene.globals.ambient_light.g, 0.5);
