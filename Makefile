@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 REPORT_ARGS ?=
 
-.PHONY: deps configure build addon demo test reference report reference-report clean
+.PHONY: deps configure build addon demo test reference report reference-report stability-report clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -43,6 +43,14 @@ reference-report: build
 	python3 tests/blender/report.py --results $(BUILD)/tests/blender/out \
 	  --out $(BUILD)/reference/blender/report; bl=$$?; \
 	test $$pov = 0 && test $$cyc = 0 && test $$bl = 0
+
+# The stability suite (tests/stability, issue 6): run it, then the report
+# $(BUILD)/reference/stability/index.html and figures.md.
+stability-report: build
+	@(cd $(BUILD) && ctest -L stability -j $(JOBS) --output-on-failure); st=$$?; \
+	python3 reference/stability/make_report.py --figures $(BUILD)/stability/figures \
+	  --out $(BUILD)/reference/stability --tests tests/stability; rp=$$?; \
+	test $$st = 0 && test $$rp = 0
 
 clean:
 	rm -rf $(BUILD) out

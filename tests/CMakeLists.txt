@@ -11,7 +11,12 @@ function(lucent_test_folder folder)
     target_compile_definitions(${name} PRIVATE
       LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+    # The stability tests write the figures that stability.report reads.
+    set(extra)
+    if(folder STREQUAL "stability")
+      set(extra FIXTURES_SETUP stability_figures)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder} ${extra})
   endforeach()
 endfunction()
 
@@ -24,6 +29,16 @@ lucent_test_folder(render lucent_render)
 lucent_test_folder(pov lucent_pov lucent_reference_scenes)
 lucent_test_folder(gltf lucent_gltf nlohmann_json::nlohmann_json)
 lucent_test_folder(stability lucent_pov lucent_render)
+# The stability report (reference/stability/make_report.py) after every
+# stability test: the page must be written and list every case and test file.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME stability.report
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/reference/stability/make_report.py --check
+                 --figures ${PROJECT_BINARY_DIR}/stability/figures
+                 --out ${PROJECT_BINARY_DIR}/reference/stability
+                 --tests ${CMAKE_CURRENT_SOURCE_DIR}/stability)
+set_tests_properties(stability.report PROPERTIES LABELS stability FIXTURES_REQUIRED stability_figures
+                     TIMEOUT 60)
 
 # Reference images: POV-Ray renders reference/scenes/*.pov first (the
 # povray_refs fixture), then tests/reference/ renders each C++ twin and

@@ -10,7 +10,9 @@
 //    "lucent": 0, "povray": 12 (or null: not run / not SDL),
 //    "bound": 0 (the test's assertion on Lucent's figure),
 //    "samples": 19200 (what the figure counts out of; 0 when not a count),
-//    "note": "...", "test": "StabilityAcne.ScaledDown"}
+//    "note": "...", "test": "StabilityAcne.ScaledDown",
+//    "bound_kind": "max" (the figure must stay <= bound; "min": >= bound, a
+//    case that must show the failure it measures; "equal": == bound)}
 #pragma once
 
 #include <gtest/gtest.h>
@@ -44,6 +46,7 @@ struct Figure {
   double bound = 0.0;            // the limit the test asserts on `lucent`
   double samples = 0.0;          // out of how many (0: not a count)
   std::string note;              // cause, or where one renderer fails and the other does not
+  std::string bound_kind = "max";  // "max": figure <= bound; "min": >= bound; "equal": == bound
 };
 
 inline std::string json_escape(const std::string& s) {
@@ -88,7 +91,7 @@ inline void record_figure(const Figure& f) {
       << ", \"povray\": " << (f.povray ? json_number(*f.povray) : "null")
       << ", \"bound\": " << json_number(f.bound) << ", \"samples\": " << json_number(f.samples)
       << ", \"note\": \"" << json_escape(f.note) << "\", \"test\": \"" << json_escape(test)
-      << "\"}\n";
+      << "\", \"bound_kind\": \"" << json_escape(f.bound_kind) << "\"}\n";
 }
 
 inline bool povray_available() {

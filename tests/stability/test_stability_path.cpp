@@ -153,7 +153,8 @@ TEST(StabilityPathTracer, FirefliesWithAndWithoutClampIndirect) {
                             "Fireflies: caustic of a small bright emitter through a rough metal sphere, no clamp",
                             "largest pixel luminance", "luminance", raw.max, std::nullopt, 5.0 * clamp, 0.0,
                             "not SDL (Lucent only); the bound is a floor: the case must show fireflies. " +
-                                std::string(note)});
+                                std::string(note),
+                            "min"});
   stability::record_figure({"path_fireflies_clamped", "path tracer",
                             "Fireflies with clamp_indirect 10", "largest pixel luminance", "luminance",
                             clamped.max, std::nullopt, clamp + 2.0, 0.0, "not SDL (Lucent only). " + std::string(note)});
@@ -221,7 +222,9 @@ TEST(StabilityPathTracer, WhiteFurnaceAcrossRoughness) {
                   roughness, f.mean, f.worst, f.max);
       // Energy never grows: the mean stays at or under 1 (64 spp noise ~0.005).
       EXPECT_LT(f.mean, 1.01) << k.name << " roughness " << roughness;
-      if (std::string(k.name) == "diffuse") EXPECT_LT(f.worst, 0.25) << "roughness " << roughness;
+      if (std::string(k.name) == "diffuse") {
+        EXPECT_LT(f.worst, 0.25) << "roughness " << roughness;
+      }
     }
     // Smooth (roughness 0) non-absorbing materials conserve energy exactly.
     EXPECT_LT(smooth_err, 0.02) << k.name;

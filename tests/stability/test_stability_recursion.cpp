@@ -180,7 +180,8 @@ TEST(StabilityRecursion, TraceLevelAbove256IsClampedWithAWarning) {
                             "Mirror box (reflection 1) with max_trace_level 1000: the level used",
                             "surface hits per pixel", "hits", film.pixels()[0].r / 0.001, pov_level, 256.0, 0.0,
                             "both warn and clamp to 256 (Lucent did not clamp before this suite; a C++ "
-                            "SceneDesc is clamped by the scene builder)"});
+                            "SceneDesc is clamped by the scene builder)",
+                            "equal"});
 }
 
 }  // namespace

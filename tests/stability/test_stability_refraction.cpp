@@ -178,16 +178,17 @@ TEST(StabilityRefraction, GlassSphereInWaterInAGlassTankMatchesPovRay) {
   Diff d = compare(lucent, *pov);
   std::printf("FIGURE nested_tank: %d of %d pixels differ by > 2/255, mean |difference| %.3g\n", d.wrong,
               w * h, d.mean);
-  // Measured: 0 pixels. One wrong ior anywhere along a path (the water's
-  // where the glass's belongs, or air inside the sphere) moves hundreds.
+  // Measured: 7 pixels (of 19200, single pixels on edges seen through two
+  // walls). One wrong ior anywhere along a path (the water's where the
+  // glass's belongs, or air inside the sphere) moves hundreds.
   constexpr int kBound = 10;
   EXPECT_LE(d.wrong, kBound);
   char note[200];
   std::snprintf(note, sizeof note,
-                "POV-Ray's own figure is 0 by definition (the reference); mean |difference| %.2g", d.mean);
+                "POV-Ray is the reference of this figure; mean |difference| %.2g", d.mean);
   stability::record_figure({"refraction_nested_tank", "refraction",
                             "Nested dielectrics: glass sphere in water in a glass tank (POV-Ray interiors)",
-                            "pixels off POV-Ray by > 2/255", "pixels", double(d.wrong), 0.0, double(kBound),
+                            "pixels off POV-Ray by > 2/255", "pixels", double(d.wrong), std::nullopt, double(kBound),
                             double(w * h), note});
 }
 
@@ -248,9 +249,10 @@ TEST(StabilityRefraction, ThinGlassShellsLeaveRaysUndeviated) {
     Image lucent = stability::render_lucent(shell_scene(t), tag, w, h, whitted(w, h));
     int lucent_wrong = wrong_inside(lucent, ref_lucent, w, h);
     std::optional<double> pov_wrong;
-    if (ref_pov)
+    if (ref_pov) {
       if (auto pov = stability::render_povray(shell_scene(t), tag, w, h))
         pov_wrong = wrong_inside(*pov, *ref_pov, w, h);
+    }
     std::printf("FIGURE %s: pixels wrong inside r 0.9: Lucent %d, POV-Ray %s of %d\n", tag, lucent_wrong,
                 pov_wrong ? std::to_string(int(*pov_wrong)).c_str() : "not run", inside);
     constexpr int kBound = 0;

@@ -109,12 +109,13 @@ TEST(StabilityTerminator, LowPolySmoothSpheresAgainstTheAnalyticSphere) {
     Terminator shadow_only = score(mesh, stability::render_lucent(unshadowed, tag + "_shadowless", w, h, s));
     std::optional<double> pov;
     int pov_lit = 0;
-    if (ref_pov)
+    if (ref_pov) {
       if (auto img = stability::render_povray(sdl, tag, w, h)) {
         Terminator t = score(*img, *ref_pov);
         pov = t.darkened;
         pov_lit = t.lit;
       }
+    }
     std::printf("FIGURE %s: darkened lit pixels: Lucent %d of %d (%d against its shadowless render), "
                 "POV-Ray %s of %d\n",
                 tag.c_str(), lucent.darkened, lucent.lit, shadow_only.darkened,
