@@ -175,10 +175,10 @@ TEST(StabilityRecursion, TraceLevelAbove256IsClampedWithAWarning) {
   std::optional<double> pov_level;
   if (auto img = stability::render_povray(mirror_box(1000, 0.0, 0.001, 1.0), "level1000", 4, 3,
                                           "-A +FN16 File_Gamma=1.0"))
-    pov_level = img->pixels[0] / 0.001;
+    pov_level = std::round(img->pixels[0] / 0.001);  // 16-bit PNG: to the nearest hit
   stability::record_figure({"recursion_level_above_256", "deep recursion",
                             "Mirror box (reflection 1) with max_trace_level 1000: the level used",
-                            "surface hits per pixel", "hits", film.pixels()[0].r / 0.001, pov_level, 256.0, 0.0,
+                            "surface hits per pixel", "hits", std::round(film.pixels()[0].r / 0.001), pov_level, 256.0, 0.0,
                             "both warn and clamp to 256 (Lucent did not clamp before this suite; a C++ "
                             "SceneDesc is clamped by the scene builder)",
                             "equal"});
