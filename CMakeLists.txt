@@ -43,6 +43,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(glm QUIET)
 
+add_subdirectory(plugins)
 add_subdirectory(core)
 add_subdirectory(reference)
 add_subdirectory(importers)

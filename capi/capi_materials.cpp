@@ -1,16 +1,16 @@
-// The C ABI's textures and materials: image textures from files (OIIO) or
+// The C ABI's textures and materials: image textures from files (PNG by
+// libpng, other formats by the OpenImageIO plugin) or
 // the caller's pixels (row 0 at the bottom, flipped to ImageDesc's top row
 // first), the physically based material with its texture slots mapped onto
 // glTF's (metallic and roughness combined into one image, G = roughness,
 // B = metallic; a separate alpha texture folded into the base colour's
 // alpha), and the POV-Ray finish material for Whitted.
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "capi/capi_internal.h"
+#include "core/image/decoded_image.h"
 
 namespace {
 
@@ -161,24 +161,28 @@ lucent::capi::MaterialRecord pov_record(const LucentPovMaterial* m) {
   return r;
 }
 
-// Decodes an image file with OIIO (at most 4 channels), top row first.
+// Decodes an image file (at most 4 channels), top row first. PNG alpha is
+// straight; other formats keep OpenImageIO's default (premultiplied).
 ImagePtr read_image_file(const std::string& path, bool linear) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error("cannot open texture '" + path + "'");
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error("cannot read texture '" + path + "': " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
+  lucent::DecodedImage d;
+  try {
+    d = lucent::decode_image_file(path, false);
+  } catch (const lucent::Error& e) {
+    std::string m = e.what(), prefix = "cannot read " + path + ": ";
+    if (m.rfind(prefix, 0) == 0) m = m.substr(prefix.size());
+    throw std::runtime_error("cannot read texture '" + path + "': " + m);
+  }
   auto im = std::make_shared<ImageDesc>();
   im->name = path;
-  im->width = spec.width;
-  im->height = spec.height;
-  im->channels = std::min(spec.nchannels, 4);
+  im->width = d.width;
+  im->height = d.height;
+  im->channels = std::min(d.channels, 4);
   im->linear = linear;
-  if (im->width <= 0 || im->height <= 0 || im->channels <= 0 || spec.depth > 1 || spec.deep)
+  if (im->width <= 0 || im->height <= 0 || im->channels <= 0)
     throw std::runtime_error("cannot read texture '" + path + "': unsupported image layout");
-  im->pixels.resize(size_t(im->width) * size_t(im->height) * size_t(im->channels));
-  if (!in->read_image(0, 0, 0, im->channels, OIIO::TypeDesc::FLOAT, im->pixels.data()))
-    throw std::runtime_error("cannot read texture '" + path + "': " + in->geterror());
+  im->pixels = lucent::normalized_pixels(d, im->channels);
   for (float& v : im->pixels)
     if (!std::isfinite(v)) v = 0.0f;  // an .exr's NaN or Inf
   return im;

@@ -22,7 +22,12 @@ endfunction()
 
 lucent_layer(lucent_math DIRS base math DEPS glm::glm)
 lucent_layer(lucent_geometry DIRS geometry DEPS lucent_math)
-lucent_layer(lucent_image DIRS image DEPS lucent_math PRIVATE_DEPS OpenImageIO::OpenImageIO)
+# lucent_image reads PNG with libpng and every other format through the
+# OpenImageIO plugin (plugins/, dlopened on first use): nothing here links
+# OpenImageIO, so no Lucent process loads its ~260 libraries at start-up.
+find_package(PNG REQUIRED)
+lucent_layer(lucent_image DIRS image DEPS lucent_math PRIVATE_DEPS PNG::PNG ${CMAKE_DL_LIBS})
+add_dependencies(lucent_image lucent_oiio)  # whatever links it can find the plugin in build/lib
 lucent_layer(lucent_sampling DIRS sampling DEPS lucent_math)
 lucent_layer(lucent_accel DIRS accel DEPS lucent_geometry PRIVATE_DEPS embree)
 lucent_layer(lucent_bsdf DIRS bsdf DEPS lucent_math)

@@ -7,10 +7,10 @@ target_link_libraries(lucent_pov PUBLIC lucent_render)
 
 # lucent_gltf is the glTF 2.0 importer. It links Debian's compiled
 # libtinygltf (TinyGLTF::TinyGLTF, built with stb); images are not decoded by
-# tinygltf: a loader callback keeps the encoded bytes and OpenImageIO decodes
-# them.
+# tinygltf: a loader callback keeps the encoded bytes and lucent_image decodes
+# them (libpng, or the OpenImageIO plugin).
 find_package(TinyGLTF REQUIRED)
 file(GLOB gltf_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gltf/*.cpp)
 add_library(lucent_gltf STATIC ${gltf_sources})
 target_include_directories(lucent_gltf PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lucent_gltf PUBLIC lucent_render PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+target_link_libraries(lucent_gltf PUBLIC lucent_render PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -1,13 +1,13 @@
 // Reading an image as POV-Ray height_field heights; see height_map.h.
 #include "core/image/height_map.h"
 
-#include <OpenImageIO/imageio.h>
-
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 
 #include "core/base/error.h"
+#include "core/image/decoded_image.h"
 
 namespace lucent {
 
@@ -15,34 +15,22 @@ HeightMap read_height_map(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error("cannot read " + path + ": no such file");
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    std::string reason = OIIO::geterror();
-    throw Error("cannot read " + path + ": " + (reason.empty() ? "unknown format" : reason));
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  int w = spec.width, h = spec.height, nch = spec.nchannels;
-  if (w < 2 || h < 2 || nch <= 0 || spec.depth > 1)
+  // PNG straight (libpng); other formats as OpenImageIO presented them before.
+  DecodedImage d = decode_image_file(path, false);
+  int w = d.width, h = d.height, nch = d.channels;
+  if (w < 2 || h < 2 || nch <= 0)
     throw Error("cannot read " + path + ": a height field needs an image of at least 2x2 pixels");
   // Integer images are read as stored and turned into floats the way
   // POV-Ray's image classes do (value / max in single precision), so the
   // truncated heights come out the same to the unit.
-  const bool u8 = spec.format == OIIO::TypeDesc::UINT8, u16 = spec.format == OIIO::TypeDesc::UINT16;
-  const size_t count = size_t(w) * size_t(h) * size_t(nch);
+  const bool u8 = d.bits == 8;
+  const size_t count = d.value_count();
   std::vector<float> buf(count);
-  bool ok;
-  if (u8 || u16) {
-    std::vector<uint16_t> raw(count);
-    ok = in->read_image(0, 0, 0, nch, OIIO::TypeDesc::UINT16, raw.data());
-    // Read as 16 bits, an 8-bit value v comes back as v * 257.
-    const float max = u8 ? 255.0f : 65535.0f;
-    for (size_t i = 0; i < count; ++i) buf[i] = float(u8 ? raw[i] / 257 : raw[i]) / max;
+  if (d.bits == 32) {
+    buf = std::move(d.floats);
   } else {
-    ok = in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, buf.data());
-  }
-  if (!ok) {
-    std::string reason = in->geterror();
-    throw Error("cannot read " + path + ": " + (reason.empty() ? "read failed" : reason));
+    const float max = u8 ? 255.0f : 65535.0f;
+    for (size_t i = 0; i < count; ++i) buf[i] = float(d.ints[i]) / max;
   }
   const bool gray = nch <= 2;
   const bool deep_bits = !u8;  // more than 8 bits per channel

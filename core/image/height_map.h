@@ -17,8 +17,9 @@ struct HeightMap {
 // Grayscale images: gray * 65535; RGB images of more than 8 bits: their grey
 // value * 65535; 8-bit RGB images: red as the high byte and green as the low
 // byte, (r * 256 + g) * 255 with r, g in 0..1. Values are truncated to
-// integers as POV-Ray's are. A palette image comes out of OpenImageIO as RGB,
-// so its heights follow the RGB rule, not POV-Ray's index * 256. Throws lucent::Error ("cannot read
+// integers as POV-Ray's are. A palette image is expanded to RGB on reading
+// (as OpenImageIO did), so its heights follow the RGB rule, not POV-Ray's
+// index * 256; PNG alpha is read straight. Throws lucent::Error ("cannot read
 // <path>: ...").
 HeightMap read_height_map(const std::string& path);
 

@@ -1,24 +1,24 @@
-// Image file I/O through OpenImageIO. Integer formats are quantised here, the
-// way POV-Ray 3.7 does it, so OIIO only stores the bytes it is given; writes go
-// to a temporary file next to the target and are renamed over it at the end.
+// Image file I/O. PNG goes through libpng in-process (png_codec.h); every
+// other format through the OpenImageIO plugin, loaded on first use
+// (oiio_plugin.h), so no process links OpenImageIO at start-up. Integer
+// formats are quantised here, the way POV-Ray 3.7 does it, so the encoders
+// only store the bytes they are given; writes go to a temporary file next to
+// the target and are renamed over it at the end (temp_file.h).
 #include "core/image/image_io.h"
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
+#include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <limits>
+#include <memory>
+#include <vector>
+
+#include "core/image/decoded_image.h"
+#include "core/image/oiio_plugin.h"
+#include "core/image/png_codec.h"
+#include "core/image/temp_file.h"
 
 namespace lucent {
 
@@ -61,83 +61,6 @@ float finite_or_zero(float v) {
   return std::isfinite(v) ? v : 0.0f;
 }
 
-// The process umask, read without changing it (other threads may create files).
-mode_t current_umask() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("Umask:", 0) == 0) return mode_t(std::strtoul(line.c_str() + 6, nullptr, 8));
-  return 022;
-}
-
-// A uniquely named file beside the target, open for writing; removed on
-// destruction unless commit() renamed it over the target.
-class TempFile {
- public:
-  explicit TempFile(const std::string& target) : target_(target) {
-    fs::path t(target);
-    fs::path dir = t.parent_path();
-    std::string ext = t.extension().string();
-    std::string name(1, '.');
-    name += t.filename().string();
-    name += ".tmp-XXXXXX";
-    name += ext;
-    std::string templ = (dir.empty() ? fs::path(name) : dir / name).string();
-    std::vector<char> buf(templ.begin(), templ.end());
-    buf.push_back('\0');
-    fd_ = ::mkstemps(buf.data(), int(ext.size()));
-    if (fd_ < 0) fail(std::strerror(errno));
-    path_ = buf.data();
-  }
-  ~TempFile() {
-    if (fd_ >= 0) ::close(fd_);
-    if (!path_.empty()) ::unlink(path_.c_str());
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-
-  const std::string& path() const { return path_; }
-
-  // Writes all of `data`, or throws (disk full, file size limit, I/O error).
-  void write_all(const unsigned char* data, size_t size) {
-    while (size > 0) {
-      ssize_t n = ::write(fd_, data, size);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) fail(n < 0 ? std::strerror(errno) : "short write");
-      data += n;
-      size -= size_t(n);
-    }
-  }
-
-  // Lets another writer (OIIO) fill the file by name instead.
-  void release_fd() {
-    ::close(fd_);
-    fd_ = -1;
-  }
-
-  // Flushes the file to disk, gives it ordinary permissions and renames it
-  // over the target.
-  void commit() {
-    if (fd_ < 0) fd_ = ::open(path_.c_str(), O_RDWR);
-    if (fd_ < 0 || ::fsync(fd_) != 0) fail(std::strerror(errno));
-    ::fchmod(fd_, 0666 & ~current_umask());
-    int rc = ::close(fd_);
-    fd_ = -1;
-    if (rc != 0) fail(std::strerror(errno));
-    if (::rename(path_.c_str(), target_.c_str()) != 0) fail(std::strerror(errno));
-    path_.clear();
-  }
-
-  [[noreturn]] void fail(const std::string& reason) const {
-    throw Error("cannot write " + target_ + ": " + reason);
-  }
-
- private:
-  std::string target_;
-  std::string path_;
-  int fd_ = -1;
-};
-
 // Which channels of `img` go to the file: RGB, plus alpha when asked and possible.
 int output_channels(const Image& img, bool want_alpha, bool format_has_alpha) {
   if (img.channels <= 2) return want_alpha && format_has_alpha && img.has_alpha() ? 2 : 1;
@@ -176,6 +99,64 @@ std::vector<float> float_buffer(const Image& img, int nch, float limit) {
       out[i * size_t(nch) + size_t(c)] =
           std::clamp(finite_or_zero(source_value(img, i, c)), -limit, limit);
   return out;
+}
+
+
+// The plugin's table, or a "cannot write" error naming the missing plugin.
+const LucentOiioApi& plugin_for_writing(const std::string& path) {
+  try {
+    return oiio_plugin("for " + lower_extension(path) + " files");
+  } catch (const Error& e) {
+    throw Error("cannot write " + path + ": " + e.what());
+  }
+}
+
+// Writes an already quantised PNG; `data` holds uint8_t or uint16_t values.
+void write_png(const std::string& path, int width, int height, int nch, int bits,
+               const void* data) {
+  PngEncodeInput in;
+  in.width = width;
+  in.height = height;
+  in.channels = nch;
+  in.bits = bits;
+  in.data8 = bits == 8 ? static_cast<const uint8_t*>(data) : nullptr;
+  in.data16 = bits == 16 ? static_cast<const uint16_t*>(data) : nullptr;
+  std::vector<unsigned char> encoded;
+  try {
+    encoded = png_encode(in);
+  } catch (const Error& e) {
+    throw Error("cannot write " + path + ": " + e.what());
+  }
+  TempFile temp(path);
+  temp.write_all(encoded.data(), encoded.size());
+  temp.commit();
+}
+
+// Writes through the plugin: into memory and then the file (checked writes)
+// where the writer can, else straight into the temporary file, read back
+// before it replaces anything.
+void write_with_plugin(const std::string& path, const FormatInfo& format,
+                       const LucentOiioApi& api, const LucentOiioEncode& enc) {
+  TempFile temp(path);
+  char err[1024] = "";
+  bool in_memory = format.via_memory && api.supports(path.c_str(), "ioproxy") == 1;
+  if (in_memory) {
+    unsigned char* bytes = nullptr;
+    size_t size = 0;
+    if (!api.encode_memory(path.c_str(), &enc, &bytes, &size, err, sizeof(err)))
+      temp.fail(err[0] ? err : "encoding failed");
+    std::unique_ptr<unsigned char, void (*)(unsigned char*)> owned(bytes, api.free_bytes);
+    temp.write_all(bytes, size);
+  } else {
+    temp.release_fd();
+    if (!api.encode_file(temp.path().c_str(), &enc, err, sizeof(err)))
+      temp.fail(err[0] ? err : "encoding failed");
+    LucentOiioPixels check{};
+    if (!api.decode_file(temp.path().c_str(), 1, &check, err, sizeof(err)))
+      temp.fail(std::string("the written file does not read back (") + err + ")");
+    api.free_pixels(&check);
+  }
+  temp.commit();
 }
 
 }  // namespace
@@ -225,10 +206,10 @@ void write_image(const std::string& path, const Image& linear, const ImageWriteO
     throw Error("cannot write " + path + ": bits must be 8 or 16, not " +
                 std::to_string(opts.bits));
 
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw Error("cannot write " + path + ": " + OIIO::geterror());
-
-  bool alpha_ok = format->storage != Storage::LinearRgbe && out->supports("alpha");
+  const bool png = lower_extension(path) == ".png";
+  const LucentOiioApi* api = png ? nullptr : &plugin_for_writing(path);
+  bool alpha_ok = format->storage != Storage::LinearRgbe &&
+                  (png || api->supports(path.c_str(), "alpha") == 1);
   int nch = output_channels(linear, opts.alpha, alpha_ok);
   if (format->storage == Storage::LinearRgbe) nch = 3;
   if (nch == 1 && format->storage != Storage::Encoded8Or16)
@@ -239,120 +220,70 @@ void write_image(const std::string& path, const Image& linear, const ImageWriteO
   if (nch >= 3 && linear.channels <= 2) widened = linear.to_rgba();
   const Image& src = widened.empty() ? linear : widened;
 
-  OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
-  if (format->storage == Storage::Encoded8Or16 && opts.bits == 16) type = OIIO::TypeDesc::UINT16;
+  int32_t file_type = LUCENT_OIIO_UINT8;
+  if (format->storage == Storage::Encoded8Or16 && opts.bits == 16) file_type = LUCENT_OIIO_UINT16;
   if (format->storage == Storage::LinearFloat)
-    type = opts.half_float ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
-  if (format->storage == Storage::LinearRgbe) type = OIIO::TypeDesc::FLOAT;
-
-  OIIO::ImageSpec spec(src.width, src.height, nch, type);
-  if (format->storage == Storage::LinearFloat || format->storage == Storage::LinearRgbe) {
-    spec.attribute("oiio:ColorSpace", "Linear");
-    if (format->storage == Storage::LinearFloat) spec.attribute("compression", "zip");
-  } else {
-    // The values below are already sRGB-encoded; this only labels them (for
-    // PNG, OIIO then writes sRGB, gAMA and cHRM chunks).
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight: no conversion
-    if (lower_extension(path) == ".jpg" || lower_extension(path) == ".jpeg")
-      spec.attribute("CompressionQuality", 95);
-  }
-  spec.attribute("Software", "Lucent");
+    file_type = opts.half_float ? LUCENT_OIIO_HALF : LUCENT_OIIO_FLOAT;
+  if (format->storage == Storage::LinearRgbe) file_type = LUCENT_OIIO_FLOAT;
+  const bool linear_data =
+      format->storage == Storage::LinearFloat || format->storage == Storage::LinearRgbe;
 
   std::vector<uint8_t> data8;
   std::vector<uint16_t> data16;
   std::vector<float> dataf;
   const void* data = nullptr;
-  OIIO::TypeDesc data_type = OIIO::TypeDesc::FLOAT;
-  if (format->storage == Storage::LinearFloat || format->storage == Storage::LinearRgbe) {
-    bool half = type == OIIO::TypeDesc::HALF;
+  int32_t data_type = LUCENT_OIIO_FLOAT;
+  if (linear_data) {
+    bool half = file_type == LUCENT_OIIO_HALF;
     dataf = float_buffer(src, nch, half ? 65504.0f : std::numeric_limits<float>::max());
     data = dataf.data();
-  } else if (type == OIIO::TypeDesc::UINT16) {
+  } else if (file_type == LUCENT_OIIO_UINT16) {
     data16 = quantized_buffer<uint16_t>(src, nch, 65535);
     data = data16.data();
-    data_type = OIIO::TypeDesc::UINT16;
+    data_type = LUCENT_OIIO_UINT16;
   } else {
     data8 = quantized_buffer<uint8_t>(src, nch, 255);
     data = data8.data();
-    data_type = OIIO::TypeDesc::UINT8;
+    data_type = LUCENT_OIIO_UINT8;
   }
 
-  TempFile temp(path);
-  // OIIO's own file writes do not report a full disk or a size limit, so where
-  // possible it encodes into memory and the bytes are written (and checked) here.
-  bool in_memory = format->via_memory && out->supports("ioproxy");
-  std::vector<unsigned char> encoded;
-  OIIO::Filesystem::IOVecOutput proxy(encoded);
-  if (in_memory && !out->set_ioproxy(&proxy)) in_memory = false;
-  if (!in_memory) temp.release_fd();
-  bool ok = out->open(in_memory ? path : temp.path(), spec);
-  std::string reason = ok ? "" : out->geterror();
-  if (ok) {
-    ok = out->write_image(data_type, data);
-    if (!ok) reason = out->geterror();
-    if (!out->close() && ok) {
-      ok = false;
-      reason = out->geterror();
-    }
+  if (png) {
+    write_png(path, src.width, src.height, nch, data_type == LUCENT_OIIO_UINT16 ? 16 : 8, data);
+    return;
   }
-  out.reset();  // closes the writer before `proxy` goes away, also when failing
-  if (!ok) temp.fail(reason.empty() ? "encoding failed" : reason);
-  if (in_memory) {
-    temp.write_all(encoded.data(), encoded.size());
-  } else {
-    // Written by OIIO directly: make sure the file decodes before it replaces anything.
-    auto check = OIIO::ImageInput::open(temp.path());
-    if (!check) temp.fail("the written file does not read back (" + OIIO::geterror() + ")");
-    std::vector<float> scratch(src.pixel_count() * size_t(nch));
-    if (!check->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, scratch.data()))
-      temp.fail("the written file does not read back (" + check->geterror() + ")");
-  }
-  temp.commit();
+  LucentOiioEncode enc{};
+  enc.width = src.width;
+  enc.height = src.height;
+  enc.channels = nch;
+  enc.data_type = data_type;
+  enc.file_type = file_type;
+  enc.linear = linear_data ? 1 : 0;
+  std::string ext = lower_extension(path);
+  enc.quality = ext == ".jpg" || ext == ".jpeg" ? 95 : 0;
+  enc.data = data;
+  write_with_plugin(path, *format, *api, enc);
 }
 
 Image read_image(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error("cannot read " + path + ": no such file");
-  if (fs::is_directory(path, ec)) throw Error("cannot read " + path + ": is a directory");
-
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);  // values as stored, not premultiplied
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) {
-    std::string reason = OIIO::geterror();
-    throw Error("cannot read " + path + ": " + (reason.empty() ? "unknown format" : reason));
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.deep) throw Error("cannot read " + path + ": deep images are not supported");
-  int w = spec.width, h = spec.height, nch = spec.nchannels;
-  if (w <= 0 || h <= 0 || nch <= 0 || spec.depth > 1)
-    throw Error("cannot read " + path + ": unsupported image layout");
-
-  std::vector<float> buf(size_t(w) * size_t(h) * size_t(nch));
-  if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, buf.data())) {
-    std::string reason = in->geterror();
-    throw Error("cannot read " + path + ": " + (reason.empty() ? "read failed" : reason));
-  }
-  in->close();
-
-  // Which stored channel is alpha: OIIO's guess, or the second of two (gray + alpha).
-  int alpha = spec.alpha_channel;
+  DecodedImage d = decode_image_file(path, true);  // values as stored, not premultiplied
+  int nch = d.channels;
+  // Which stored channel is alpha: the reader's, or the second of two (gray + alpha).
+  int alpha = d.alpha_channel;
   if (alpha < 0 && nch == 2) alpha = 1;
   if (alpha < 0 && nch >= 4) alpha = 3;
 
-  Image img(w, h, 4);
+  Image img(d.width, d.height, 4);
   for (size_t i = 0; i < img.pixel_count(); ++i) {
-    const float* src = buf.data() + i * size_t(nch);
+    size_t s = i * size_t(nch);
     float* dst = img.pixels.data() + i * 4;
     if (nch < 3) {
-      dst[0] = dst[1] = dst[2] = src[0];
+      dst[0] = dst[1] = dst[2] = d.normalized(s);
     } else {
-      dst[0] = src[0];
-      dst[1] = src[1];
-      dst[2] = src[2];
+      dst[0] = d.normalized(s);
+      dst[1] = d.normalized(s + 1);
+      dst[2] = d.normalized(s + 2);
     }
-    dst[3] = alpha >= 0 && alpha < nch ? src[alpha] : 1.0f;
+    dst[3] = alpha >= 0 && alpha < nch ? d.normalized(s + size_t(alpha)) : 1.0f;
   }
   return img;
 }

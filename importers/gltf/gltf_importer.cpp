@@ -1,5 +1,5 @@
 // load_gltf_scene: parses the file with tinygltf (text or binary, told apart
-// by the GLB magic), keeps images encoded for OpenImageIO, refuses
+// by the GLB magic), keeps images encoded for core/image/decoded_image.h, refuses
 // unsupported required extensions (Draco among them) by name, then converts
 // the chosen scene (gltf_scene.cpp).
 #include <algorithm>
@@ -30,7 +30,7 @@ void Context::fail(const std::string& json_path, const std::string& message) con
 
 namespace {
 
-// tinygltf's image callback: keep the encoded bytes; OpenImageIO decodes
+// tinygltf's image callback: keep the encoded bytes; decode_image (libpng or the OpenImageIO plugin) decodes
 // the images a material uses later.
 bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
                   const unsigned char* bytes, int size, void*) {

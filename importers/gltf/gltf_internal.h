@@ -59,7 +59,7 @@ std::vector<uint32_t> read_indices(const Context& ctx, int index, const std::str
 
 // ---- Materials and images (gltf_materials.cpp) -------------------------------
 // Converts glTF materials into SceneDesc materials on demand, and the images
-// their textures use (decoded by OpenImageIO from the bytes tinygltf kept).
+// their textures use (decoded from the bytes tinygltf kept).
 class MaterialTable {
  public:
   MaterialTable(const Context& ctx, SceneDesc& out) : ctx_(ctx), out_(out) {}
@@ -82,7 +82,7 @@ class MaterialTable {
   std::vector<int> images_;  // glTF image index -> SceneDesc image (-2: not yet)
 };
 
-// Decodes an encoded image (PNG, JPEG, ...) from memory with OpenImageIO,
+// Decodes an encoded image (PNG with libpng; JPEG, ... with the OpenImageIO plugin),
 // values as stored. `name` is for messages and ImageDesc::name.
 ImageDesc decode_image(const std::vector<unsigned char>& bytes, const std::string& mime_type,
                        const std::string& name);

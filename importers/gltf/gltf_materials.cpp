@@ -1,12 +1,11 @@
 // glTF materials to MaterialDesc::pbr: pbrMetallicRoughness, normal,
 // occlusion and emissive textures, alpha modes, doubleSided,
 // KHR_materials_transmission/_ior/_volume/_emissive_strength and
-// KHR_texture_transform; samplers' wraps and filters; images decoded by
-// OpenImageIO from files, data: URIs and GLB bufferViews (tinygltf hands
-// over the encoded bytes). Only what the chosen scene uses is converted.
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
+// KHR_texture_transform; samplers' wraps and filters; images decoded from
+// files, data: URIs and GLB bufferViews (tinygltf hands over the encoded
+// bytes): PNG by libpng, other formats by the OpenImageIO plugin
+// (core/image/decoded_image.h). Only what the chosen scene uses is converted.
+#include "core/image/decoded_image.h"
 #include "importers/gltf/gltf_internal.h"
 
 namespace lucent::gltf {
@@ -62,8 +61,7 @@ std::string extension_for(const std::string& mime) {
 ImageDesc decode_image(const std::vector<unsigned char>& bytes, const std::string& mime_type,
                        const std::string& name) {
   if (bytes.empty()) throw Error("image " + name + " is empty");
-  // OpenImageIO picks the reader from the file name's extension, then tries
-  // the others; the proxy serves the bytes from memory.
+  // PNG bytes go to libpng; otherwise the extension picks OpenImageIO's reader.
   std::string ext = extension_for(mime_type);
   if (ext.empty()) {
     std::string lower;
@@ -74,31 +72,20 @@ ImageDesc decode_image(const std::vector<unsigned char>& bytes, const std::strin
   }
   if (ext.empty() && bytes.size() > 3 && bytes[0] == 0x89 && bytes[1] == 'P') ext = ".png";
   if (ext.empty() && bytes.size() > 2 && bytes[0] == 0xFF && bytes[1] == 0xD8) ext = ".jpg";
-  OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
-  OIIO::Filesystem::IOProxy* proxy_ptr = &proxy;
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_ptr);
-  std::string fake = "memory" + (ext.empty() ? std::string(".png") : ext);
-  auto in = OIIO::ImageInput::create(fake, false, &config, proxy_ptr);
-  OIIO::ImageSpec spec;
-  if (!in || !in->open(fake, spec, config)) {
-    std::string reason = in ? in->geterror() : OIIO::geterror();
-    throw Error("cannot decode image " + name + ": " +
-                (reason.empty() ? "unknown format" : reason));
+  DecodedImage decoded;
+  try {
+    decoded = decode_image_memory(bytes.data(), bytes.size(), ext, true);  // values as stored
+  } catch (const Error& e) {
+    throw Error("cannot decode image " + name + ": " + e.what());
   }
   ImageDesc img;
   img.name = name;
-  img.width = spec.width;
-  img.height = spec.height;
-  img.channels = spec.nchannels;
-  if (img.width <= 0 || img.height <= 0 || img.channels <= 0 || spec.depth > 1 || spec.deep)
+  img.width = decoded.width;
+  img.height = decoded.height;
+  img.channels = decoded.channels;
+  if (img.width <= 0 || img.height <= 0 || img.channels <= 0)
     throw Error("cannot decode image " + name + ": unsupported image layout");
-  img.pixels.resize(size_t(img.width) * size_t(img.height) * size_t(img.channels));
-  if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
-    std::string reason = in->geterror();
-    throw Error("cannot decode image " + name + ": " + (reason.empty() ? "read failed" : reason));
-  }
+  img.pixels = normalized_pixels(decoded, decoded.channels);
   return img;
 }
 

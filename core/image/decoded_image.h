@@ -1,0 +1,51 @@
+// Decoded image files: the pixels as the file stores them (8- or 16-bit
+// integers, or floats), and the readers that produce them. PNG is decoded by
+// libpng in-process (png_codec.h); every other format goes through the
+// OpenImageIO plugin, loaded on first use (oiio_plugin.h).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lucent {
+
+struct DecodedImage {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  int alpha_channel = -1;  // the channel holding alpha, -1: none
+  // 8 or 16: integer values as stored, in `ints`; 32: floats, in `floats`.
+  int bits = 8;
+  std::vector<uint16_t> ints;
+  std::vector<float> floats;
+
+  size_t value_count() const { return size_t(width) * size_t(height) * size_t(channels); }
+  // Value `i` as a float; integers are normalised as OpenImageIO does it,
+  // v * (1 / max) in single precision.
+  float normalized(size_t i) const {
+    if (bits == 32) return floats[i];
+    return float(ints[i]) * (bits == 8 ? 1.0f / 255.0f : 1.0f / 65535.0f);
+  }
+};
+
+// All values as floats (normalized()), keeping the first `channels` channels
+// of each pixel (at most the image's own count).
+std::vector<float> normalized_pixels(const DecodedImage& img, int channels);
+
+// Reads the first subimage of an image file. PNG (by signature or extension)
+// is read with libpng and always straight; for other formats
+// `unassociated_alpha` false keeps OpenImageIO's default (premultiplied).
+// Throws lucent::Error ("cannot read <path>: <reason>").
+DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha = true);
+
+// Decodes an encoded image held in memory; `ext` (".jpg") picks the reader
+// when the bytes are not PNG. Throws lucent::Error with the bare reason.
+DecodedImage decode_image_memory(const unsigned char* data, size_t size, const std::string& ext,
+                                 bool unassociated_alpha = true);
+
+// True when `data` starts with the 8-byte PNG signature.
+bool has_png_signature(const unsigned char* data, size_t size);
+
+}  // namespace lucent
