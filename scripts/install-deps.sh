@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ make ccache pkg-config
-  libembree-dev libtbb-dev libglm-dev
+  libembree-dev libtbb-dev libglm-dev libpng-dev
   libopenimageio-dev openimageio-tools
   libtinygltf-dev nlohmann-json3-dev libgtest-dev
   povray povray-includes povray-examples

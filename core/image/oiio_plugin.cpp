@@ -38,6 +38,7 @@ std::string own_binary() {
 struct Loaded {
   const LucentOiioApi* api = nullptr;
   std::string near;                // the binary the search started from
+  bool from_env = false;           // LUCENT_PLUGIN_DIR named the one folder
   std::vector<std::string> looked;  // the folders searched
   std::string failure;             // why a found plugin did not load
 };
@@ -66,7 +67,7 @@ Loaded load() {
   std::vector<fs::path> dirs;
   if (const char* env = std::getenv("LUCENT_PLUGIN_DIR"); env && *env) {
     dirs.emplace_back(env);
-    out.near = std::string("LUCENT_PLUGIN_DIR=") + env;
+    out.from_env = true;
   } else {
     out.near = own_binary();
     if (!out.near.empty()) {
@@ -107,10 +108,13 @@ const LucentOiioApi& oiio_plugin(const std::string& what_for) {
     std::string places;
     for (size_t i = 0; i < loaded.looked.size(); ++i)
       places += (i ? ", " : "") + loaded.looked[i];
-    why = std::string("the OpenImageIO plugin ") + kPluginName + " was not found next to " +
-          (loaded.near.empty() ? std::string("this program") : loaded.near) + " (looked in " +
-          (places.empty() ? std::string("no folder") : places) +
-          "; LUCENT_PLUGIN_DIR names its folder)";
+    why = std::string("the OpenImageIO plugin ") + kPluginName + " was not found ";
+    if (loaded.from_env)
+      why += "in LUCENT_PLUGIN_DIR=" + places;
+    else
+      why += "next to " + (loaded.near.empty() ? std::string("this program") : loaded.near) +
+             " (looked in " + (places.empty() ? std::string("no folder") : places) +
+             "; LUCENT_PLUGIN_DIR names its folder)";
   }
   throw Error(why + "; it is needed " + what_for);
 }

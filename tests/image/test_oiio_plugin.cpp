@@ -1,0 +1,181 @@
+// OpenImageIO as a lazily loaded plugin (core/image/oiio_plugin.h): no Lucent
+// executable or liblucent links libOpenImageIO (read from the ELF dynamic
+// sections), EXR/HDR/TIFF/JPEG still read and write through the plugin, from
+// files and from memory, and a missing plugin gives an error that names the
+// file, the plugin and the format (LUCENT_PLUGIN_DIR pointed at an empty folder).
+#include <elf.h>
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "core/base/error.h"
+#include "core/image/decoded_image.h"
+#include "core/image/image_io.h"
+#include "tests/image/image_test_util.h"
+
+namespace lucent {
+namespace {
+
+using test::ScratchDir;
+using test::shell_quote;
+
+// The DT_NEEDED entries of a 64-bit ELF file (empty when it is not one).
+std::vector<std::string> needed_libraries(const std::string& path) {
+  std::string f = test::read_bytes(path);
+  std::vector<std::string> out;
+  if (f.size() < sizeof(Elf64_Ehdr) || f.compare(0, 4, ELFMAG) != 0 || f[EI_CLASS] != ELFCLASS64)
+    return out;
+  Elf64_Ehdr eh;
+  std::memcpy(&eh, f.data(), sizeof(eh));
+  auto section = [&](size_t i) {
+    Elf64_Shdr sh{};
+    size_t at = eh.e_shoff + i * eh.e_shentsize;
+    if (at + sizeof(sh) <= f.size()) std::memcpy(&sh, f.data() + at, sizeof(sh));
+    return sh;
+  };
+  for (size_t i = 0; i < eh.e_shnum; ++i) {
+    Elf64_Shdr dyn = section(i);
+    if (dyn.sh_type != SHT_DYNAMIC) continue;
+    Elf64_Shdr str = section(dyn.sh_link);
+    for (size_t at = dyn.sh_offset; at + sizeof(Elf64_Dyn) <= dyn.sh_offset + dyn.sh_size;
+         at += sizeof(Elf64_Dyn)) {
+      Elf64_Dyn d;
+      std::memcpy(&d, f.data() + at, sizeof(d));
+      if (d.d_tag == DT_NULL) break;
+      if (d.d_tag == DT_NEEDED && str.sh_offset + d.d_un.d_val < f.size())
+        out.emplace_back(f.c_str() + str.sh_offset + d.d_un.d_val);
+    }
+  }
+  return out;
+}
+
+bool needs_oiio(const std::string& path) {
+  for (const std::string& lib : needed_libraries(path))
+    if (lib.rfind("libOpenImageIO", 0) == 0) return true;
+  return false;
+}
+
+const test::fs::path kBuild = LUCENT_BINARY_DIR;
+
+TEST(OiioPlugin, NoExecutableOrLiblucentLinksOpenImageIO) {
+  // The plugin itself must link it: this proves the ELF reading sees NEEDED entries.
+  std::string plugin = (kBuild / "lib" / "liblucent_oiio.so").string();
+  ASSERT_TRUE(test::fs::exists(plugin)) << plugin << " is not built";
+  EXPECT_TRUE(needs_oiio(plugin)) << "the plugin does not link libOpenImageIO";
+  EXPECT_FALSE(needed_libraries(plugin).empty());
+
+  EXPECT_FALSE(needs_oiio("/proc/self/exe")) << "this test executable links libOpenImageIO";
+  size_t checked = 0;
+  for (const auto& entry : test::fs::directory_iterator(kBuild / "bin")) {
+    if (!entry.is_regular_file() || needed_libraries(entry.path().string()).empty()) continue;
+    EXPECT_FALSE(needs_oiio(entry.path().string())) << entry.path() << " links libOpenImageIO";
+    ++checked;
+  }
+  EXPECT_GE(checked, 2u);  // at least lucent and this test
+  for (const char* lib : {"liblucent.so.0"}) {
+    test::fs::path p = kBuild / "lib" / lib;
+    if (!test::fs::exists(p)) continue;  // the C ABI library is not built
+    EXPECT_FALSE(needed_libraries(p.string()).empty()) << p;
+    EXPECT_FALSE(needs_oiio(p.string())) << p << " links libOpenImageIO";
+  }
+}
+
+Image gradient(int w, int h) {
+  Image img(w, h, 4, 1.0f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      img.set(x, y, float(x) / float(w - 1), float(y) / float(h - 1), 0.25f, 1.0f);
+  return img;
+}
+
+TEST(OiioPlugin, OtherFormatsReadAndWriteThroughThePlugin) {
+  ScratchDir dir("plugin_formats");
+  Image img = gradient(17, 9);
+  ImageWriteOptions exact;
+  exact.half_float = false;
+  write_image(dir.file("a.exr"), img, exact);
+  Image exr = read_image(dir.file("a.exr"));
+  ASSERT_EQ(exr.width, 17);
+  for (size_t i = 0; i < img.pixels.size(); ++i) ASSERT_EQ(exr.pixels[i], img.pixels[i]) << i;
+
+  write_image(dir.file("a.hdr"), img);
+  Image hdr = read_image(dir.file("a.hdr"));
+  EXPECT_NEAR(hdr.at(8, 4, 0), 0.5, 0.5 / 128);  // RGBE: 8-bit mantissa
+
+  ImageWriteOptions deep;
+  deep.bits = 16;
+  write_image(dir.file("a.tiff"), img, deep);
+  Image tif = read_image(dir.file("a.tiff"));
+  EXPECT_NEAR(tif.at(8, 4, 0), quantize(srgb_encode(0.5f), 65535) / 65535.0, 1e-7);
+
+  write_image(dir.file("a.jpg"), img);
+  Image jpg = read_image(dir.file("a.jpg"));
+  EXPECT_NEAR(jpg.at(8, 4, 0), srgb_encode(0.5f), 0.03);  // lossy
+
+  // From memory (glTF's embedded images): the same values as from the file.
+  for (const char* name : {"a.jpg", "a.exr"}) {
+    std::string bytes = test::read_bytes(dir.file(name));
+    DecodedImage mem = decode_image_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                                           bytes.size(), test::fs::path(name).extension());
+    DecodedImage file = decode_image_file(dir.file(name));
+    ASSERT_EQ(mem.value_count(), file.value_count()) << name;
+    EXPECT_EQ(mem.ints, file.ints) << name;
+    EXPECT_EQ(mem.floats, file.floats) << name;
+    EXPECT_GT(mem.value_count(), 0u) << name;
+  }
+}
+
+// The CLI in a process of its own (the plugin is looked for once per process).
+class PluginCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!test::fs::exists(lucent_)) GTEST_SKIP() << lucent_ << " is not built";
+    test::fs::create_directories(dir_.path() / "empty");
+  }
+  // Renders the 4x3 demo into `out`; the exit status, stderr in err.txt.
+  int render(const std::string& plugin_dir, const std::string& out) const {
+    std::string env = plugin_dir.empty() ? "" : "LUCENT_PLUGIN_DIR=" + shell_quote(plugin_dir) + " ";
+    return test::run_shell("cd " + shell_quote(dir_.path().string()) + " && " + env +
+                           shell_quote(lucent_) + " render --demo --width 4 --height 3 -o " +
+                           shell_quote(out) + " > out.txt 2> err.txt");
+  }
+  std::string err() const { return test::read_bytes(dir_.file("err.txt")); }
+
+  std::string lucent_ = (kBuild / "bin" / "lucent").string();
+  ScratchDir dir_{"plugin_cli"};
+};
+
+TEST_F(PluginCli, MissingPluginNamesTheFileThePluginAndTheFormat) {
+  std::string empty = (dir_.path() / "empty").string();
+  EXPECT_NE(render(empty, "x.exr"), 0);
+  std::string m = err();
+  EXPECT_NE(m.find("cannot write x.exr"), std::string::npos) << m;
+  EXPECT_NE(m.find("liblucent_oiio.so was not found"), std::string::npos) << m;
+  EXPECT_NE(m.find(empty), std::string::npos) << m;
+  EXPECT_NE(m.find(".exr files"), std::string::npos) << m;
+  EXPECT_FALSE(test::fs::exists(dir_.file("x.exr")));
+
+  // PNG needs no plugin.
+  EXPECT_EQ(render(empty, "x.png"), 0) << err();
+  EXPECT_EQ(read_image(dir_.file("x.png")).width, 4);
+
+  // The same EXR with the plugin found: by LUCENT_PLUGIN_DIR, and by default (../lib).
+  EXPECT_EQ(render((kBuild / "lib").string(), "x.exr"), 0) << err();
+  EXPECT_EQ(read_image(dir_.file("x.exr")).height, 3);
+  EXPECT_EQ(render("", "y.exr"), 0) << err();
+  EXPECT_EQ(read_image(dir_.file("y.exr")).width, 4);
+}
+
+TEST_F(PluginCli, MissingPluginOnReadNamesTheFile) {
+  ASSERT_EQ(render("", "a.exr"), 0) << err();
+  std::string cmd = "cd " + shell_quote(dir_.path().string()) + " && LUCENT_PLUGIN_DIR=" +
+                    shell_quote((dir_.path() / "empty").string()) + " " + shell_quote(lucent_) +
+                    " diff a.exr a.exr > out.txt 2> err.txt";
+  EXPECT_EQ(test::run_shell(cmd), 2);
+  std::string m = err();
+  EXPECT_NE(m.find("cannot read a.exr"), std::string::npos) << m;
+  EXPECT_NE(m.find("liblucent_oiio.so was not found"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace lucent
