@@ -26,7 +26,7 @@ std::string lower_ext(const std::string& path) {
 }
 
 std::string needed_for(const std::string& ext) {
-  return ext.empty() ? std::string("for image formats other than PNG")
+  return ext.empty() || ext == "*" ? std::string("for image formats other than PNG")
                      : "for " + ext + " files";
 }
 
@@ -68,14 +68,40 @@ std::vector<unsigned char> read_file(const std::string& path) {
   return bytes;
 }
 
-// True when the file begins with the PNG signature (or cannot be opened:
-// the PNG path then reports why).
-bool file_is_png(const std::string& path) {
+// The extension of the format whose signature `data` starts with, for the
+// formats OpenImageIO reads that a misnamed ".png" most likely is; "" if none.
+std::string sniffed_extension(const unsigned char* d, size_t n) {
+  auto starts = [&](const char* sig, size_t len) { return n >= len && std::memcmp(d, sig, len) == 0; };
+  if (starts("\xFF\xD8\xFF", 3)) return ".jpg";
+  if (starts("\x76\x2F\x31\x01", 4)) return ".exr";
+  if (starts("II*\0", 4) || starts("MM\0*", 4)) return ".tif";
+  if (starts("#?RADIANCE", 10) || starts("#?RGBE", 6)) return ".hdr";
+  if (starts("BM", 2)) return ".bmp";
+  return "";
+}
+
+// Which decoder takes an image named `ext` that starts with `head`: libpng
+// (returns "") or OpenImageIO's reader for the returned extension ("*": let
+// OpenImageIO try them all). PNG by signature; a ".png" that is recognisably
+// another format goes to OpenImageIO (it read those before), any other
+// ".png" to libpng, which says what is wrong with it.
+std::string route(const std::string& ext, const unsigned char* head, size_t n) {
+  if (has_png_signature(head, n)) return "";
+  std::string sniffed = sniffed_extension(head, n);
+  if (ext == ".png") return sniffed;
+  if (!ext.empty()) return ext;
+  return sniffed.empty() ? "*" : sniffed;
+}
+
+std::string file_route(const std::string& path, const std::string& ext) {
   std::ifstream f(path, std::ios::binary);
-  unsigned char sig[8] = {};
-  if (!f) return false;
-  f.read(reinterpret_cast<char*>(sig), 8);
-  return has_png_signature(sig, size_t(f.gcount()));
+  unsigned char head[16] = {};
+  size_t n = 0;
+  if (f) {
+    f.read(reinterpret_cast<char*>(head), sizeof(head));
+    n = size_t(f.gcount());
+  }
+  return route(ext, head, n);
 }
 
 }  // namespace
@@ -100,7 +126,8 @@ DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha)
   if (!fs::exists(path, ec)) throw Error("cannot read " + path + ": no such file");
   if (fs::is_directory(path, ec)) throw Error("cannot read " + path + ": is a directory");
   std::string ext = lower_ext(path);
-  if (ext == ".png" || file_is_png(path)) {
+  std::string reader = file_route(path, ext);
+  if (reader.empty()) {
     std::vector<unsigned char> bytes = read_file(path);
     try {
       return png_decode(bytes.data(), bytes.size());
@@ -110,7 +137,7 @@ DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha)
   }
   const LucentOiioApi* api = nullptr;
   try {
-    api = &oiio_plugin(needed_for(ext));
+    api = &oiio_plugin(needed_for(reader));
   } catch (const Error& e) {
     throw Error("cannot read " + path + ": " + e.what());
   }
@@ -126,9 +153,10 @@ DecodedImage decode_image_memory(const unsigned char* data, size_t size, const s
   if (size == 0) throw Error("empty image");
   std::string e = ext.empty() ? std::string() : (ext[0] == '.' ? ext : "." + ext);
   for (char& ch : e) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-  if (has_png_signature(data, size) || e == ".png") return png_decode(data, size);
-  const LucentOiioApi& api = oiio_plugin(needed_for(e));
-  std::string name = "memory" + (e.empty() ? std::string(".png") : e);
+  std::string reader = route(e, data, size);
+  if (reader.empty() || reader == "*") return png_decode(data, size);  // unknown bytes: as PNG
+  const LucentOiioApi& api = oiio_plugin(needed_for(reader));
+  std::string name = "memory" + reader;
   LucentOiioPixels px{};
   char err[1024] = "";
   if (!api.decode_memory(data, size, name.c_str(), unassociated_alpha ? 1 : 0, &px, err,

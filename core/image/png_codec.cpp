@@ -8,6 +8,7 @@
 
 #include <png.h>
 
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -74,12 +75,17 @@ struct Header {
   int channels = 0;
   int bits = 0;
   size_t rowbytes = 0;
+  double stored_bytes = 0;  // the filtered rows as the file stores them, before any transform
 };
 
 // Reads the header and sets up the transforms OpenImageIO's reader uses.
 bool header_phase(png_structp png, png_infop info, Header* h) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_read_info(png, info);
+  h->stored_bytes = double(png_get_image_height(png, info)) *
+                    std::ceil(double(png_get_image_width(png, info)) *
+                              double(png_get_channels(png, info)) *
+                              double(png_get_bit_depth(png, info)) / 8.0);
   png_set_expand(png);  // palette -> RGB, gray < 8 bits -> 8, tRNS -> alpha
   if (png_get_bit_depth(png, info) == 16) png_set_swap(png);  // native uint16 (little-endian)
   png_set_interlace_handling(png);
@@ -136,9 +142,10 @@ DecodedImage png_decode(const unsigned char* data, size_t size) {
   if (h.channels < 1 || h.channels > 4 || (h.bits != 8 && h.bits != 16) ||
       h.rowbytes != size_t(h.width) * size_t(h.channels) * size_t(h.bits / 8))
     throw Error("unsupported PNG layout");
-  // zlib inflates at most ~1032:1; a header promising more pixels than the
-  // bytes can hold is a truncated or forged file, refused before allocating.
-  if (double(h.rowbytes) * double(h.height) > 1100.0 * double(size))
+  // Deflate inflates at most 1032:1; a header promising more stored bytes
+  // than the file can hold is a truncated or forged file, refused before
+  // allocating the decoded image.
+  if (h.stored_bytes > 1100.0 * double(size))
     throw Error("truncated file (the header promises " + std::to_string(h.width) + "x" +
                 std::to_string(h.height) + " pixels)");
 

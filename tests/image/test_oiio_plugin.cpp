@@ -112,6 +112,13 @@ TEST(OiioPlugin, OtherFormatsReadAndWriteThroughThePlugin) {
   Image jpg = read_image(dir.file("a.jpg"));
   EXPECT_NEAR(jpg.at(8, 4, 0), srgb_encode(0.5f), 0.03);  // lossy
 
+  // Misnamed files go by their signature: a JPEG named .png, a PNG named .tif.
+  test::fs::copy_file(dir.file("a.jpg"), dir.file("jpeg.png"));
+  EXPECT_EQ(read_image(dir.file("jpeg.png")).pixels, jpg.pixels);
+  write_image(dir.file("b.png"), img);
+  test::fs::copy_file(dir.file("b.png"), dir.file("png.tif"));
+  EXPECT_EQ(read_image(dir.file("png.tif")).pixels, read_image(dir.file("b.png")).pixels);
+
   // From memory (glTF's embedded images): the same values as from the file.
   for (const char* name : {"a.jpg", "a.exr"}) {
     std::string bytes = test::read_bytes(dir.file(name));

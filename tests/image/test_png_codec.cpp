@@ -59,15 +59,16 @@ int samples_per_pixel(int color_type) {
   }
 }
 
-// Writes a 13x7 PNG of layout `l` with random samples (a libpng writer of its own,
-// independent of png_codec.cpp). Returns the raw rows it stored.
-std::vector<std::vector<unsigned char>> write_layout(const std::string& path, const Layout& l) {
-  const int w = 13, h = 7;
+// Writes a w x h PNG of layout `l` with random samples, or all bytes `fill`
+// when that is 0..255 (a libpng writer of its own, independent of
+// png_codec.cpp). Returns the raw rows it stored.
+std::vector<std::vector<unsigned char>> write_layout(const std::string& path, const Layout& l,
+                                                     int w = 13, int h = 7, int fill = -1) {
   std::mt19937 rng(unsigned(l.bits * 31 + l.color_type));
   size_t rowbytes = (size_t(w) * size_t(samples_per_pixel(l.color_type)) * size_t(l.bits) + 7) / 8;
   std::vector<std::vector<unsigned char>> rows(h, std::vector<unsigned char>(rowbytes));
   for (auto& r : rows)
-    for (auto& b : r) b = (unsigned char)(rng() & 0xFF);
+    for (auto& b : r) b = (unsigned char)(fill >= 0 ? fill : int(rng() & 0xFF));
   FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) throw std::runtime_error("cannot create " + path);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -304,6 +305,23 @@ void expect_read_error(const std::string& path, const std::string& bytes, const 
   }
   auto data = reinterpret_cast<const unsigned char*>(bytes.data());
   EXPECT_THROW(decode_image_memory(data, bytes.size(), ".png"), Error) << what;
+}
+
+TEST(PngRead, HighlyCompressedImagesDecode) {
+  // The forged-size check bounds the bytes the file stores, not the decoded
+  // ones: a constant 1-bit image expands 8x on decoding and its file is tiny
+  // (a 126-byte palette PNG of 512x512 once failed the check).
+  ScratchDir dir("pngflat");
+  const Layout gray1{"gray1", PNG_COLOR_TYPE_GRAY, 1, false, false};
+  write_layout(dir.file("flat.png"), gray1, 4096, 2048, 0xFF);
+  size_t bytes = test::read_bytes(dir.file("flat.png")).size();
+  EXPECT_LT(bytes, 4096u * 2048u / 1100u);  // decoded 8-bit bytes per file byte above 1100
+  DecodedImage d = decode_image_file(dir.file("flat.png"));
+  ASSERT_EQ(d.width, 4096);
+  EXPECT_EQ(d.ints.back(), 255);
+  Image flat(2048, 1024, 1, 0.5f);  // and write_image's own most compressible output
+  write_image(dir.file("gray.png"), flat);
+  EXPECT_NEAR(read_image(dir.file("gray.png")).at(2047, 1023, 0), 188 / 255.0, 1e-7);
 }
 
 TEST(PngRead, CorruptAndTruncatedFilesAreErrors) {
