@@ -1,0 +1,168 @@
+// Decoding image files and in-memory images: PNG with libpng (png_codec.h),
+// everything else through the lazily loaded OpenImageIO plugin (oiio_plugin.h).
+#include "core/image/decoded_image.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "core/base/error.h"
+#include "core/image/oiio_plugin.h"
+#include "core/image/png_codec.h"
+
+namespace lucent {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower_ext(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
+}
+
+std::string needed_for(const std::string& ext) {
+  return ext.empty() || ext == "*" ? std::string("for image formats other than PNG")
+                     : "for " + ext + " files";
+}
+
+// Takes the plugin's pixels over into a DecodedImage and releases them.
+DecodedImage adopt(const LucentOiioApi& api, LucentOiioPixels& px) {
+  struct Release {
+    const LucentOiioApi& api;
+    LucentOiioPixels& px;
+    ~Release() { api.free_pixels(&px); }
+  } release{api, px};
+  DecodedImage img;
+  img.width = px.width;
+  img.height = px.height;
+  img.channels = px.channels;
+  img.alpha_channel = px.alpha_channel < px.channels ? px.alpha_channel : -1;
+  size_t n = img.value_count();
+  if (px.type == LUCENT_OIIO_UINT8) {
+    img.bits = 8;
+    const auto* p = static_cast<const uint8_t*>(px.data);
+    img.ints.assign(p, p + n);
+  } else if (px.type == LUCENT_OIIO_UINT16) {
+    img.bits = 16;
+    const auto* p = static_cast<const uint16_t*>(px.data);
+    img.ints.assign(p, p + n);
+  } else {
+    img.bits = 32;
+    const auto* p = static_cast<const float*>(px.data);
+    img.floats.assign(p, p + n);
+  }
+  return img;
+}
+
+std::vector<unsigned char> read_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw Error("cannot read " + path + ": " + std::strerror(errno));
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(f)),
+                                   std::istreambuf_iterator<char>());
+  if (f.bad()) throw Error("cannot read " + path + ": read error");
+  return bytes;
+}
+
+// The extension of the format whose signature `data` starts with, for the
+// formats OpenImageIO reads that a misnamed ".png" most likely is; "" if none.
+std::string sniffed_extension(const unsigned char* d, size_t n) {
+  auto starts = [&](const char* sig, size_t len) { return n >= len && std::memcmp(d, sig, len) == 0; };
+  if (starts("\xFF\xD8\xFF", 3)) return ".jpg";
+  if (starts("\x76\x2F\x31\x01", 4)) return ".exr";
+  if (starts("II*\0", 4) || starts("MM\0*", 4)) return ".tif";
+  if (starts("#?RADIANCE", 10) || starts("#?RGBE", 6)) return ".hdr";
+  if (starts("BM", 2)) return ".bmp";
+  return "";
+}
+
+// Which decoder takes an image named `ext` that starts with `head`: libpng
+// (returns "") or OpenImageIO's reader for the returned extension ("*": let
+// OpenImageIO try them all). PNG by signature; a ".png" that is recognisably
+// another format goes to OpenImageIO (it read those before), any other
+// ".png" to libpng, which says what is wrong with it.
+std::string route(const std::string& ext, const unsigned char* head, size_t n) {
+  if (has_png_signature(head, n)) return "";
+  std::string sniffed = sniffed_extension(head, n);
+  if (ext == ".png") return sniffed;
+  if (!ext.empty()) return ext;
+  return sniffed.empty() ? "*" : sniffed;
+}
+
+std::string file_route(const std::string& path, const std::string& ext) {
+  std::ifstream f(path, std::ios::binary);
+  unsigned char head[16] = {};
+  size_t n = 0;
+  if (f) {
+    f.read(reinterpret_cast<char*>(head), sizeof(head));
+    n = size_t(f.gcount());
+  }
+  return route(ext, head, n);
+}
+
+}  // namespace
+
+bool has_png_signature(const unsigned char* data, size_t size) {
+  static const unsigned char kSig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  return size >= 8 && std::memcmp(data, kSig, 8) == 0;
+}
+
+std::vector<float> normalized_pixels(const DecodedImage& img, int channels) {
+  int keep = std::min(channels, img.channels);
+  size_t pixels = size_t(img.width) * size_t(img.height);
+  std::vector<float> out(pixels * size_t(keep));
+  for (size_t i = 0; i < pixels; ++i)
+    for (int c = 0; c < keep; ++c)
+      out[i * size_t(keep) + size_t(c)] = img.normalized(i * size_t(img.channels) + size_t(c));
+  return out;
+}
+
+DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error("cannot read " + path + ": no such file");
+  if (fs::is_directory(path, ec)) throw Error("cannot read " + path + ": is a directory");
+  std::string ext = lower_ext(path);
+  std::string reader = file_route(path, ext);
+  if (reader.empty()) {
+    std::vector<unsigned char> bytes = read_file(path);
+    try {
+      return png_decode(bytes.data(), bytes.size());
+    } catch (const Error& e) {
+      throw Error("cannot read " + path + ": " + e.what());
+    }
+  }
+  const LucentOiioApi* api = nullptr;
+  try {
+    api = &oiio_plugin(needed_for(reader));
+  } catch (const Error& e) {
+    throw Error("cannot read " + path + ": " + e.what());
+  }
+  LucentOiioPixels px{};
+  char err[1024] = "";
+  if (!api->decode_file(path.c_str(), unassociated_alpha ? 1 : 0, &px, err, sizeof(err)))
+    throw Error("cannot read " + path + ": " + (err[0] ? err : "unknown format"));
+  return adopt(*api, px);
+}
+
+DecodedImage decode_image_memory(const unsigned char* data, size_t size, const std::string& ext,
+                                 bool unassociated_alpha) {
+  if (size == 0) throw Error("empty image");
+  std::string e = ext.empty() ? std::string() : (ext[0] == '.' ? ext : "." + ext);
+  for (char& ch : e) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  std::string reader = route(e, data, size);
+  if (reader.empty() || reader == "*") return png_decode(data, size);  // unknown bytes: as PNG
+  const LucentOiioApi& api = oiio_plugin(needed_for(reader));
+  std::string name = "memory" + reader;
+  LucentOiioPixels px{};
+  char err[1024] = "";
+  if (!api.decode_memory(data, size, name.c_str(), unassociated_alpha ? 1 : 0, &px, err,
+                         sizeof(err)))
+    throw Error(err[0] ? err : "unknown format");
+  return adopt(api, px);
+}
+
+}  // namespace lucent
