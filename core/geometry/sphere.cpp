@@ -14,6 +14,43 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
+// a + b = sum + error exactly (Knuth's TwoSum).
+double two_sum(double a, double b, double& error) {
+  double sum = a + b;
+  double bb = sum - a;
+  error = (a - (sum - bb)) + (b - bb);
+  return sum;
+}
+
+// x . y with the products split exactly (fma) and the sum compensated
+// (Ogita, Rump and Oishi's Dot2): as if computed in twice the precision.
+double dot2(const Vec3& x, const Vec3& y) {
+  double sum = 0.0, error = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    double p = x[i] * y[i];
+    double pe = std::fma(x[i], y[i], -p);
+    double se;
+    sum = two_sum(sum, p, se);
+    error += pe + se;
+  }
+  return sum + error;
+}
+
+// |v|^2 - r^2 in twice the precision (v = hi + lo, lo the rounding error of
+// hi): the plain dot(v, v) - r * r keeps nothing but the last digits when |v|
+// is large and close to r.
+double length2_minus_square(const Vec3& hi, const Vec3& lo, double r) {
+  double sum = 0.0, error = 0.0;
+  auto add = [&](double p, double pe) {
+    double se;
+    sum = two_sum(sum, p, se);
+    error += pe + se;
+  };
+  for (int i = 0; i < 3; ++i) add(hi[i] * hi[i], std::fma(hi[i], hi[i], -(hi[i] * hi[i])));
+  add(-(r * r), -std::fma(r, r, -(r * r)));
+  return sum + (error + 2.0 * glm::dot(hi, lo) + glm::dot(lo, lo));
+}
+
 }  // namespace
 
 int stable_quadratic_roots(double a, double h, double c, double disc, double tol, double roots[2]) {
@@ -56,15 +93,22 @@ Sphere::Sphere(const Vec3& center, double radius) : center_(center), radius_(rad
 void Sphere::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossings& out) const {
   if (radius_ == 0.0) return;
   const Vec3& d = ray.direction;
-  Vec3 oc = ray.origin - center_;
+  // oc = origin - center exactly, as oc + oc_lo: for a ground sphere of
+  // radius 1e7 seen from 1e-2 above it, the rounding of origin - center alone
+  // (1e-9) puts the hit 1e-7 (relative) off along a grazing ray, far below
+  // it by more than the spawned shadow ray's offset (acne on the ground).
+  // With oc exact and h and c in twice the precision, the hit carries the
+  // rounding error of its own coordinates only.
+  Vec3 oc, oc_lo;
+  for (int i = 0; i < 3; ++i) oc[i] = two_sum(ray.origin[i], -center_[i], oc_lo[i]);
   double a = glm::dot(d, d);
   if (a == 0.0) return;
-  double h = glm::dot(oc, d);
-  double c = glm::dot(oc, oc) - radius_ * radius_;
+  double h = dot2(oc, d) + glm::dot(oc_lo, d);
+  double c = length2_minus_square(oc, oc_lo, radius_);
   // The discriminant from the closest approach: h^2 - a c = a (r^2 - |perp|^2),
   // where perp is the offset of the ray's closest point from the centre. This
   // stays accurate for a far-away small sphere, where h^2 - a c cancels badly.
-  Vec3 perp = oc - (h / a) * d;
+  Vec3 perp = (oc - (h / a) * d) + oc_lo;
   double disc_over_a = radius_ * radius_ - glm::dot(perp, perp);
   // Rounding in perp is a few ulps of |oc|, so |perp|^2 carries an error of a
   // few ulps of r |oc|; anything below that is a tangent ray. (The textbook

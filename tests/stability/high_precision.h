@@ -123,4 +123,38 @@ inline TorusReference torus_reference(const double o[3], const double d[3], doub
   return ref;
 }
 
+// __float128 (113-bit mantissa) for the sphere reference, where long double
+// is not enough: origin - center for an eye 1e-2 above a ground sphere of
+// radius 1e7 needs 1e-12 of 1e7 just to hold the eye's height to 1e-10.
+using Quad = __float128;
+
+// sqrt in quad precision: one Newton step from the long double root (64 bits
+// correct) doubles the correct bits, without libquadmath.
+inline Quad quad_sqrt(Quad x) {
+  if (!(x > 0)) return 0;
+  Quad y = Quad(std::sqrt(static_cast<long double>(x)));
+  return (y + x / y) / 2;
+}
+
+// The nearest t > 0 at which o + t d meets the sphere (c, r) (NaN: none), in
+// quad precision on the doubles as given, and the ray's tangency margin
+// | |offset of the closest point from c| - r | / r.
+inline Real sphere_reference(const double o[3], const double d[3], const double c[3], double r, Real& margin) {
+  Quad w[3], dd[3];
+  for (int i = 0; i < 3; ++i) {
+    w[i] = Quad(o[i]) - Quad(c[i]);
+    dd[i] = d[i];
+  }
+  Quad a = dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2];
+  Quad h = (w[0] * dd[0] + w[1] * dd[1] + w[2] * dd[2]) / a, p2 = 0;
+  for (int i = 0; i < 3; ++i) p2 += (w[i] - h * dd[i]) * (w[i] - h * dd[i]);
+  Quad rr = r, dist = quad_sqrt(p2);
+  margin = Real((dist > rr ? dist - rr : rr - dist) / rr);
+  if (p2 > rr * rr) return NAN;
+  Quad half = quad_sqrt((rr * rr - p2) / a);
+  if (-h - half > 0) return Real(-h - half);
+  if (-h + half > 0) return Real(-h + half);
+  return NAN;
+}
+
 }  // namespace lucent::stability
