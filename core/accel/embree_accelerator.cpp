@@ -65,9 +65,16 @@ void solid_intersect(const RTCIntersectFunctionNArguments* args) {
   auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
   auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
   const AccelSolid& s = ctx->state->bounded[args->primID];
-  double tmax = std::min(ctx->best->t, std::min(ctx->tmax, double(rayhit->ray.tfar)));
+  // Coincident surfaces of two objects (the same t, exactly) go to the one
+  // declared first, whichever order Embree offers them in: a solid declared
+  // before the best hit so far may also take a hit at exactly its t.
+  double best = ctx->best->t;
+  bool earlier = ctx->best->object < 0 || s.object < ctx->best->object;
+  double limit = earlier && best < kInfinity ? std::nextafter(best, kInfinity) : best;
+  double tmax = std::min(limit, std::min(ctx->tmax, double(rayhit->ray.tfar)));
   SurfaceHit hit;
   if (!nearest_solid_hit(s, *ctx->ray, tmax, ctx->kind, hit)) return;
+  if (hit.t == best && !earlier) return;
   ctx->best->t = hit.t;
   ctx->best->object = s.object;
   ctx->best->solid_hit = hit;
@@ -236,9 +243,20 @@ void init_ray(RTCRay& r, const Ray& ray, double tmax) {
   r.time = 0.0f;
 }
 
+// Embree asserts (and aborts) on a ray whose float origin or direction is
+// not finite or beyond its FLT_LARGE (1.8e18); such a ray, which a NaN
+// normal or an overflowing transform can make, hits nothing.
+bool traceable(const Ray& ray, double tmax) {
+  constexpr double kLarge = 1e18;
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(ray.origin[i]) <= kLarge) || !(std::abs(ray.direction[i]) <= kLarge)) return false;
+  return !std::isnan(tmax);
+}
+
 }  // namespace
 
 bool Accelerator::occluded(const Ray& ray, double tmax, RayKind kind) const {
+  if (!traceable(ray, tmax)) return false;
   const Impl& m = *impl_;
   AccelHit unused;
   QueryContext ctx;
@@ -254,8 +272,9 @@ bool Accelerator::occluded(const Ray& ray, double tmax, RayKind kind) const {
 }
 
 bool Accelerator::intersect(const Ray& ray, double tmax, RayKind kind, AccelHit& hit) const {
-  const Impl& m = *impl_;
   hit = AccelHit{};
+  if (!traceable(ray, tmax)) return false;
+  const Impl& m = *impl_;
   QueryContext ctx;
   init_context(ctx, ray, tmax, kind, &hit, &m.state);
   RTCRayHit rh;
