@@ -23,7 +23,7 @@ lucent_test_folder(bsdf lucent_bsdf)
 lucent_test_folder(render lucent_render)
 lucent_test_folder(pov lucent_pov lucent_reference_scenes)
 lucent_test_folder(gltf lucent_gltf nlohmann_json::nlohmann_json)
-lucent_test_folder(stability lucent_pov lucent_render)
+lucent_test_folder(stability lucent_pov lucent_gltf lucent_render nlohmann_json::nlohmann_json)
 
 # Reference images: POV-Ray renders reference/scenes/*.pov first (the
 # povray_refs fixture), then tests/reference/ renders each C++ twin and
