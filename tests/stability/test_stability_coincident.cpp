@@ -98,8 +98,13 @@ TEST_P(StabilityCoincident, NoSpeckle) {
               c.id, speckle, povray_speckle ? std::to_string(long(*povray_speckle)).c_str() : "(not run)", red,
               blue, pov_red, pov_blue);
   EXPECT_LE(speckle, c.bound) << c.id;
-  if (c.number == 1) EXPECT_EQ(blue, 0) << "coincident planes: the first declared (red) wins";
-  if (c.number == 2) EXPECT_GT(red, 1000) << "shared box face: the first declared (red) wins";
+  if (c.number == 1) {
+    EXPECT_EQ(blue, 0) << "coincident planes: the first declared (red) wins";
+  }
+  if (c.number == 2) {
+    EXPECT_EQ(blue, 0) << "shared box face: the first declared (red) wins";
+    EXPECT_GT(red, 1000);
+  }
   stability::record_figure({tag, "coincident surfaces", c.title, "speckle pixels", "pixels", double(speckle),
                             povray_speckle, double(c.bound), double(kWidth * kHeight),
                             "a pixel unlike at least 7 of its 8 neighbours where 6 agree; flat colours"});
