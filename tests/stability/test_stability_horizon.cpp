@@ -110,10 +110,11 @@ TEST_P(StabilityHorizon, PixelsMatchTheHighPrecisionTracer) {
               pov_got[2], pov_got[3]);
   EXPECT_GT(want[v.view == 1 ? kGround : kSphere], e.counted / 4) << "the scene must show what it tests";
   EXPECT_LE(lucent_wrong, v.lucent_bound) << v.id;
+  char title[96];
+  std::snprintf(title, sizeof title, "Ground sphere of radius 1e7 to the horizon, eye %g above", v.eye);
   stability::record_figure({tag, "grazing",
-                            v.view == 1 ? "Ground sphere of radius 1e7 to the horizon, eye " + std::to_string(v.eye)
-                                        : std::string("Sphere of radius 1e-3 at 1e6, field of view 5e-9"),
-                            "pixels of the wrong class against a long double tracer", "pixels", double(lucent_wrong),
+                            v.view == 1 ? std::string(title) : std::string("Sphere of radius 1e-3 at 1e6, field of view 5e-9"),
+                            "pixels of the wrong class against a __float128 tracer", "pixels", double(lucent_wrong),
                             povray_wrong, double(v.lucent_bound), double(e.counted),
                             "classes: sky, lit ground, far sphere; rays tangent within 1e-9 r not counted"});
 }
