@@ -28,7 +28,7 @@ lucent_test_folder(bsdf lucent_bsdf)
 lucent_test_folder(render lucent_render)
 lucent_test_folder(pov lucent_pov lucent_reference_scenes)
 lucent_test_folder(gltf lucent_gltf nlohmann_json::nlohmann_json)
-lucent_test_folder(stability lucent_pov lucent_render)
+lucent_test_folder(stability lucent_pov lucent_gltf lucent_render nlohmann_json::nlohmann_json)
 # The stability report (reference/stability/make_report.py) after every
 # stability test: the page must be written and list every case and test file.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
