@@ -145,9 +145,5 @@ gtest_discover_tests(test_capi_camera_math DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 # The headless-Blender tests of the addon (label blender).
 add_subdirectory(blender)
 
-# `lucent bench` (reference/bench): one quick run on one small scene, its
-# files checked; skips (77) without povray.
-add_test(NAME bench.quick
-         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/reference/bench/check_bench.py
-                 $<TARGET_FILE:lucent> ${CMAKE_BINARY_DIR}/bench/quick quadric_shapes)
-set_tests_properties(bench.quick PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 60)
+# `lucent bench` (reference/bench) and the mesh throughput harness (label bench).
+add_subdirectory(bench)

@@ -1,0 +1,22 @@
+# The bench's tests (label bench) and the mesh throughput harness.
+#
+# bench_mesh: Lucent's Scene::intersect against a bare Embree rtcIntersect1
+# loop on the same mesh and rays (reference/bench/bench.py --suite mesh runs
+# it at 1M triangles). It includes Embree itself: it is the bare program.
+add_executable(bench_mesh bench_mesh.cpp)
+target_link_libraries(bench_mesh PRIVATE lucent_render embree TBB::tbb)
+target_include_directories(bench_mesh PRIVATE ${PROJECT_SOURCE_DIR})
+
+# `lucent bench --quick` on one small scene, its files checked; skips (77)
+# without povray.
+add_test(NAME bench.quick
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/reference/bench/check_bench.py
+                 $<TARGET_FILE:lucent> ${CMAKE_BINARY_DIR}/bench/quick quadric_shapes)
+set_tests_properties(bench.quick PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# The harness on a small mesh: both rates positive, the hit counts equal (no
+# speed assertion).
+add_test(NAME bench.mesh
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/reference/bench/check_bench_mesh.py
+                 $<TARGET_FILE:bench_mesh> ${CMAKE_BINARY_DIR}/bench/mesh)
+set_tests_properties(bench.mesh PROPERTIES LABELS bench TIMEOUT 60)
