@@ -20,3 +20,15 @@ add_test(NAME bench.mesh
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/reference/bench/check_bench_mesh.py
                  $<TARGET_FILE:bench_mesh> ${CMAKE_BINARY_DIR}/bench/mesh)
 set_tests_properties(bench.mesh PROPERTIES LABELS bench TIMEOUT 60)
+
+# The figures (Pareto front, speed ratios, auto) on made-up rows; no renders.
+add_test(NAME bench.analysis
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/reference/bench/check_bench_analysis.py)
+set_tests_properties(bench.analysis PROPERTIES LABELS bench TIMEOUT 60)
+
+# `lucent bench --suite gltf --quick`: the path tracer's spp sweep on one
+# reference/cycles scene; skips (77) when the scenes are absent.
+add_test(NAME bench.gltf_quick
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/reference/bench/check_bench.py
+                 $<TARGET_FILE:lucent> ${CMAKE_BINARY_DIR}/bench/gltf_quick --gltf)
+set_tests_properties(bench.gltf_quick PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 60)
