@@ -22,8 +22,9 @@ void print_usage() {
       "                                      later ones win\n"
       "  diff A B [--json] [--heatmap OUT.png] [--fail-psnr DB] [--fail-fraction F --fail-threshold T]\n"
       "                                      compare two images\n"
-      "  bench [--suite pov] [--scenes A B ...] [--repeats N] [--out DIR] [--quick]\n"
-      "                                      error against time, Lucent vs POV-Ray (needs povray)\n"
+      "  bench [--suite pov|gltf|mesh|all] [--scenes A B ...] [--repeats N] [--out DIR] [--quick]\n"
+      "                                      error against time, Lucent vs POV-Ray (needs povray),\n"
+      "                                      the path tracer's spp, mesh rays vs bare Embree\n"
       "Run 'lucent <command> --help' for a command's options.\n",
       stdout);
 }
