@@ -95,7 +95,8 @@ def gltf_catalogue():
 
 
 def _gltf_options(entry):
-    sys.path.insert(0, CYCLES_DIR)
+    if CYCLES_DIR not in sys.path:
+        sys.path.insert(0, CYCLES_DIR)
     import check  # noqa: E402  (reference/cycles: the depth limits and environment given to Cycles)
     return check.BOUNCES + check.env_options(entry)
 
