@@ -166,7 +166,7 @@ def bench_mesh(args):
         return None
     out = os.path.join(args.out, "bench_mesh.json")
     cmd = [harness, "--triangles", str(args.mesh_triangles), "--threads", str(args.threads),
-           "--repeats", str(max(args.repeats, 3)), "--json", out]
+           "--repeats", str(max(args.repeats, 7)), "--json", out]
     if args.quick:
         cmd += ["--width", "256", "--height", "256"]
     print(f"mesh: {' '.join(cmd)}", flush=True)
