@@ -11,7 +11,8 @@ from analysis import pareto
 
 COLOURS = {"lucent": "#d62728", "povray": "#1f77b4"}
 # Per method: marker shape and line dash (AA off and auto are single points).
-STYLES = {"AA off": ("square", None), "AM1 +R3": ("triangle", "2,3"), "AM2 +R3": ("circle", None),
+STYLES = {"AA off": ("square", None), "AM1 +R3": ("triangle", "2,3"),
+          "AM2 +R3": ("circle", None),
           "AM2 +R4": ("diamond", "8,3"), "auto": ("star", None), "path tracer": ("circle", None)}
 
 

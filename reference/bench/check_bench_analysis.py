@@ -35,7 +35,8 @@ def main():
         rows.append(row("povray", f"p{t}", t, e, render=t))
         rows.append(row("lucent", f"l{t}", t / 2, e, render=t / 4))
     rows.append(row("lucent", "dominated", 3.0, 5e-3))
-    front = analysis.pareto([(x["time_s"], x["rel_mse"]) for x in rows if x["renderer"] == "lucent"])
+    front = analysis.pareto([(x["time_s"], x["rel_mse"]) for x in rows
+                             if x["renderer"] == "lucent"])
     expect((3.0, 5e-3) not in front, f"a dominated point on the front: {front}")
     ratio, levels = analysis.speed_ratio(rows, "time_s")
     expect(ratio is not None and math.isclose(ratio, 2.0, rel_tol=1e-9),

@@ -21,8 +21,9 @@ class BenchError(Exception):
 
 # POV-Ray 3.7's statistics (stderr, shown even with -V): e.g.
 #   "  Parse Time:       0 hours  0 minutes  0 seconds (0.002 seconds)"
-_POV_TIME = re.compile(r"^\s*(Parse|Bounding|Photon|Radiosity|Trace) Time:.*\((\d+(?:\.\d*)?) seconds\)",
-                       re.MULTILINE)
+_POV_TIME = re.compile(
+    r"^\s*(Parse|Bounding|Photon|Radiosity|Trace) Time:.*\((\d+(?:\.\d*)?) seconds\)",
+    re.MULTILINE)
 
 
 def povray_times(stderr_text):
@@ -114,4 +115,5 @@ def error_columns(lucent, png, ref_png, ref_ms):
 def lucent_help_mentions(lucent, option):
     """True when `lucent render --help` lists option (e.g. --auto)."""
     r = subprocess.run([lucent, "render", "--help"], capture_output=True, text=True)
-    return re.search(rf"(^|\s){re.escape(option)}(\s|=|$)", r.stdout + r.stderr, re.MULTILINE) is not None
+    pattern = rf"(^|\s){re.escape(option)}(\s|=|$)"
+    return re.search(pattern, r.stdout + r.stderr, re.MULTILINE) is not None

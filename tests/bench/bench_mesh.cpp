@@ -60,7 +60,8 @@ Mesh bumpy_sphere(long triangles) {
   int segments = std::max(8, int(double(triangles) / (2.0 * rings)));
   Mesh m;
   auto radius = [](double theta, double phi) {
-    return 1.0 + 0.04 * std::sin(9.0 * theta) * std::sin(11.0 * phi) + 0.01 * std::sin(57.0 * phi + 3.0 * theta);
+    return 1.0 + 0.04 * std::sin(9.0 * theta) * std::sin(11.0 * phi) +
+           0.01 * std::sin(57.0 * phi + 3.0 * theta);
   };
   m.positions.push_back(Vec3(0.0, radius(0.0, 0.0), 0.0));  // north pole
   for (int r = 1; r < rings; ++r) {
@@ -74,7 +75,9 @@ Mesh bumpy_sphere(long triangles) {
   m.positions.push_back(Vec3(0.0, -radius(M_PI, 0.0), 0.0));  // south pole
   uint32_t south = uint32_t(m.positions.size() - 1);
   auto at = [&](int r, int s) { return uint32_t(1 + (r - 1) * segments + (s % segments)); };
-  auto tri = [&](uint32_t a, uint32_t b, uint32_t c) { m.indices.insert(m.indices.end(), {a, b, c}); };
+  auto tri = [&](uint32_t a, uint32_t b, uint32_t c) {
+    m.indices.insert(m.indices.end(), {a, b, c});
+  };
   for (int s = 0; s < segments; ++s) tri(0, at(1, s + 1), at(1, s));
   for (int r = 1; r < rings - 1; ++r)
     for (int s = 0; s < segments; ++s) {
@@ -109,12 +112,12 @@ struct Bare {
     scene = rtcNewScene(device);
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), m.positions.size()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.positions.size()));
     for (size_t k = 0; k < m.positions.size(); ++k)
       for (int c = 0; c < 3; ++c) v[3 * k + c] = float(m.positions[k][c]);
-    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), m.indices.size() / 3));
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.indices.size() / 3));
     std::copy(m.indices.begin(), m.indices.end(), t);
     rtcCommitGeometry(g);
     rtcAttachGeometry(scene, g);
@@ -161,7 +164,8 @@ std::vector<Ray> camera_rays(int w, int h) {
   double half = std::tan(0.5 * 45.0 * M_PI / 180.0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      double sx = (2.0 * (x + 0.5) / w - 1.0) * half * w / h, sy = (1.0 - 2.0 * (y + 0.5) / h) * half;
+      double sx = (2.0 * (x + 0.5) / w - 1.0) * half * w / h,
+             sy = (1.0 - 2.0 * (y + 0.5) / h) * half;
       rays.push_back(Ray{eye, glm::normalize(forward + sx * right + sy * up)});
     }
   return rays;
@@ -171,23 +175,25 @@ std::vector<Ray> camera_rays(int w, int h) {
 // from each miss a random ray through the ball of radius 1.1.
 std::vector<Ray> secondary_rays(const Bare& bare, const std::vector<Ray>& camera) {
   std::vector<Ray> out(camera.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, camera.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
-    for (size_t i = r.begin(); i < r.end(); ++i) {
-      uint64_t state = 0x1234567ull + i * 0x9E3779B97F4A7C15ull;
-      float t;
-      Vec3 ng;
-      if (bare.trace(camera[i], t, &ng)) {
-        Vec3 n = glm::normalize(ng);
-        if (glm::dot(n, camera[i].direction) > 0.0) n = -n;
-        Vec3 p = camera[i].at(double(t)) + 1e-4 * n;
-        Vec3 d = glm::normalize(n + random_unit(state));  // cosine about n
-        out[i] = Ray{p, d};
-      } else {
-        Vec3 o = 3.0 * random_unit(state), target = 1.1 * std::cbrt(random01(state)) * random_unit(state);
-        out[i] = Ray{o, glm::normalize(target - o)};
-      }
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, camera.size(), 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i < r.end(); ++i) {
+                        uint64_t state = 0x1234567ull + i * 0x9E3779B97F4A7C15ull;
+                        float t;
+                        Vec3 ng;
+                        if (bare.trace(camera[i], t, &ng)) {
+                          Vec3 n = glm::normalize(ng);
+                          if (glm::dot(n, camera[i].direction) > 0.0) n = -n;
+                          Vec3 p = camera[i].at(double(t)) + 1e-4 * n;
+                          Vec3 d = glm::normalize(n + random_unit(state));  // cosine about n
+                          out[i] = Ray{p, d};
+                        } else {
+                          Vec3 o = 3.0 * random_unit(state),
+                               target = 1.1 * std::cbrt(random01(state)) * random_unit(state);
+                          out[i] = Ray{o, glm::normalize(target - o)};
+                        }
+                      }
+                    });
   return out;
 }
 
@@ -203,19 +209,20 @@ Pass timed(const std::vector<Ray>& rays, Trace trace) {
   std::atomic<uint64_t> hits{0};
   std::vector<double> sums((rays.size() + 4095) / 4096, 0.0);
   auto start = std::chrono::steady_clock::now();
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096), [&](const tbb::blocked_range<size_t>& r) {
-    uint64_t h = 0;
-    double s = 0.0;
-    for (size_t i = r.begin(); i < r.end(); ++i) {
-      double t;
-      if (trace(rays[i], t)) {
-        ++h;
-        s += t;
-      }
-    }
-    hits += h;
-    sums[r.begin() / 4096] += s;
-  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      uint64_t h = 0;
+                      double s = 0.0;
+                      for (size_t i = r.begin(); i < r.end(); ++i) {
+                        double t;
+                        if (trace(rays[i], t)) {
+                          ++h;
+                          s += t;
+                        }
+                      }
+                      hits += h;
+                      sums[r.begin() / 4096] += s;
+                    });
   Pass p;
   p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   p.hits = hits;
@@ -242,19 +249,26 @@ bool parse(int argc, char** argv, Options& o) {
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
     const char* v = nullptr;
     if (a == "--help" || a == "-h") return false;
-    if (a == "--triangles" && (v = value())) o.triangles = std::atol(v);
-    else if (a == "--width" && (v = value())) o.width = std::atoi(v);
-    else if (a == "--height" && (v = value())) o.height = std::atoi(v);
-    else if (a == "--threads" && (v = value())) o.threads = std::atoi(v);
-    else if (a == "--repeats" && (v = value())) o.repeats = std::atoi(v);
-    else if (a == "--json" && (v = value())) o.json = v;
+    if (a == "--triangles" && (v = value()))
+      o.triangles = std::atol(v);
+    else if (a == "--width" && (v = value()))
+      o.width = std::atoi(v);
+    else if (a == "--height" && (v = value()))
+      o.height = std::atoi(v);
+    else if (a == "--threads" && (v = value()))
+      o.threads = std::atoi(v);
+    else if (a == "--repeats" && (v = value()))
+      o.repeats = std::atoi(v);
+    else if (a == "--json" && (v = value()))
+      o.json = v;
     else {
       std::fprintf(stderr, "bench_mesh: unknown or incomplete option '%s'\n", a.c_str());
       return false;
     }
   }
   if (o.triangles < 8 || o.width < 1 || o.height < 1 || o.threads < 1 || o.repeats < 1) {
-    std::fprintf(stderr, "bench_mesh: --triangles >= 8, and --width, --height, --threads, --repeats >= 1\n");
+    std::fprintf(
+        stderr, "bench_mesh: --triangles >= 8, and --width, --height, --threads, --repeats >= 1\n");
     return false;
   }
   return true;
@@ -281,7 +295,8 @@ int run(const Options& o) {
   desc.objects.push_back(obj);
   t0 = std::chrono::steady_clock::now();
   std::unique_ptr<Scene> scene = Scene::build(desc);
-  double lucent_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double lucent_build =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::vector<Ray> cam = camera_rays(o.width, o.height);
   std::vector<Ray> sec = secondary_rays(bare, cam);
@@ -330,34 +345,38 @@ int run(const Options& o) {
   }
 
   auto mrays = [](size_t n, double s) { return s > 0 ? double(n) / s * 1e-6 : 0.0; };
-  std::printf("bench_mesh: %zu triangles, %d threads, median of %d interleaved repeats\n", triangles, o.threads,
-              o.repeats);
-  std::printf("  build        bare Embree %.3f s, Lucent Scene::build %.3f s\n", bare_build, lucent_build);
-  std::printf("  %-10s %9s %12s %14s %7s %16s %10s %10s\n", "rays", "count", "bare Mray/s", "Lucent Mray/s",
-              "ratio", "+surface Mray/s", "bare hits", "Luc. hits");
+  std::printf("bench_mesh: %zu triangles, %d threads, median of %d interleaved repeats\n",
+              triangles, o.threads, o.repeats);
+  std::printf("  build        bare Embree %.3f s, Lucent Scene::build %.3f s\n", bare_build,
+              lucent_build);
+  std::printf("  %-10s %9s %12s %14s %7s %16s %10s %10s\n", "rays", "count", "bare Mray/s",
+              "Lucent Mray/s", "ratio", "+surface Mray/s", "bare hits", "Luc. hits");
   bool agree = true;
   for (const Row& r : rows) {
-    double rb = mrays(r.count, r.bare_s), rl = mrays(r.count, r.lucent_s), rs = mrays(r.count, r.surface_s);
-    std::printf("  %-10s %9zu %12.2f %14.2f %6.1f%% %16.2f %10llu %10llu\n", r.rays.c_str(), r.count, rb, rl,
-                100.0 * rl / rb, rs, (unsigned long long)r.bare.hits, (unsigned long long)r.lucent.hits);
+    double rb = mrays(r.count, r.bare_s), rl = mrays(r.count, r.lucent_s),
+           rs = mrays(r.count, r.surface_s);
+    std::printf("  %-10s %9zu %12.2f %14.2f %6.1f%% %16.2f %10llu %10llu\n", r.rays.c_str(),
+                r.count, rb, rl, 100.0 * rl / rb, rs, (unsigned long long)r.bare.hits,
+                (unsigned long long)r.lucent.hits);
     agree = agree && r.bare.hits == r.lucent.hits && r.lucent.hits == r.surface.hits;
   }
   if (!o.json.empty()) {
     std::ofstream js(o.json);
-    js << "{\n \"triangles\": " << triangles << ",\n \"threads\": " << o.threads << ",\n \"repeats\": " << o.repeats
-       << ",\n \"build_seconds\": {\"bare\": " << bare_build << ", \"lucent\": " << lucent_build
-       << "},\n \"rows\": [\n";
+    js << "{\n \"triangles\": " << triangles << ",\n \"threads\": " << o.threads
+       << ",\n \"repeats\": " << o.repeats << ",\n \"build_seconds\": {\"bare\": " << bare_build
+       << ", \"lucent\": " << lucent_build << "},\n \"rows\": [\n";
     for (size_t i = 0; i < rows.size(); ++i) {
       const Row& r = rows[i];
       char buf[1024];
-      std::snprintf(buf, sizeof buf,
-                    "  {\"rays\": \"%s\", \"count\": %zu, \"bare_mrays\": %.6g, \"lucent_mrays\": %.6g, "
-                    "\"surface_mrays\": %.6g, \"ratio\": %.6g, \"bare_hits\": %llu, \"lucent_hits\": %llu, "
-                    "\"surface_hits\": %llu, \"bare_t_sum\": %.10g, \"lucent_t_sum\": %.10g}%s\n",
-                    r.rays.c_str(), r.count, mrays(r.count, r.bare_s), mrays(r.count, r.lucent_s),
-                    mrays(r.count, r.surface_s), r.bare_s / r.lucent_s, (unsigned long long)r.bare.hits,
-                    (unsigned long long)r.lucent.hits, (unsigned long long)r.surface.hits, r.bare.t_sum,
-                    r.lucent.t_sum, i + 1 < rows.size() ? "," : "");
+      std::snprintf(
+          buf, sizeof buf,
+          "  {\"rays\": \"%s\", \"count\": %zu, \"bare_mrays\": %.6g, \"lucent_mrays\": %.6g, "
+          "\"surface_mrays\": %.6g, \"ratio\": %.6g, \"bare_hits\": %llu, \"lucent_hits\": %llu, "
+          "\"surface_hits\": %llu, \"bare_t_sum\": %.10g, \"lucent_t_sum\": %.10g}%s\n",
+          r.rays.c_str(), r.count, mrays(r.count, r.bare_s), mrays(r.count, r.lucent_s),
+          mrays(r.count, r.surface_s), r.bare_s / r.lucent_s, (unsigned long long)r.bare.hits,
+          (unsigned long long)r.lucent.hits, (unsigned long long)r.surface.hits, r.bare.t_sum,
+          r.lucent.t_sum, i + 1 < rows.size() ? "," : "");
       js << buf;
     }
     js << " ]\n}\n";
@@ -366,7 +385,8 @@ int run(const Options& o) {
       return 2;
     }
   }
-  if (!agree) std::fprintf(stderr, "bench_mesh: bare Embree and Lucent disagree on the number of hits\n");
+  if (!agree)
+    std::fprintf(stderr, "bench_mesh: bare Embree and Lucent disagree on the number of hits\n");
   return agree ? 0 : 1;
 }
 
@@ -377,7 +397,8 @@ int main(int argc, char** argv) {
   lucent::Options o;
   if (!lucent::parse(argc, argv, o)) {
     std::fprintf(stderr,
-                 "usage: bench_mesh [--triangles N (1000000)] [--width W --height H (1024x1024 camera rays)]\n"
+                 "usage: bench_mesh [--triangles N (1000000)] [--width W --height H (1024x1024 "
+                 "camera rays)]\n"
                  "                  [--threads T (2)] [--repeats R (5)] [--json FILE]\n");
     return 2;
   }
