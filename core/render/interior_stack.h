@@ -4,8 +4,6 @@
 // inherit their parent's material share its interior, as in POV-Ray).
 #pragma once
 
-#include <array>
-
 #include "core/materials/material.h"
 
 namespace lucent {
@@ -20,6 +18,18 @@ struct InteriorRef {
 class InteriorStack {
  public:
   static constexpr int kCapacity = 32;
+
+  // Copies move only the entries in use: every traced ray copies its path's
+  // stack, which is almost always empty or one or two deep.
+  InteriorStack() {}
+  InteriorStack(const InteriorStack& o) : size_(o.size_) {
+    for (int i = 0; i < size_; ++i) items_[i] = o.items_[i];
+  }
+  InteriorStack& operator=(const InteriorStack& o) {
+    size_ = o.size_;
+    for (int i = 0; i < size_; ++i) items_[i] = o.items_[i];
+    return *this;
+  }
 
   bool empty() const { return size_ == 0; }
   int size() const { return size_; }
@@ -72,8 +82,12 @@ class InteriorStack {
   }
 
  private:
-  std::array<InteriorRef, kCapacity> items_{};
   int size_ = 0;
+  // Only items_[0, size_) is ever read; the rest stays unconstructed (a
+  // union member), so a new stack costs one store.
+  union {
+    InteriorRef items_[kCapacity];
+  };
 };
 
 }  // namespace lucent
