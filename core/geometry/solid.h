@@ -57,6 +57,10 @@ class Solid {
   // once `out` (and each thread's scratch buffer for shape crossings) has
   // grown to the needed capacity.
   virtual void intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHits& out) const = 0;
+  // The first crossing intersect_all would give (the nearest; among equal t,
+  // the one it lists first), without collecting the others where a node can
+  // avoid it. The default collects them into a per-thread stack.
+  virtual bool intersect_nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& out) const;
   // Membership, honouring inverse.
   virtual bool inside(const Vec3& p) const = 0;
   // World bounds; infinite when unbounded (an inverted solid, a plane), empty
@@ -82,6 +86,7 @@ class SolidLeaf final : public Solid {
             int object = -1);
 
   void intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHits& out) const override;
+  bool intersect_nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& out) const override;
   bool inside(const Vec3& p) const override;
   Bounds bounds() const override;
 
@@ -120,6 +125,7 @@ class SolidCsg final : public Solid {
   SolidCsg(Op op, std::vector<std::unique_ptr<Solid>> children);
 
   void intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHits& out) const override;
+  bool intersect_nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& out) const override;
   bool inside(const Vec3& p) const override;
   // Union, merge: the union of the children's bounds. Intersection: their
   // intersection. Difference: the first child's (the subtracted ones are

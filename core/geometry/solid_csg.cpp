@@ -121,4 +121,43 @@ void SolidCsg::intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHi
   }
 }
 
+bool SolidCsg::intersect_nearest(const Ray& ray, double tmin, double tmax,
+                                 SurfaceHit& out) const {
+  const Filter f = filter();
+  const bool filtered = f != Filter::KeepAll && children_.size() > 1;
+  // The children's crossings, for the filtered case, above whatever an
+  // enclosing call holds (see Solid::intersect_nearest).
+  thread_local SurfaceHits stack;
+  bool found = false;
+  double best = tmax;
+  for (size_t i = 0; i < children_.size(); ++i) {
+    if (!ray_meets_bounds(child_bounds_[i], ray, tmin, best)) continue;
+    if (!filtered) {
+      // Strictly nearer than an earlier child's: a tie goes to the earlier
+      // one, as in intersect_all's (stable for small lists) sort.
+      // (The child searches the full range: an iterative root finder may
+      // answer differently for a narrower one.)
+      SurfaceHit h;
+      if (children_[i]->intersect_nearest(ray, tmin, tmax, h) && h.t < best) {
+        out = h;
+        best = h.t;
+        found = true;
+      }
+      continue;
+    }
+    const size_t start = stack.size();
+    children_[i]->intersect_all(ray, tmin, tmax, stack);
+    for (size_t r = start; r < stack.size(); ++r) {
+      if (!(stack[r].t < best)) continue;
+      if (!keep(i, ray.at(stack[r].t), f)) continue;
+      out = stack[r];
+      best = out.t;
+      found = true;
+    }
+    stack.resize(start);
+  }
+  if (found && inverted_) out.flip = !out.flip;
+  return found;
+}
+
 }  // namespace lucent

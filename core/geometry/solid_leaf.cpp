@@ -9,6 +9,20 @@
 
 namespace lucent {
 
+// ---- Solid ----------------------------------------------------------------
+
+bool Solid::intersect_nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& out) const {
+  // Used as a stack: a nested call appends above this one's crossings and
+  // trims back to its own start before returning.
+  thread_local SurfaceHits stack;
+  const size_t start = stack.size();
+  intersect_all(ray, tmin, tmax, stack);
+  bool found = stack.size() > start;
+  if (found) out = stack[start];
+  stack.resize(start);
+  return found;
+}
+
 // ---- SolidLeaf ------------------------------------------------------------
 
 SolidLeaf::SolidLeaf(std::unique_ptr<Shape> shape, const Transform& to_world, int material,
@@ -33,6 +47,20 @@ void SolidLeaf::intersect_all(const Ray& ray, double tmin, double tmax, SurfaceH
     shape_->intersect_all(to_world_.inverse_ray(ray), tmin, tmax, scratch);
   }
   for (const LocalCrossing& c : scratch) out.push_back({c.t, this, c, inverted_});
+}
+
+bool SolidLeaf::intersect_nearest(const Ray& ray, double tmin, double tmax,
+                                  SurfaceHit& out) const {
+  thread_local LocalCrossings scratch;
+  scratch.clear();
+  if (identity_) {
+    shape_->intersect_all(ray, tmin, tmax, scratch);
+  } else {
+    shape_->intersect_all(to_world_.inverse_ray(ray), tmin, tmax, scratch);
+  }
+  if (scratch.empty()) return false;
+  out = {scratch.front().t, this, scratch.front(), inverted_};
+  return true;
 }
 
 bool SolidLeaf::inside(const Vec3& p) const {
