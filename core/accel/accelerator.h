@@ -72,6 +72,12 @@ class Accelerator {
   bool occluded(const Ray& ray, double tmax, RayKind kind) const;
 
  private:
+  // Bounded solids by a loop over their boxes (small scenes, no meshes).
+  bool intersect_linear(const Ray& ray, double tmax, RayKind kind, AccelHit& hit) const;
+  // The unbounded solids, after `hit` (found or not) from the bounded ones.
+  bool intersect_unbounded(const Ray& ray, double tmax, RayKind kind, bool found,
+                           AccelHit& hit) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -24,26 +24,33 @@ struct QueryContext {
   const struct AccelState* state;
 };
 
+// Scenes of at most this many bounded solids and no meshes skip Embree: a
+// loop over their boxes in double costs less than a BVH traversal and its
+// user-geometry callbacks (whitted_classic has two).
+constexpr size_t kLinearMaxSolids = 8;
+
 struct AccelState {
   std::vector<AccelSolid> bounded;
+  std::vector<Bounds> bounded_boxes;  // padded as for Embree; used by the linear path
+  bool linear = false;
   std::vector<AccelSolid> unbounded;
   std::vector<AccelMeshInstance> instances;
   std::vector<int> instance_of_geom_id;  // top-level geomID -> instance index (or -1)
   unsigned solid_geom_id = RTC_INVALID_GEOMETRY_ID;
 };
 
-thread_local SurfaceHits t_scratch_hits;
-
 // The nearest visible crossing of one solid with t in (0, tmax), if any.
 bool nearest_solid_hit(const AccelSolid& s, const Ray& ray, double tmax, RayKind kind,
                        SurfaceHit& out) {
   if (s.invisible_to & ray_kind_bit(kind)) return false;
-  SurfaceHits& hits = t_scratch_hits;
-  hits.clear();
-  s.solid->intersect_all(ray, 0.0, tmax, hits);
-  if (hits.empty()) return false;
-  out = hits.front();
-  return true;
+  return s.solid->intersect_nearest(ray, 0.0, tmax, out);
+}
+
+// A solid's bounds padded by a relative margin, so a float box, or the slab
+// test's rounding, always contains the double solid.
+Bounds padded_box(const Bounds& b) {
+  Vec3 pad = (glm::abs(b.lo) + glm::abs(b.hi)) * 1e-6 + 1e-30;
+  return {b.lo - pad, b.hi + pad};
 }
 
 void solid_bounds(const RTCBoundsFunctionArguments* args) {
@@ -141,6 +148,10 @@ Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> 
     else m.state.unbounded.push_back(s);
   }
   m.state.instances = std::move(instances);
+  m.state.linear = meshes.empty() && m.state.instances.empty() &&
+                   m.state.bounded.size() <= kLinearMaxSolids;
+  for (const AccelSolid& s : m.state.bounded)
+    m.state.bounded_boxes.push_back(padded_box(s.solid->bounds()));
 
   if (!m.state.bounded.empty()) {
     RTCGeometry g = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_USER);
@@ -240,6 +251,16 @@ void init_ray(RTCRay& r, const Ray& ray, double tmax) {
 
 bool Accelerator::occluded(const Ray& ray, double tmax, RayKind kind) const {
   const Impl& m = *impl_;
+  SurfaceHit sh;
+  if (m.state.linear) {
+    for (size_t i = 0; i < m.state.bounded.size(); ++i)
+      if (ray_meets_bounds(m.state.bounded_boxes[i], ray, 0.0, tmax) &&
+          nearest_solid_hit(m.state.bounded[i], ray, tmax, kind, sh))
+        return true;
+    for (const AccelSolid& s : m.state.unbounded)
+      if (nearest_solid_hit(s, ray, tmax, kind, sh)) return true;
+    return false;
+  }
   AccelHit unused;
   QueryContext ctx;
   init_context(ctx, ray, tmax, kind, &unused, &m.state);
@@ -247,7 +268,6 @@ bool Accelerator::occluded(const Ray& ray, double tmax, RayKind kind) const {
   init_ray(r, ray, tmax);
   rtcOccluded1(m.scene, &ctx.rtc, &r);
   if (r.tfar < 0.0f) return true;  // Embree found a blocker
-  SurfaceHit sh;
   for (const AccelSolid& s : m.state.unbounded)
     if (nearest_solid_hit(s, ray, tmax, kind, sh)) return true;
   return false;
@@ -256,6 +276,7 @@ bool Accelerator::occluded(const Ray& ray, double tmax, RayKind kind) const {
 bool Accelerator::intersect(const Ray& ray, double tmax, RayKind kind, AccelHit& hit) const {
   const Impl& m = *impl_;
   hit = AccelHit{};
+  if (m.state.linear) return intersect_linear(ray, tmax, kind, hit);
   QueryContext ctx;
   init_context(ctx, ray, tmax, kind, &hit, &m.state);
   RTCRayHit rh;
@@ -280,6 +301,30 @@ bool Accelerator::intersect(const Ray& ray, double tmax, RayKind kind, AccelHit&
     }
   }
   if (!found) hit = AccelHit{};
+  return intersect_unbounded(ray, tmax, kind, found, hit);
+}
+
+bool Accelerator::intersect_linear(const Ray& ray, double tmax, RayKind kind,
+                                   AccelHit& hit) const {
+  const AccelState& st = impl_->state;
+  bool found = false;
+  double limit = tmax;
+  for (size_t i = 0; i < st.bounded.size(); ++i) {
+    if (!ray_meets_bounds(st.bounded_boxes[i], ray, 0.0, limit)) continue;
+    SurfaceHit sh;
+    if (!nearest_solid_hit(st.bounded[i], ray, limit, kind, sh)) continue;
+    hit.t = sh.t;
+    hit.object = st.bounded[i].object;
+    hit.solid_hit = sh;
+    limit = sh.t;
+    found = true;
+  }
+  return intersect_unbounded(ray, tmax, kind, found, hit);
+}
+
+bool Accelerator::intersect_unbounded(const Ray& ray, double tmax, RayKind kind, bool found,
+                                      AccelHit& hit) const {
+  const Impl& m = *impl_;
   // Unbounded solids, as POV-Ray tests its infinite objects after the tree.
   double limit = found ? hit.t : tmax;
   for (const AccelSolid& s : m.state.unbounded) {
