@@ -25,6 +25,8 @@
 // coincident faces drop out, differenced coincident faces flicker).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -185,6 +187,26 @@ std::vector<Span> solid_spans(const Solid& s, const Ray& ray, double tmin, doubl
 
 // True when the ray's segment tmin..tmax meets the closed box b: never for an
 // empty box; axes with an infinite extent on both sides always pass.
-bool ray_meets_bounds(const Bounds& b, const Ray& ray, double tmin, double tmax);
+// (Inline: every CSG child and every small-scene object is culled by it.)
+inline bool ray_meets_bounds(const Bounds& b, const Ray& ray, double tmin, double tmax) {
+  if (b.empty()) return false;
+  double t0 = tmin, t1 = tmax;
+  for (int a = 0; a < 3; ++a) {
+    double lo = b.lo[a], hi = b.hi[a];
+    if (lo == -kInfinity && hi == kInfinity) continue;
+    double o = ray.origin[a], d = ray.direction[a];
+    if (d == 0.0) {
+      if (o < lo || o > hi) return false;
+      continue;
+    }
+    double inv = 1.0 / d;
+    double n = (lo - o) * inv, f = (hi - o) * inv;
+    if (n > f) std::swap(n, f);
+    t0 = std::max(t0, n);
+    t1 = std::min(t1, f);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
 
 }  // namespace lucent

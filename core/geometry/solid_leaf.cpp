@@ -90,27 +90,6 @@ Vec2 SolidLeaf::uv(const Vec3& world_point, const SurfaceHit& hit) const {
 
 // ---- Bounds culling -------------------------------------------------------
 
-bool ray_meets_bounds(const Bounds& b, const Ray& ray, double tmin, double tmax) {
-  if (b.empty()) return false;
-  double t0 = tmin, t1 = tmax;
-  for (int a = 0; a < 3; ++a) {
-    double lo = b.lo[a], hi = b.hi[a];
-    if (lo == -kInfinity && hi == kInfinity) continue;
-    double o = ray.origin[a], d = ray.direction[a];
-    if (d == 0.0) {
-      if (o < lo || o > hi) return false;
-      continue;
-    }
-    double inv = 1.0 / d;
-    double n = (lo - o) * inv, f = (hi - o) * inv;
-    if (n > f) std::swap(n, f);
-    t0 = std::max(t0, n);
-    t1 = std::min(t1, f);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
 // ---- Spans ----------------------------------------------------------------
 
 namespace {

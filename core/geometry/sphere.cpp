@@ -16,32 +16,6 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 }  // namespace
 
-int stable_quadratic_roots(double a, double h, double c, double disc, double tol, double roots[2]) {
-  if (a == 0.0) {
-    // Linear: 2 h t + c = 0.
-    if (h == 0.0) return 0;
-    double t = -c / (2.0 * h);
-    if (!std::isfinite(t)) return 0;
-    roots[0] = t;
-    return 1;
-  }
-  if (std::abs(disc) <= tol) {
-    double t = -h / a;
-    if (!std::isfinite(t)) return 0;
-    roots[0] = t;
-    return 1;
-  }
-  if (disc < 0.0) return 0;
-  double q = -(h + std::copysign(std::sqrt(disc), h));
-  double t0 = q / a;
-  double t1 = c / q;
-  int n = 0;
-  if (std::isfinite(t0)) roots[n++] = t0;
-  if (std::isfinite(t1)) roots[n++] = t1;
-  if (n == 2 && roots[0] > roots[1]) std::swap(roots[0], roots[1]);
-  return n;
-}
-
 double accurate_discriminant(double a, double h, double c) {
   double ac = a * c;
   double ac_error = std::fma(a, c, -ac);  // exact: a c = ac + ac_error

@@ -3,6 +3,9 @@
 // cone) share with it.
 #pragma once
 
+#include <cmath>
+#include <utility>
+
 #include "core/geometry/shape.h"
 
 namespace lucent {
@@ -15,7 +18,32 @@ namespace lucent {
 // The two distinct roots come from q = -(h + sign(h) sqrt(disc)) as q / a and
 // c / q, so neither suffers cancellation. a may be zero (a linear equation) or
 // negative (a cone); roots that come out non-finite are dropped.
-int stable_quadratic_roots(double a, double h, double c, double disc, double tol, double roots[2]);
+// (Inline: it is on every quadric's hot path.)
+inline int stable_quadratic_roots(double a, double h, double c, double disc, double tol, double roots[2]) {
+  if (a == 0.0) {
+    // Linear: 2 h t + c = 0.
+    if (h == 0.0) return 0;
+    double t = -c / (2.0 * h);
+    if (!std::isfinite(t)) return 0;
+    roots[0] = t;
+    return 1;
+  }
+  if (std::abs(disc) <= tol) {
+    double t = -h / a;
+    if (!std::isfinite(t)) return 0;
+    roots[0] = t;
+    return 1;
+  }
+  if (disc < 0.0) return 0;
+  double q = -(h + std::copysign(std::sqrt(disc), h));
+  double t0 = q / a;
+  double t1 = c / q;
+  int n = 0;
+  if (std::isfinite(t0)) roots[n++] = t0;
+  if (std::isfinite(t1)) roots[n++] = t1;
+  if (n == 2 && roots[0] > roots[1]) std::swap(roots[0], roots[1]);
+  return n;
+}
 
 // The discriminant h^2 - a c with one rounding error in total (Kahan's method
 // with fused multiply-adds), for callers that have no better geometric form.
