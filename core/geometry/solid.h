@@ -25,6 +25,8 @@
 // coincident faces drop out, differenced coincident faces flicker).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -57,6 +59,10 @@ class Solid {
   // once `out` (and each thread's scratch buffer for shape crossings) has
   // grown to the needed capacity.
   virtual void intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHits& out) const = 0;
+  // The first crossing intersect_all would give (the nearest; among equal t,
+  // the one it lists first), without collecting the others where a node can
+  // avoid it. The default collects them into a per-thread stack.
+  virtual bool intersect_nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& out) const;
   // Membership, honouring inverse.
   virtual bool inside(const Vec3& p) const = 0;
   // World bounds; infinite when unbounded (an inverted solid, a plane), empty
@@ -82,6 +88,7 @@ class SolidLeaf final : public Solid {
             int object = -1);
 
   void intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHits& out) const override;
+  bool intersect_nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& out) const override;
   bool inside(const Vec3& p) const override;
   Bounds bounds() const override;
 
@@ -120,6 +127,7 @@ class SolidCsg final : public Solid {
   SolidCsg(Op op, std::vector<std::unique_ptr<Solid>> children);
 
   void intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHits& out) const override;
+  bool intersect_nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& out) const override;
   bool inside(const Vec3& p) const override;
   // Union, merge: the union of the children's bounds. Intersection: their
   // intersection. Difference: the first child's (the subtracted ones are
@@ -179,6 +187,26 @@ std::vector<Span> solid_spans(const Solid& s, const Ray& ray, double tmin, doubl
 
 // True when the ray's segment tmin..tmax meets the closed box b: never for an
 // empty box; axes with an infinite extent on both sides always pass.
-bool ray_meets_bounds(const Bounds& b, const Ray& ray, double tmin, double tmax);
+// (Inline: every CSG child and every small-scene object is culled by it.)
+inline bool ray_meets_bounds(const Bounds& b, const Ray& ray, double tmin, double tmax) {
+  if (b.empty()) return false;
+  double t0 = tmin, t1 = tmax;
+  for (int a = 0; a < 3; ++a) {
+    double lo = b.lo[a], hi = b.hi[a];
+    if (lo == -kInfinity && hi == kInfinity) continue;
+    double o = ray.origin[a], d = ray.direction[a];
+    if (d == 0.0) {
+      if (o < lo || o > hi) return false;
+      continue;
+    }
+    double inv = 1.0 / d;
+    double n = (lo - o) * inv, f = (hi - o) * inv;
+    if (n > f) std::swap(n, f);
+    t0 = std::max(t0, n);
+    t1 = std::min(t1, f);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
 
 }  // namespace lucent

@@ -9,6 +9,20 @@
 
 namespace lucent {
 
+// ---- Solid ----------------------------------------------------------------
+
+bool Solid::intersect_nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& out) const {
+  // Used as a stack: a nested call appends above this one's crossings and
+  // trims back to its own start before returning.
+  thread_local SurfaceHits stack;
+  const size_t start = stack.size();
+  intersect_all(ray, tmin, tmax, stack);
+  bool found = stack.size() > start;
+  if (found) out = stack[start];
+  stack.resize(start);
+  return found;
+}
+
 // ---- SolidLeaf ------------------------------------------------------------
 
 SolidLeaf::SolidLeaf(std::unique_ptr<Shape> shape, const Transform& to_world, int material,
@@ -33,6 +47,20 @@ void SolidLeaf::intersect_all(const Ray& ray, double tmin, double tmax, SurfaceH
     shape_->intersect_all(to_world_.inverse_ray(ray), tmin, tmax, scratch);
   }
   for (const LocalCrossing& c : scratch) out.push_back({c.t, this, c, inverted_});
+}
+
+bool SolidLeaf::intersect_nearest(const Ray& ray, double tmin, double tmax,
+                                  SurfaceHit& out) const {
+  thread_local LocalCrossings scratch;
+  scratch.clear();
+  if (identity_) {
+    shape_->intersect_all(ray, tmin, tmax, scratch);
+  } else {
+    shape_->intersect_all(to_world_.inverse_ray(ray), tmin, tmax, scratch);
+  }
+  if (scratch.empty()) return false;
+  out = {scratch.front().t, this, scratch.front(), inverted_};
+  return true;
 }
 
 bool SolidLeaf::inside(const Vec3& p) const {
@@ -61,27 +89,6 @@ Vec2 SolidLeaf::uv(const Vec3& world_point, const SurfaceHit& hit) const {
 }
 
 // ---- Bounds culling -------------------------------------------------------
-
-bool ray_meets_bounds(const Bounds& b, const Ray& ray, double tmin, double tmax) {
-  if (b.empty()) return false;
-  double t0 = tmin, t1 = tmax;
-  for (int a = 0; a < 3; ++a) {
-    double lo = b.lo[a], hi = b.hi[a];
-    if (lo == -kInfinity && hi == kInfinity) continue;
-    double o = ray.origin[a], d = ray.direction[a];
-    if (d == 0.0) {
-      if (o < lo || o > hi) return false;
-      continue;
-    }
-    double inv = 1.0 / d;
-    double n = (lo - o) * inv, f = (hi - o) * inv;
-    if (n > f) std::swap(n, f);
-    t0 = std::max(t0, n);
-    t1 = std::min(t1, f);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
 
 // ---- Spans ----------------------------------------------------------------
 
