@@ -95,7 +95,7 @@ def test_files(tests_dir):
     """Each tests/stability/test_stability_*.cpp with the test suites it defines."""
     files = {}
     for path in sorted(Path(tests_dir).glob("test_stability_*.cpp")):
-        suites = set(re.findall(r"^TEST(?:_F)?\(\s*(\w+)\s*,", path.read_text(), re.M))
+        suites = set(re.findall(r"^TEST(?:_F|_P)?\(\s*(\w+)\s*,", path.read_text(), re.M))
         files[path.name] = suites
     return files
 
@@ -179,7 +179,8 @@ def check(figures, files, html_text, md_text):
             if rec["case"] not in text:
                 missing.append("%s not in %s" % (rec["case"], name))
     for name, suites in files.items():
-        if not any(rec.get("test", "").split(".")[0] in suites for rec in figures):
+        # Parameterised suites are named "Instantiation/Suite.Test/param".
+        if not any(rec.get("test", "").split(".")[0].split("/")[-1] in suites for rec in figures):
             missing.append("%s recorded no figure (run ctest -L stability first)" % name)
     return missing
 
