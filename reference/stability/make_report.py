@@ -91,6 +91,12 @@ def bound_text(rec):
     return sign + number(rec["bound"])
 
 
+def suite_of(rec):
+    """The gtest suite of a record's test; parameterised tests are named
+    "Instantiation/Suite.Test/param"."""
+    return rec.get("test", "").split(".")[0].split("/")[-1]
+
+
 def test_files(tests_dir):
     """Each tests/stability/test_stability_*.cpp with the test suites it defines."""
     files = {}
@@ -101,7 +107,7 @@ def test_files(tests_dir):
 
 
 def files_of(rec, files):
-    suite = rec.get("test", "").split(".")[0]
+    suite = suite_of(rec)
     return [name for name, suites in files.items() if suite in suites]
 
 
@@ -164,7 +170,7 @@ def page(figures, files, errors):
         out.append("</table>")
     out.append("<h2>Test files</h2><ul>")
     for name, suites in files.items():
-        n = sum(1 for rec in figures if rec.get("test", "").split(".")[0] in suites)
+        n = sum(1 for rec in figures if suite_of(rec) in suites)
         out.append("<li><code>%s</code>: %d figure%s</li>" % (e(name), n, "" if n == 1 else "s"))
     out.append("</ul><p>Known differences: <code>reference/stability_known_differences.md</code>.</p>"
                "</body></html>")
@@ -179,8 +185,7 @@ def check(figures, files, html_text, md_text):
             if rec["case"] not in text:
                 missing.append("%s not in %s" % (rec["case"], name))
     for name, suites in files.items():
-        # Parameterised suites are named "Instantiation/Suite.Test/param".
-        if not any(rec.get("test", "").split(".")[0].split("/")[-1] in suites for rec in figures):
+        if not any(suite_of(rec) in suites for rec in figures):
             missing.append("%s recorded no figure (run ctest -L stability first)" % name)
     return missing
 
