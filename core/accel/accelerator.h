@@ -28,6 +28,7 @@ struct AccelSolid {
   const Solid* solid = nullptr;
   int object = -1;
   RayKindMask invisible_to = 0;
+  bool see_through = false;  // some material lets light through (skipped by opaque-only queries)
 };
 
 // Triangle data stays owned by the caller and must outlive the accelerator.
@@ -68,8 +69,9 @@ class Accelerator {
   bool intersect(const Ray& ray, double tmax, RayKind kind, AccelHit& hit) const;
 
   // Any hit with 0 < t < tmax for a ray of the given kind (cheaper: no
-  // nearest-hit search). Thread-safe.
-  bool occluded(const Ray& ray, double tmax, RayKind kind) const;
+  // nearest-hit search). `opaque_only`: solids marked see_through are
+  // skipped (meshes are always tested). Thread-safe.
+  bool occluded(const Ray& ray, double tmax, RayKind kind, bool opaque_only = false) const;
 
  private:
   // Bounded solids by a loop over their boxes (small scenes, no meshes).

@@ -20,6 +20,7 @@ struct QueryContext {
   const Ray* ray;
   RayKind kind;
   double tmax;
+  bool opaque_only;
   AccelHit* best;
   const struct AccelState* state;
 };
@@ -97,8 +98,10 @@ void solid_occluded(const RTCOccludedFunctionNArguments* args) {
   if (!args->valid[0]) return;
   auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
   auto* ray = reinterpret_cast<RTCRay*>(args->ray);
+  const AccelSolid& s = ctx->state->bounded[args->primID];
+  if (ctx->opaque_only && s.see_through) return;
   SurfaceHit hit;
-  if (nearest_solid_hit(ctx->state->bounded[args->primID], *ctx->ray,
+  if (nearest_solid_hit(s, *ctx->ray,
                         std::min(ctx->tmax, double(ray->tfar)), ctx->kind, hit))
     ray->tfar = -FLT_MAX;
 }
@@ -236,6 +239,7 @@ void init_context(QueryContext& ctx, const Ray& ray, double tmax, RayKind kind, 
   ctx.ray = &ray;
   ctx.kind = kind;
   ctx.tmax = tmax;
+  ctx.opaque_only = false;
   ctx.best = best;
   ctx.state = state;
 }
@@ -266,28 +270,31 @@ bool traceable(const Ray& ray, double tmax) {
 
 }  // namespace
 
-bool Accelerator::occluded(const Ray& ray, double tmax, RayKind kind) const {
+bool Accelerator::occluded(const Ray& ray, double tmax, RayKind kind, bool opaque_only) const {
   if (!traceable(ray, tmax)) return false;
   const Impl& m = *impl_;
   SurfaceHit sh;
   if (m.state.linear) {
     for (size_t i = 0; i < m.state.bounded.size(); ++i)
-      if (ray_meets_bounds(m.state.bounded_boxes[i], ray, 0.0, tmax) &&
+      if (!(opaque_only && m.state.bounded[i].see_through) &&
+          ray_meets_bounds(m.state.bounded_boxes[i], ray, 0.0, tmax) &&
           nearest_solid_hit(m.state.bounded[i], ray, tmax, kind, sh))
         return true;
     for (const AccelSolid& s : m.state.unbounded)
-      if (nearest_solid_hit(s, ray, tmax, kind, sh)) return true;
+      if (!(opaque_only && s.see_through) && nearest_solid_hit(s, ray, tmax, kind, sh))
+        return true;
     return false;
   }
   AccelHit unused;
   QueryContext ctx;
   init_context(ctx, ray, tmax, kind, &unused, &m.state);
+  ctx.opaque_only = opaque_only;
   RTCRay r;
   init_ray(r, ray, tmax);
   rtcOccluded1(m.scene, &ctx.rtc, &r);
   if (r.tfar < 0.0f) return true;  // Embree found a blocker
   for (const AccelSolid& s : m.state.unbounded)
-    if (nearest_solid_hit(s, ray, tmax, kind, sh)) return true;
+    if (!(opaque_only && s.see_through) && nearest_solid_hit(s, ray, tmax, kind, sh)) return true;
   return false;
 }
 

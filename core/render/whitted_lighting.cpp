@@ -96,6 +96,13 @@ Color WhittedIntegrator::shadow_filter(const Vec3& origin, const LightSample& ls
     ++c.shadow;
     return scene_.occluded(r, remaining, RayKind::Shadow) ? Color(0.0) : color;
   }
+  // An opaque blocker anywhere on the way ends the walk below in black (no
+  // ray can reach the 256-crossing cap first: Scene::opaque_first_shadows),
+  // so one yes/no query over the opaque objects settles most shadow rays.
+  if (scene_.opaque_first_shadows()) {
+    ++c.shadow;
+    if (scene_.occluded_by_opaque(r, remaining, RayKind::Shadow)) return Color(0.0);
+  }
   // The shadow ray starts in the lit point's interiors and toggles each
   // interior it crosses; fade applies over the stretch inside one (POV-Ray's
   // ComputeShadowTexture and ComputeShadowMedia).

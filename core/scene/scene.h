@@ -78,9 +78,18 @@ class Scene {
   bool occluded(const Ray& ray, double tmax, RayKind kind) const {
     return accel_->occluded(ray, tmax, kind);
   }
+  // Any hit on an object whose every material is opaque (see-through objects
+  // are skipped).
+  bool occluded_by_opaque(const Ray& ray, double tmax, RayKind kind) const {
+    return accel_->occluded(ray, tmax, kind, true);
+  }
   SurfacePoint surface(const Ray& ray, const AccelHit& hit) const;
   // True when no material can let light through (shadow rays need no filtering).
   bool all_opaque() const { return all_opaque_; }
+  // True when a shadow ray may ask occluded_by_opaque() before walking the
+  // see-through objects: some material lets light through, no mesh does
+  // (there are none), and no ray can meet 256 see-through surfaces.
+  bool opaque_first_shadows() const { return opaque_first_shadows_; }
   // True when p is inside the solid of object `object` (false for meshes).
   bool inside_object(int object, const Vec3& p) const;
   // World bounds of object `object` (infinite for unbounded solids).
@@ -142,6 +151,7 @@ class Scene {
   std::unique_ptr<SkySphere> sky_;
   std::vector<FogDesc> fogs_;
   bool all_opaque_ = true;
+  bool opaque_first_shadows_ = false;
   std::vector<PhysicalLight> physical_lights_;
   std::unique_ptr<Environment> environment_;
   std::vector<EmissiveTriangle> emitters_;

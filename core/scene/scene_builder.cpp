@@ -63,6 +63,7 @@ class SceneBuilder {
     s.meshes_ = desc_.meshes;
 
     std::vector<AccelSolid> solids;
+    int see_through_crossings = 0;  // most see-through surfaces one ray meets
     for (size_t i = 0; i < desc_.objects.size(); ++i) {
       const ObjectDesc& o = desc_.objects[i];
       int object = int(i);
@@ -77,8 +78,15 @@ class SceneBuilder {
         continue;
       }
       s.solids_.push_back(build_solid(o, Transform(), material, object));
-      solids.push_back({s.solids_.back().get(), object, hidden_mask(o.flags)});
+      bool see_through = !desc_opaque(s, o, material);
+      if (see_through && !o.flags.no_shadow) see_through_crossings += crossing_bound(o);
+      solids.push_back({s.solids_.back().get(), object, hidden_mask(o.flags), see_through});
     }
+    // Shadow rays may first ask for an opaque blocker only when no ray can
+    // cross 256 see-through surfaces before one (the filtering walk's cap);
+    // the bound is kept 4x below the cap against rounding's repeated crossings.
+    s.opaque_first_shadows_ = !s.all_opaque_ && s.instances_.empty() &&
+                              see_through_crossings * 4 < 256;
 
     std::vector<AccelMesh> meshes;
     for (const MeshDesc& m : s.meshes_) meshes.push_back({&m.positions, &m.indices});
@@ -101,6 +109,43 @@ class SceneBuilder {
     if (f.no_shadow) m |= ray_kind_bit(RayKind::Shadow);
     if (f.no_radiosity) m |= ray_kind_bit(RayKind::Radiosity);
     return m;
+  }
+
+  // True when every material the object's surfaces (children, clips) can
+  // show is opaque.
+  bool desc_opaque(const Scene& s, const ObjectDesc& o, int inherited) const {
+    int material = resolve_material(o.material, inherited, o.loc);
+    if (!s.materials_[size_t(material)].opaque()) return false;
+    if (const auto* csg = std::get_if<CsgDesc>(&o.shape))
+      for (const ObjectDesc& c : csg->children)
+        if (!desc_opaque(s, c, material)) return false;
+    for (const ObjectDesc& c : o.clipped_by)
+      if (!desc_opaque(s, c, material)) return false;
+    return true;
+  }
+
+  // The most surface crossings one line can have with the object, or 256
+  // where no small bound is known (meshes, blobs, sweeps, isosurfaces).
+  static int crossing_bound(const ObjectDesc& o) {
+    constexpr int kUnknown = 256;
+    if (const auto* csg = std::get_if<CsgDesc>(&o.shape)) {
+      int sum = 0;
+      for (const ObjectDesc& c : csg->children) sum = std::min(kUnknown, sum + crossing_bound(c));
+      return sum;
+    }
+    // Clipping only removes surface, so a clipped shape crosses no more often.
+    if (std::holds_alternative<SphereDesc>(o.shape) || std::holds_alternative<QuadricDesc>(o.shape) ||
+        std::holds_alternative<BoxDesc>(o.shape))
+      return 2;
+    if (std::holds_alternative<PlaneDesc>(o.shape) || std::holds_alternative<DiscDesc>(o.shape) ||
+        std::holds_alternative<TriangleDesc>(o.shape) ||
+        std::holds_alternative<SmoothTriangleDesc>(o.shape) ||
+        std::holds_alternative<PolygonDesc>(o.shape))
+      return 1;
+    if (std::holds_alternative<CylinderDesc>(o.shape) || std::holds_alternative<ConeDesc>(o.shape) ||
+        std::holds_alternative<TorusDesc>(o.shape))
+      return 4;
+    return kUnknown;
   }
 
   int resolve_material(int m, int inherited, const SourceLoc& loc) const {
