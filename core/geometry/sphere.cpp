@@ -67,6 +67,7 @@ Sphere::Sphere(const Vec3& center, double radius) : center_(center), radius_(rad
 void Sphere::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossings& out) const {
   if (radius_ == 0.0) return;
   const Vec3& d = ray.direction;
+  if (clear_miss(ray, tmin)) return;
   // oc = origin - center exactly, as oc + oc_lo: for a ground sphere of
   // radius 1e7 seen from 1e-2 above it, the rounding of origin - center alone
   // (1e-9) puts the hit 1e-7 (relative) off along a grazing ray, far below
@@ -94,6 +95,27 @@ void Sphere::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossi
   for (int i = 0; i < n; ++i) {
     if (roots[i] > tmin && roots[i] < tmax) out.push_back({roots[i], 0, 0.0, 0.0});
   }
+}
+
+bool Sphere::clear_miss(const Ray& ray, double tmin) const {
+  // Plain double arithmetic, decided only where the exact path below would
+  // decide the same with room to spare: its perp, h and c differ from these
+  // by a few ulps of |oc|^2 (|d| = 1 scale), far below the margin of 1e-12
+  // (about 4500 ulps) of |oc|^2 + r^2, which also covers its tangent band
+  // (16 ulps of r (r + |oc|)). Out of a sane range of a the test stays out.
+  const Vec3& d = ray.direction;
+  Vec3 oc = ray.origin - center_;
+  double a = glm::dot(d, d);
+  if (!(a > 1e-100 && a < 1e100)) return false;
+  double h = glm::dot(oc, d);
+  double oc2 = glm::dot(oc, oc);
+  double r2 = radius_ * radius_;
+  double margin = 1e-12 * (oc2 + r2);
+  // Outside and heading away: both roots are negative.
+  if (tmin >= 0.0 && oc2 - r2 > margin && h > 1e-12 * std::sqrt(a * oc2)) return true;
+  // The line's closest approach clears the sphere: no root at all.
+  Vec3 perp = oc - (h / a) * d;
+  return glm::dot(perp, perp) - r2 > margin;
 }
 
 bool Sphere::inside(const Vec3& p) const {

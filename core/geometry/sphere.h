@@ -70,6 +70,10 @@ class Sphere final : public Shape {
   double radius() const { return radius_; }
 
  private:
+  // True when a cheap plain-double test proves the exact path finds no root
+  // in (tmin, inf): the line misses clearly, or the sphere lies clearly behind.
+  bool clear_miss(const Ray& ray, double tmin) const;
+
   Vec3 center_;
   double radius_;
 };
