@@ -91,6 +91,12 @@ class SolidLeaf final : public Solid {
   bool intersect_nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& out) const override;
   bool inside(const Vec3& p) const override;
   Bounds bounds() const override;
+  // The shape's own crossings with tmin < t < tmax, sorted (what
+  // intersect_all wraps into SurfaceHits), replacing what `out` held.
+  void local_crossings(const Ray& ray, double tmin, double tmax, LocalCrossings& out) const {
+    out.clear();
+    shape_->intersect_all(identity_ ? ray : to_world_.inverse_ray(ray), tmin, tmax, out);
+  }
 
   // Second phase, for the winning hit only (hit.leaf == this):
   // unit normal, outward of the resulting solid (hit.flip applied), through
@@ -146,6 +152,7 @@ class SolidCsg final : public Solid {
   Op op_;
   std::vector<std::unique_ptr<Solid>> children_;
   std::vector<Bounds> child_bounds_;  // cached, padded, for ray culling
+  std::vector<const SolidLeaf*> leaf_children_;  // per child: itself when a leaf, else null
   Bounds bounds_;                     // ignoring this node's own inverse
 };
 

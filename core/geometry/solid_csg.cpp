@@ -39,6 +39,7 @@ SolidCsg::SolidCsg(Op op, std::vector<std::unique_ptr<Solid>> children)
   }
   child_bounds_.reserve(children_.size());
   for (const auto& c : children_) child_bounds_.push_back(padded(c->bounds()));
+  for (const auto& c : children_) leaf_children_.push_back(dynamic_cast<const SolidLeaf*>(c.get()));
 
   if (op_ == Op::Union || op_ == Op::Merge) {
     for (const auto& c : children_) bounds_.extend(c->bounds());
@@ -141,6 +142,20 @@ bool SolidCsg::intersect_nearest(const Ray& ray, double tmin, double tmax,
       if (children_[i]->intersect_nearest(ray, tmin, tmax, h) && h.t < best) {
         out = h;
         best = h.t;
+        found = true;
+      }
+      continue;
+    }
+    if (const SolidLeaf* leaf = leaf_children_[i]) {
+      // A single shape: its crossings straight from the shape, wrapped into a
+      // SurfaceHit only when kept (as SolidLeaf::intersect_all wraps them).
+      // The scratch is free again before keep(), which only asks inside().
+      thread_local LocalCrossings crossings;
+      leaf->local_crossings(ray, tmin, tmax, crossings);
+      for (const LocalCrossing& c : crossings) {
+        if (!(c.t < best) || !keep(i, ray.at(c.t), f)) continue;
+        out = {c.t, leaf, c, leaf->inverted()};
+        best = c.t;
         found = true;
       }
       continue;

@@ -40,24 +40,14 @@ void SolidLeaf::intersect_all(const Ray& ray, double tmin, double tmax, SurfaceH
   // Reused per thread: the shape call below never re-enters a Solid, so one
   // buffer per thread is enough and the hot path allocates nothing.
   thread_local LocalCrossings scratch;
-  scratch.clear();
-  if (identity_) {
-    shape_->intersect_all(ray, tmin, tmax, scratch);
-  } else {
-    shape_->intersect_all(to_world_.inverse_ray(ray), tmin, tmax, scratch);
-  }
+  local_crossings(ray, tmin, tmax, scratch);
   for (const LocalCrossing& c : scratch) out.push_back({c.t, this, c, inverted_});
 }
 
 bool SolidLeaf::intersect_nearest(const Ray& ray, double tmin, double tmax,
                                   SurfaceHit& out) const {
   thread_local LocalCrossings scratch;
-  scratch.clear();
-  if (identity_) {
-    shape_->intersect_all(ray, tmin, tmax, scratch);
-  } else {
-    shape_->intersect_all(to_world_.inverse_ray(ray), tmin, tmax, scratch);
-  }
+  local_crossings(ray, tmin, tmax, scratch);
   if (scratch.empty()) return false;
   out = {scratch.front().t, this, scratch.front(), inverted_};
   return true;
