@@ -250,7 +250,9 @@ class AdaptiveBlockM2 {
         sub_(1 << depth_),
         stride_(b.x1 - b.x0 + 1),
         corners_(size_t(stride_) * size_t(b.y1 - b.y0 + 1)),
+        corners_encoded_(corners_.size()),
         buffer_(size_t(sub_ + 1) * size_t(sub_ + 1)),
+        encoded_(buffer_.size()),
         sampled_(buffer_.size(), 0) {
     const float amount =
         s.jitter ? std::clamp(static_cast<float>(s.jitter_amount), 0.0f, 1.0f) : 0.0f;
@@ -259,14 +261,17 @@ class AdaptiveBlockM2 {
 
   void render(Film& film) {
     for (int y = block_.y0; y <= block_.y1; ++y)
-      for (int x = block_.x0; x <= block_.x1; ++x) corner(x, y) = trace_at(x - 0.5, y - 0.5);
+      for (int x = block_.x0; x <= block_.x1; ++x) {
+        corner(x, y) = trace_at(x - 0.5, y - 0.5);
+        corners_encoded_[corner_index(x, y)] = curve_.encode(corner(x, y));
+      }
     for (int y = block_.y0; y < block_.y1; ++y) {
       for (int x = block_.x0; x < block_.x1; ++x) {
         std::fill(sampled_.begin(), sampled_.end(), uint8_t(0));
-        set(0, 0, corner(x, y));
-        set(0, sub_, corner(x, y + 1));
-        set(sub_, 0, corner(x + 1, y));
-        set(sub_, sub_, corner(x + 1, y + 1));
+        set_corner(0, 0, x, y);
+        set_corner(0, sub_, x, y + 1);
+        set_corner(sub_, 0, x + 1, y);
+        set_corner(sub_, sub_, x + 1, y + 1);
         const uint64_t before = counts_.aa_samples;
         glm::vec4 c = subdivide(x, y, 0.5, 0, 0, sub_, depth_ - 1);
         if (counts_.aa_samples != before) ++counts_.supersampled_pixels;
@@ -276,12 +281,21 @@ class AdaptiveBlockM2 {
   }
 
  private:
-  glm::vec4& corner(int x, int y) {
-    return corners_[size_t(y - block_.y0) * size_t(stride_) + size_t(x - block_.x0)];
+  size_t corner_index(int x, int y) const {
+    return size_t(y - block_.y0) * size_t(stride_) + size_t(x - block_.x0);
   }
+  glm::vec4& corner(int x, int y) { return corners_[corner_index(x, y)]; }
   size_t at(int bx, int by) const { return size_t(by) * size_t(sub_ + 1) + size_t(bx); }
+  // Each sample's gamma-encoded colour is computed once, when it is stored,
+  // not again by every square that compares it (a pow per channel).
   void set(int bx, int by, const glm::vec4& c) {
     buffer_[at(bx, by)] = c;
+    encoded_[at(bx, by)] = curve_.encode(c);
+    sampled_[at(bx, by)] = 1;
+  }
+  void set_corner(int bx, int by, int x, int y) {
+    buffer_[at(bx, by)] = corner(x, y);
+    encoded_[at(bx, by)] = corners_encoded_[corner_index(x, y)];
     sampled_[at(bx, by)] = 1;
   }
 
@@ -309,8 +323,8 @@ class AdaptiveBlockM2 {
   glm::vec4 subdivide(double x, double y, double d, int bx, int by, int step, int level) {
     const glm::vec4 c00 = buffer_[at(bx, by)], c02 = buffer_[at(bx, by + step)];
     const glm::vec4 c20 = buffer_[at(bx + step, by)], c22 = buffer_[at(bx + step, by + step)];
-    const glm::vec4 g00 = curve_.encode(c00), g02 = curve_.encode(c02);
-    const glm::vec4 g20 = curve_.encode(c20), g22 = curve_.encode(c22);
+    const glm::vec4 g00 = encoded_[at(bx, by)], g02 = encoded_[at(bx, by + step)];
+    const glm::vec4 g20 = encoded_[at(bx + step, by)], g22 = encoded_[at(bx + step, by + step)];
     const bool differ = colour_distance(g00, g02) >= threshold_ || colour_distance(g00, g20) >= threshold_ ||
                         colour_distance(g00, g22) >= threshold_ || colour_distance(g02, g20) >= threshold_ ||
                         colour_distance(g02, g22) >= threshold_ || colour_distance(g20, g22) >= threshold_;
@@ -338,7 +352,9 @@ class AdaptiveBlockM2 {
   double jitter_scale_ = 0.0;
   int stride_;
   std::vector<glm::vec4> corners_;
+  std::vector<glm::vec4> corners_encoded_;  // curve_.encode of corners_
   std::vector<glm::vec4> buffer_;
+  std::vector<glm::vec4> encoded_;  // curve_.encode of buffer_
   std::vector<uint8_t> sampled_;
 };
 
