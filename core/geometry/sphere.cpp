@@ -22,6 +22,12 @@ double two_sum(double a, double b, double& error) {
   return sum;
 }
 
+// The rounding error of sum = a + b (as two_sum gives it).
+double two_sum_error(double a, double b, double sum) {
+  double bb = sum - a;
+  return (a - (sum - bb)) + (b - bb);
+}
+
 // x . y with the products split exactly (fma) and the sum compensated
 // (Ogita, Rump and Oishi's Dot2): as if computed in twice the precision.
 double dot2(const Vec3& x, const Vec3& y) {
@@ -67,17 +73,20 @@ Sphere::Sphere(const Vec3& center, double radius) : center_(center), radius_(rad
 void Sphere::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossings& out) const {
   if (radius_ == 0.0) return;
   const Vec3& d = ray.direction;
-  if (clear_miss(ray, tmin)) return;
   // oc = origin - center exactly, as oc + oc_lo: for a ground sphere of
   // radius 1e7 seen from 1e-2 above it, the rounding of origin - center alone
   // (1e-9) puts the hit 1e-7 (relative) off along a grazing ray, far below
   // it by more than the spawned shadow ray's offset (acne on the ground).
   // With oc exact and h and c in twice the precision, the hit carries the
   // rounding error of its own coordinates only.
-  Vec3 oc, oc_lo;
-  for (int i = 0; i < 3; ++i) oc[i] = two_sum(ray.origin[i], -center_[i], oc_lo[i]);
+  // (oc itself is the plain difference, TwoSum's sum; the cheap miss test
+  // shares it and a before the exact part is computed.)
+  Vec3 oc = ray.origin - center_;
   double a = glm::dot(d, d);
   if (a == 0.0) return;
+  if (clear_miss(oc, d, a, tmin)) return;
+  Vec3 oc_lo;
+  for (int i = 0; i < 3; ++i) oc_lo[i] = two_sum_error(ray.origin[i], -center_[i], oc[i]);
   double h = dot2(oc, d) + glm::dot(oc_lo, d);
   double c = length2_minus_square(oc, oc_lo, radius_);
   // The discriminant from the closest approach: h^2 - a c = a (r^2 - |perp|^2),
@@ -97,22 +106,19 @@ void Sphere::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossi
   }
 }
 
-bool Sphere::clear_miss(const Ray& ray, double tmin) const {
+bool Sphere::clear_miss(const Vec3& oc, const Vec3& d, double a, double tmin) const {
   // Plain double arithmetic, decided only where the exact path below would
   // decide the same with room to spare: its perp, h and c differ from these
   // by a few ulps of |oc|^2 (|d| = 1 scale), far below the margin of 1e-12
   // (about 4500 ulps) of |oc|^2 + r^2, which also covers its tangent band
   // (16 ulps of r (r + |oc|)). Out of a sane range of a the test stays out.
-  const Vec3& d = ray.direction;
-  Vec3 oc = ray.origin - center_;
-  double a = glm::dot(d, d);
   if (!(a > 1e-100 && a < 1e100)) return false;
   double h = glm::dot(oc, d);
   double oc2 = glm::dot(oc, oc);
   double r2 = radius_ * radius_;
   double margin = 1e-12 * (oc2 + r2);
   // Outside and heading away: both roots are negative.
-  if (tmin >= 0.0 && oc2 - r2 > margin && h > 1e-12 * std::sqrt(a * oc2)) return true;
+  if (tmin >= 0.0 && oc2 - r2 > margin && h > 0.0 && h * h > 1e-24 * (a * oc2)) return true;
   // The line's closest approach clears the sphere: no root at all.
   Vec3 perp = oc - (h / a) * d;
   return glm::dot(perp, perp) - r2 > margin;

@@ -70,9 +70,10 @@ class Sphere final : public Shape {
   double radius() const { return radius_; }
 
  private:
-  // True when a cheap plain-double test proves the exact path finds no root
-  // in (tmin, inf): the line misses clearly, or the sphere lies clearly behind.
-  bool clear_miss(const Ray& ray, double tmin) const;
+  // True when a cheap plain-double test (oc = origin - centre, a = d . d)
+  // proves the exact path finds no root in (tmin, inf): the line misses
+  // clearly, or the sphere lies clearly behind an outside origin.
+  bool clear_miss(const Vec3& oc, const Vec3& d, double a, double tmin) const;
 
   Vec3 center_;
   double radius_;
