@@ -121,6 +121,42 @@ TEST(Sphere, MissesBehindAndBeside) {
   EXPECT_EQ(crossings(s, Vec3(-3.0, 0.9999, 0.0), Vec3(1.0, 0.0, 0.0)).size(), 2u);
 }
 
+// Sphere::intersect_all settles clear misses (and spheres behind an outside
+// origin) in plain double before its exact path: the rays here lie just past
+// that test's margin (1e-12 of |oc|^2 + r^2) on the hit side, at scales from
+// 1e-6 to 1e7 and far from the sphere, and must all still hit; rays just
+// beyond the silhouette, or leaving the surface outward, must miss.
+TEST(Sphere, CheapMissTestKeepsEveryHitNearTheSilhouette) {
+  std::mt19937_64 rng(1234);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 4000; ++i) {
+    double r = std::pow(10.0, -6.0 + 13.0 * std::abs(u(rng)));
+    Vec3 center = r * Vec3(3.0 * u(rng), 3.0 * u(rng), 3.0 * u(rng));
+    Vec3 n = glm::normalize(Vec3(u(rng), u(rng), u(rng)));
+    Vec3 along = glm::normalize(glm::cross(n, Vec3(u(rng), u(rng), u(rng))));
+    double dist = r * std::pow(10.0, 4.0 * std::abs(u(rng)));  // up to 1e4 r away
+    Vec3 d = std::exp(2.0 * u(rng)) * along;
+    double inset = std::pow(10.0, -4.0 - 4.0 * std::abs(u(rng)));  // 1e-8 .. 1e-4
+    Sphere s(center, r);
+    // Closest approach (1 - inset) r from the centre: a hit.
+    Vec3 p_in = center + (1.0 - inset) * r * n;
+    ASSERT_EQ(crossings(s, p_in - dist / glm::length(d) * d, d).size(), 2u)
+        << "case " << i << " r " << r << " inset " << inset;
+    // Closest approach (1 + inset) r: a miss.
+    Vec3 p_out = center + (1.0 + inset) * r * n;
+    ASSERT_TRUE(crossings(s, p_out - dist / glm::length(d) * d, d).empty()) << "case " << i;
+    // Starting on the surface: heading in leaves once, heading out never hits.
+    Vec3 on = center + r * n;
+    Vec3 in_dir = glm::normalize(-n + 0.5 * along);
+    EXPECT_EQ(crossings(s, on + 1e-9 * r * in_dir, in_dir, 0.0, kInfinity).size(), 1u)
+        << "case " << i;
+    EXPECT_TRUE(crossings(s, on + 1e-9 * r * n, glm::normalize(n + 0.5 * along), 0.0,
+                          kInfinity)
+                    .empty())
+        << "case " << i;
+  }
+}
+
 TEST(Sphere, RayStartingInsideLeavesOnce) {
   Sphere s(Vec3(0.0), 2.0);
   Vec3 d(0.0, 0.0, -0.5);
