@@ -99,9 +99,11 @@ Color WhittedIntegrator::shadow_filter(const Vec3& origin, const LightSample& ls
   // An opaque blocker anywhere on the way ends the walk below in black (no
   // ray can reach the 256-crossing cap first: Scene::opaque_first_shadows),
   // so one yes/no query over the opaque objects settles most shadow rays.
-  if (scene_.opaque_first_shadows()) {
+  // Counted as one shadow ray when it settles the test; when it does not, the
+  // walk's rays are counted as before (so unblocked counts stay POV-Ray's).
+  if (scene_.opaque_first_shadows() && scene_.occluded_by_opaque(r, remaining, RayKind::Shadow)) {
     ++c.shadow;
-    if (scene_.occluded_by_opaque(r, remaining, RayKind::Shadow)) return Color(0.0);
+    return Color(0.0);
   }
   // The shadow ray starts in the lit point's interiors and toggles each
   // interior it crosses; fade applies over the stretch inside one (POV-Ray's
