@@ -107,7 +107,7 @@ AutoDecision whitted_antialiasing(const SceneDesc& desc, const Scene& scene, Ren
   }
   AaSettings aa;
   aa.mode = AaSettings::Mode::Adaptive;
-  aa.method = 2;
+  aa.method = tuning.aa_method;
   aa.threshold = tuning.aa_threshold;
   aa.depth = tuning.aa_depth;
   aa.jitter = false;
@@ -115,9 +115,11 @@ AutoDecision whitted_antialiasing(const SceneDesc& desc, const Scene& scene, Ren
   aa.block_size = s.aa.block_size;
   s.aa = aa;
   return {"antialiasing",
-          "adaptive, method 2, threshold " + num(aa.threshold) + ", depth " + std::to_string(aa.depth),
-          evidence + "; method 2 shares corner samples between pixels and subdivides only where "
-                     "corners differ (the knee of the bench's error-against-time fronts)"};
+          "adaptive, method " + std::to_string(aa.method) + ", threshold " + num(aa.threshold) +
+              ", depth " + std::to_string(aa.depth),
+          evidence + "; supersampling only the pixels that differ from a neighbour (method " +
+              std::to_string(aa.method) + " at this threshold sits on the bench's error-against-time "
+              "front for the SDL suite; see AutoTuning)"};
 }
 
 AutoDecision whitted_depth(const SceneDesc& desc, const Scene& scene, RenderSettings& s, bool given) {

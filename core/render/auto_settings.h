@@ -36,8 +36,12 @@ struct AutoGiven {
 
 // What `--auto` chose for the path tracer's samples: the pilot's figures.
 struct AutoTuning {
-  // Antialiasing threshold and depth used when the scene needs supersampling
-  // (the knee of the bench's Pareto fronts; see auto_settings.cpp).
+  // Antialiasing used when the scene needs supersampling. Chosen from the
+  // bench (`lucent bench`, 5 SDL scenes, 320x240): method 1 at threshold 0.1,
+  // depth 3 reached the lowest error of the depth-3 settings and sat on or near
+  // the front of every scene, while method 2 at 0.1 took about twice as long
+  // for a higher error on most of them.
+  int aa_method = 1;
   double aa_threshold = 0.1;
   int aa_depth = 3;
   // Path tracer: the relative MSE the sample count aims at, and its bounds.

@@ -60,7 +60,7 @@ TEST(PovAuto, MatteOpaqueSceneNeedsDepthOneAndLosesNothing) {
   for (size_t i = 0; i < fa.pixels().size(); ++i) ASSERT_EQ(fa.pixels()[i], fb.pixels()[i]) << i;
 }
 
-TEST(PovAuto, EdgesGetAdaptiveMethodTwo) {
+TEST(PovAuto, EdgesGetAdaptiveSupersampling) {
   SceneDesc d = load(kMatteScene);
   auto scene = Scene::build(d);
   RenderSettings s = small();
@@ -68,7 +68,8 @@ TEST(PovAuto, EdgesGetAdaptiveMethodTwo) {
   const AutoDecision* aa = find(ds, "antialiasing");
   ASSERT_TRUE(aa);
   EXPECT_EQ(s.aa.mode, AaSettings::Mode::Adaptive) << aa->reason;
-  EXPECT_EQ(s.aa.method, 2);
+  EXPECT_EQ(s.aa.method, AutoTuning{}.aa_method);
+  EXPECT_EQ(s.aa.depth, AutoTuning{}.aa_depth);
   EXPECT_GT(s.aa.threshold, 0.0);
   EXPECT_NE(aa->reason.find("pilot"), std::string::npos);
 }

@@ -119,7 +119,7 @@ TEST_F(IntegratorCli, AutoInPovRayStyleChoosesAntialiasingUnlessASwitchGivesIt) 
   std::string aa;
   for (const auto& d : js["decisions"])
     if (d["topic"] == "antialiasing") aa = d["choice"];
-  EXPECT_EQ(aa.rfind("adaptive, method 2", 0), 0u) << aa;
+  EXPECT_EQ(aa.rfind("adaptive, method 1, threshold 0.1, depth 3", 0), 0u) << aa;
   EXPECT_GT(js["pov_samples"].get<int>(), 0);  // it did supersample
   ASSERT_EQ(run(scene + " +W48 +H36 -A +Ob.png --auto --quiet --stats-json=stats.json"), 0) << err_;
   js = stats();
