@@ -25,6 +25,20 @@ void set_error(char* err, size_t size, const std::string& reason) {
   err[n] = '\0';
 }
 
+// Runs `body` (1 on success; on failure it sets `err` and returns 0); an
+// exception becomes the error text, so nothing escapes the C entry table.
+template <typename Body>
+int guarded(char* err, size_t err_size, Body&& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    set_error(err, err_size, e.what());
+  } catch (...) {
+    set_error(err, err_size, "unexpected error in the OpenImageIO plugin");
+  }
+  return 0;
+}
+
 OIIO::TypeDesc type_desc(int32_t t) {
   switch (t) {
     case LUCENT_OIIO_UINT8: return OIIO::TypeDesc::UINT8;
@@ -81,7 +95,7 @@ OIIO::ImageSpec config_for(int unassociated_alpha) {
 
 int decode_file(const char* path, int unassociated_alpha, LucentOiioPixels* out, char* err,
                 size_t err_size) {
-  try {
+  return guarded(err, err_size, [&]() -> int {
     OIIO::ImageSpec config = config_for(unassociated_alpha);
     auto in = OIIO::ImageInput::open(path, &config);
     if (!in) {
@@ -94,17 +108,12 @@ int decode_file(const char* path, int unassociated_alpha, LucentOiioPixels* out,
     in->close();
     if (!ok) set_error(err, err_size, reason);
     return ok ? 1 : 0;
-  } catch (const std::exception& e) {
-    set_error(err, err_size, e.what());
-  } catch (...) {
-    set_error(err, err_size, "unexpected error in the OpenImageIO plugin");
-  }
-  return 0;
+  });
 }
 
 int decode_memory(const void* bytes, size_t size, const char* name, int unassociated_alpha,
                   LucentOiioPixels* out, char* err, size_t err_size) {
-  try {
+  return guarded(err, err_size, [&]() -> int {
     OIIO::Filesystem::IOMemReader proxy(const_cast<void*>(bytes), size);
     OIIO::Filesystem::IOProxy* proxy_ptr = &proxy;
     OIIO::ImageSpec config = config_for(unassociated_alpha);
@@ -122,12 +131,7 @@ int decode_memory(const void* bytes, size_t size, const char* name, int unassoci
     in.reset();  // before the proxy goes away
     if (!ok) set_error(err, err_size, reason);
     return ok ? 1 : 0;
-  } catch (const std::exception& e) {
-    set_error(err, err_size, e.what());
-  } catch (...) {
-    set_error(err, err_size, "unexpected error in the OpenImageIO plugin");
-  }
-  return 0;
+  });
 }
 
 void free_pixels(LucentOiioPixels* pixels) {
@@ -183,7 +187,7 @@ bool write_through(OIIO::ImageOutput& out, const std::string& name, const Lucent
 
 int encode_memory(const char* name, const LucentOiioEncode* image, unsigned char** out_bytes,
                   size_t* out_size, char* err, size_t err_size) {
-  try {
+  return guarded(err, err_size, [&]() -> int {
     auto out = OIIO::ImageOutput::create(name);
     if (!out) {
       set_error(err, err_size, OIIO::geterror());
@@ -211,16 +215,11 @@ int encode_memory(const char* name, const LucentOiioEncode* image, unsigned char
     *out_bytes = bytes;
     *out_size = encoded.size();
     return 1;
-  } catch (const std::exception& e) {
-    set_error(err, err_size, e.what());
-  } catch (...) {
-    set_error(err, err_size, "unexpected error in the OpenImageIO plugin");
-  }
-  return 0;
+  });
 }
 
 int encode_file(const char* path, const LucentOiioEncode* image, char* err, size_t err_size) {
-  try {
+  return guarded(err, err_size, [&]() -> int {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) {
       set_error(err, err_size, OIIO::geterror());
@@ -232,12 +231,7 @@ int encode_file(const char* path, const LucentOiioEncode* image, char* err, size
       return 0;
     }
     return 1;
-  } catch (const std::exception& e) {
-    set_error(err, err_size, e.what());
-  } catch (...) {
-    set_error(err, err_size, "unexpected error in the OpenImageIO plugin");
-  }
-  return 0;
+  });
 }
 
 void free_bytes(unsigned char* bytes) {
