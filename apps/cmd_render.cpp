@@ -340,6 +340,7 @@ int cmd_render(const Args& args) {
     o.builtin = "demo";
   }
   try {
+    check_image_writable(o.output);  // before the render, not after it
     SceneDesc desc;
     if (!o.builtin.empty()) {
       const BuiltinScene* s = find_builtin_scene(o.builtin);

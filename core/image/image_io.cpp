@@ -192,13 +192,24 @@ bool is_writable_image_path(const std::string& path) {
   return find_format(path) != nullptr;
 }
 
-void write_image(const std::string& path, const Image& linear, const ImageWriteOptions& opts) {
+// The format of `path`, or the "unknown image format" error.
+static const FormatInfo& format_for_writing(const std::string& path) {
   const FormatInfo* format = find_format(path);
   if (!format) {
     std::string ext = fs::path(path).extension().string();
     throw Error("cannot write " + path + ": unknown image format '" + ext +
                 "' (use .png, .exr, .tif, .tiff, .jpg, .jpeg, .bmp, .tga, .ppm, .pnm or .hdr)");
   }
+  return *format;
+}
+
+void check_image_writable(const std::string& path) {
+  format_for_writing(path);
+  if (lower_extension(path) != ".png") plugin_for_writing(path);
+}
+
+void write_image(const std::string& path, const Image& linear, const ImageWriteOptions& opts) {
+  const FormatInfo* format = &format_for_writing(path);
   if (linear.empty() || linear.pixels.size() != linear.pixel_count() * size_t(linear.channels))
     throw Error("cannot write " + path + ": image is empty or malformed (" + linear.size_str() +
                 ")");

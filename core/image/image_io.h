@@ -54,4 +54,9 @@ Image read_image(const std::string& path);
 // True when write_image knows the extension of `path`.
 bool is_writable_image_path(const std::string& path);
 
+// Throws the error write_image would throw for the format of `path` (an
+// unknown extension, or the OpenImageIO plugin missing for a format other
+// than PNG), so that a caller can fail before it spends a render.
+void check_image_writable(const std::string& path);
+
 }  // namespace lucent

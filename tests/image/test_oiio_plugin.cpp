@@ -160,6 +160,7 @@ TEST_F(PluginCli, MissingPluginNamesTheFileThePluginAndTheFormat) {
   EXPECT_NE(m.find("liblucent_oiio.so was not found"), std::string::npos) << m;
   EXPECT_NE(m.find(empty), std::string::npos) << m;
   EXPECT_NE(m.find(".exr files"), std::string::npos) << m;
+  EXPECT_EQ(m.find("rendered"), std::string::npos) << "it failed only after rendering:\n" << m;
   EXPECT_FALSE(test::fs::exists(dir_.file("x.exr")));
 
   // PNG needs no plugin.
