@@ -44,6 +44,30 @@ def canonical_face_order(me):
     me.update()
 
 
+def principled(name, base=(0.8, 0.8, 0.8), metallic=0.0, roughness=0.5, transmission=0.0,
+               ior=1.45, emission=None, strength=1.0, image=None):
+    """A node material whose surface is one Principled BSDF (Blender's default
+    graph), with an optional Image Texture node linked into Base Color. The
+    defaults are Blender's (IOR matters only with transmission)."""
+    m = bpy.data.materials.new(name)
+    m.use_nodes = True
+    p = m.node_tree.nodes["Principled BSDF"]
+    p.inputs["Base Color"].default_value = (base[0], base[1], base[2], 1.0)
+    p.inputs["Metallic"].default_value = metallic
+    p.inputs["Roughness"].default_value = roughness
+    p.inputs["Transmission"].default_value = transmission
+    p.inputs["IOR"].default_value = ior
+    if emission is not None:
+        p.inputs["Emission"].default_value = (emission[0], emission[1], emission[2], 1.0)
+        p.inputs["Emission Strength"].default_value = strength
+    if image is not None:
+        tex = m.node_tree.nodes.new("ShaderNodeTexImage")
+        tex.image = image
+        tex.interpolation = 'Linear'
+        m.node_tree.links.new(tex.outputs["Color"], p.inputs["Base Color"])
+    return m
+
+
 def plain_cycles(sc, samples, seed=0):
     """Cycles on the CPU as a plain unbiased path tracer: no denoising, a box
     pixel filter, no clamping, no glossy filter, caustics on, fixed seed and

@@ -21,7 +21,7 @@ import bpy
 import mathutils
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from bpy_scene_util import camera, canonical_face_order  # noqa: E402
+from bpy_scene_util import camera, canonical_face_order, principled  # noqa: E402
 
 # Blender takes its Python prefix from the first python3 on PATH; under pyenv
 # that one lacks the Debian numpy the glTF add-on needs, so fall back to it.
@@ -69,22 +69,6 @@ def quad(name, corners):
     ob = bpy.data.objects.new(name, me)
     bpy.context.scene.collection.objects.link(ob)
     return ob
-
-
-def principled(name, base=(0.8, 0.8, 0.8), metallic=0.0, roughness=0.5, transmission=0.0,
-               ior=1.5, emission=None, strength=1.0):
-    m = bpy.data.materials.new(name)
-    m.use_nodes = True
-    p = m.node_tree.nodes["Principled BSDF"]
-    p.inputs["Base Color"].default_value = (base[0], base[1], base[2], 1.0)
-    p.inputs["Metallic"].default_value = metallic
-    p.inputs["Roughness"].default_value = roughness
-    p.inputs["Transmission"].default_value = transmission
-    p.inputs["IOR"].default_value = ior
-    if emission is not None:
-        p.inputs["Emission"].default_value = (emission[0], emission[1], emission[2], 1.0)
-        p.inputs["Emission Strength"].default_value = strength
-    return m
 
 
 def gltf_thickness(m, thickness):

@@ -17,7 +17,7 @@ import bpy
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "reference"))
-from bpy_scene_util import camera, canonical_face_order  # noqa: E402
+from bpy_scene_util import camera, canonical_face_order, principled  # noqa: E402
 import harness  # noqa: E402
 
 WIDTH, HEIGHT = 160, 120
@@ -25,28 +25,6 @@ TEXTURE = os.path.join(HERE, "data", "checker.png")
 
 
 # ------------------------------------------------------------------ building blocks
-
-def principled(name, base=(0.8, 0.8, 0.8), metallic=0.0, roughness=0.5, ior=1.45,
-               transmission=0.0, emission=None, strength=0.0, image=None):
-    """A node material whose surface is one Principled BSDF (Blender's default
-    graph), with an optional Image Texture node linked into Base Color."""
-    m = bpy.data.materials.new(name)
-    m.use_nodes = True
-    p = m.node_tree.nodes["Principled BSDF"]
-    p.inputs["Base Color"].default_value = (base[0], base[1], base[2], 1.0)
-    p.inputs["Metallic"].default_value = metallic
-    p.inputs["Roughness"].default_value = roughness
-    p.inputs["IOR"].default_value = ior
-    p.inputs["Transmission"].default_value = transmission
-    if emission is not None:
-        p.inputs["Emission"].default_value = (emission[0], emission[1], emission[2], 1.0)
-        p.inputs["Emission Strength"].default_value = strength
-    if image is not None:
-        tex = m.node_tree.nodes.new("ShaderNodeTexImage")
-        tex.image = image
-        tex.interpolation = 'Linear'
-        m.node_tree.links.new(tex.outputs["Color"], p.inputs["Base Color"])
-    return m
 
 
 def add(op, name, material=None, loc=(0, 0, 0), rot=(0, 0, 0), scale=(1, 1, 1),
