@@ -369,7 +369,7 @@ int cmd_render(const Args& args) {
     std::unique_ptr<Scene> built = Scene::build(desc);
     double build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
     if (o.auto_settings) o.decisions = choose_auto_settings(desc, *built, o.settings, o.given);
-    else if (o.explain) o.decisions = describe_settings(desc, *built, o.settings);
+    else if (o.explain) o.decisions = describe_settings(desc, o.settings);
     if (o.explain) {
       IntegratorChoice choice = choose_integrator(desc, o.settings.integrator);
       if (o.auto_settings) std::printf("auto: Lucent chose the settings not given, as follows\n");

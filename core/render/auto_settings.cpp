@@ -22,12 +22,6 @@ std::string num(double v, int precision = 3) {
   return o.str();
 }
 
-// What the POV-Ray textures of the scene can spawn: mirror rays and
-// transparency anywhere in any layer or texture map.
-struct SecondaryNeeds {
-  int reflective = 0;  // materials with reflection in some layer
-};
-
 bool layers_reflect(const std::vector<TextureDesc>& layers) {
   for (const TextureDesc& t : layers) {
     if (t.finish.reflects()) return true;
@@ -37,14 +31,13 @@ bool layers_reflect(const std::vector<TextureDesc>& layers) {
   return false;
 }
 
-SecondaryNeeds secondary_needs(const SceneDesc& d) {
-  SecondaryNeeds n;
+// The materials that spawn mirror rays, in any layer or texture map (for a
+// physically based one: metallic or transmissive).
+int reflective_materials(const SceneDesc& d) {
+  int n = 0;
   auto visit = [&](const MaterialDesc& m) {
-    if (m.pbr) {
-      if (m.pbr->metallic > 0.0 || m.pbr->transmission > 0.0) ++n.reflective;
-      return;
-    }
-    if (layers_reflect(texture_layers(m))) ++n.reflective;
+    if (m.pbr) n += m.pbr->metallic > 0.0 || m.pbr->transmission > 0.0;
+    else n += layers_reflect(texture_layers(m));
   };
   for (const MaterialDesc& m : d.materials) visit(m);
   visit(d.default_material);
@@ -125,15 +118,15 @@ AutoDecision whitted_antialiasing(const SceneDesc& desc, const Scene& scene, Ren
 AutoDecision whitted_depth(const SceneDesc& desc, const Scene& scene, RenderSettings& s, bool given) {
   const int level = s.max_depth > 0 ? s.max_depth : desc.globals.max_trace_level;
   if (given) return {"recursion depth", std::to_string(level), "asked for (--max-depth)"};
-  SecondaryNeeds needs = secondary_needs(desc);
-  if (needs.reflective == 0 && scene.all_opaque() && !desc.globals.radiosity.enabled) {
+  const int reflective = reflective_materials(desc);
+  if (reflective == 0 && scene.all_opaque() && !desc.globals.radiosity.enabled) {
     s.max_depth = 1;
     return {"recursion depth", "1",
             "no material reflects or lets light through: every ray ends at its first hit, so "
             "max_trace_level " + std::to_string(desc.globals.max_trace_level) + " is never reached"};
   }
   return {"recursion depth", std::to_string(level) + " (the scene's max_trace_level)",
-          std::to_string(needs.reflective) + " reflective material(s)" +
+          std::to_string(reflective) + " reflective material(s)" +
               (scene.all_opaque() ? "" : ", transparency") + "; adc_bailout " +
               num(desc.globals.adc_bailout) + " already ends each ray whose weight cannot change a pixel"};
 }
@@ -190,7 +183,7 @@ AutoDecision path_depths(const SceneDesc& desc, const RenderSettings& s, bool gi
               (transmits ? "" : "; no material transmits, so the transmission and transparent limits are never reached")};
 }
 
-void describe_fixed(const SceneDesc& desc, const Scene& scene, std::vector<AutoDecision>& out) {
+void describe_fixed(const SceneDesc& desc, std::vector<AutoDecision>& out) {
   size_t tris = triangle_count(desc);
   out.push_back({"acceleration",
                  "Embree, robust mode; build quality high for the " +
@@ -203,7 +196,6 @@ void describe_fixed(const SceneDesc& desc, const Scene& scene, std::vector<AutoD
                  "nothing is tessellated for rendering (tessellation is only for glTF export)"});
   out.push_back({"passes", "colour only",
                  "depth, normal and albedo passes are computed only when a host asks for them"});
-  (void)scene;
 }
 
 }  // namespace
@@ -224,12 +216,11 @@ std::vector<AutoDecision> choose_auto_settings(const SceneDesc& desc, const Scen
     else out.push_back(path_samples(desc, scene, s, tuning));
     out.push_back(path_depths(desc, s, given.path_depths));
   }
-  describe_fixed(desc, scene, out);
+  describe_fixed(desc, out);
   return out;
 }
 
-std::vector<AutoDecision> describe_settings(const SceneDesc& desc, const Scene& scene,
-                                            const RenderSettings& s) {
+std::vector<AutoDecision> describe_settings(const SceneDesc& desc, const RenderSettings& s) {
   std::vector<AutoDecision> out;
   IntegratorChoice choice = choose_integrator(desc, s.integrator);
   out.push_back({"integrator", choice.kind == IntegratorKind::Path ? "path" : "whitted", choice.summary});
@@ -247,7 +238,7 @@ std::vector<AutoDecision> describe_settings(const SceneDesc& desc, const Scene& 
     out.push_back({"samples per pixel", std::to_string(s.spp), "as given (--auto lets Lucent choose)"});
     out.push_back(path_depths(desc, s, true));
   }
-  describe_fixed(desc, scene, out);
+  describe_fixed(desc, out);
   return out;
 }
 

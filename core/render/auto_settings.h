@@ -57,7 +57,6 @@ std::vector<AutoDecision> choose_auto_settings(const SceneDesc& desc, const Scen
 
 // The same decisions described without changing anything: what a render
 // with `settings` as given will do (for --explain without --auto).
-std::vector<AutoDecision> describe_settings(const SceneDesc& desc, const Scene& scene,
-                                            const RenderSettings& settings);
+std::vector<AutoDecision> describe_settings(const SceneDesc& desc, const RenderSettings& settings);
 
 }  // namespace lucent
