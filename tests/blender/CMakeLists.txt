@@ -54,6 +54,16 @@ lucent_blender_test(memory test_memory.py)
 lucent_blender_test(library_missing test_library_errors.py ARGS missing)
 lucent_blender_test(library_broken test_library_errors.py ARGS broken)
 lucent_blender_test(bad_material test_bad_material.py)
+# Hostile scenes (bad textures, degenerate meshes, NaN, an empty scene, broken
+# node links, degenerate cameras) all in ONE Blender: it must exit 0 and every
+# case must print its result line (the script runs Blender through run.py
+# itself and checks both).
+add_test(NAME blender.addon_hostile
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_addon_hostile.py
+                 --blender ${BLENDER_EXECUTABLE} --zip ${lucent_blender_zip}
+                 --out ${lucent_blender_out}/addon_hostile --timeout 240)
+set_tests_properties(blender.addon_hostile PROPERTIES LABELS blender SKIP_RETURN_CODE 77
+                     TIMEOUT 300)
 lucent_blender_test(export_speed test_export_speed.py)
 lucent_blender_test(animation test_animation.py)
 
