@@ -9,8 +9,11 @@
   (values as stored otherwise: sRGB-encoded).
 - A channel (0..3) may be picked out (for Separate RGB/Color into Metallic
   or Roughness): the image's pixels are read and that one channel uploaded.
-A missing file or an unreadable image is a warning, and the slot gets no
-texture (-1): the render goes on.
+A missing file, an image with no file path, one Blender cannot load (no
+pixels), one over 65536 pixels a side, or one the library cannot decode
+(garbage, truncated, a header promising more than the file holds) is a
+warning naming the image, and the slot gets no texture (-1): the render
+goes on.
 """
 
 import ctypes
@@ -21,6 +24,7 @@ import bpy
 
 from . import capi
 
+MAX_SIDE = 65536  # lucent_scene_add_texture_pixels' limit on width and height
 _LINEAR_SPACES = ("non-color", "linear", "raw", "xyz", "linear aces", "acescg", "filmic log")
 
 
@@ -62,12 +66,19 @@ class TextureCache:
             tex = self._upload(image, channel, lin)
         except capi.LucentError as e:
             self.warnings.add("%sImage %s could not be used: %s" % (owner, image.name, e.message))
-        except (RuntimeError, ValueError, OSError) as e:
+        except (RuntimeError, ValueError, OSError, OverflowError) as e:
             self.warnings.add("%sImage %s could not be read: %s" % (owner, image.name, e))
+        except MemoryError:
+            self.warnings.add("%sImage %s could not be read: out of memory (rendered without it)"
+                              % (owner, image.name))
         self.ids[key] = tex
         return tex
 
     def _upload(self, image, channel, lin):
+        if image.packed_file is None and image.source == "FILE" and not (
+                image.filepath_raw or image.filepath):
+            self.warnings.add("Image %s has no file path (rendered without it)" % image.name)
+            return -1
         path = image_path(image)
         out = ctypes.c_int32(-1)
         if path is not None and channel is None:
@@ -84,7 +95,12 @@ class TextureCache:
         w, h = int(image.size[0]), int(image.size[1])
         channels = int(image.channels)
         if w <= 0 or h <= 0 or channels <= 0:
-            self.warnings.add("Image %s has no pixels (rendered without it)" % image.name)
+            self.warnings.add("Image %s has no pixels: Blender could not load it (rendered "
+                              "without it)" % image.name)
+            return -1
+        if w > MAX_SIDE or h > MAX_SIDE:
+            self.warnings.add("Image %s is %d x %d, larger than the %d x %d Lucent takes "
+                              "(rendered without it)" % (image.name, w, h, MAX_SIDE, MAX_SIDE))
             return -1
         px = array("f", bytes(4 * w * h * channels))
         image.pixels.foreach_get(px)

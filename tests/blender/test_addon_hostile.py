@@ -47,6 +47,7 @@ CASES = [
     ("tex_garbage_channel", "OK", ["TexGarbageRough", ("no pixels", "could not be read")], True),
     ("tex_packed_garbage", "OK", ["TexPacked", ("no pixels", "could not be read")], True),
     ("tex_packed_empty", "OK", ["TexPackedEmpty", ("no pixels", "could not be read")], True),
+    ("tex_no_filepath", "OK", ["TexNoPath", "no file path"], True),
     ("world_env_garbage", "OK", ["World", "EnvGarbage"], True),
     ("mesh_zero_area", "OK", [], True),
     ("mesh_one_point", "OK", [], True),
