@@ -44,18 +44,56 @@ def _value(node, name, default):
         return float(v)
 
 
+_MAX_REROUTES = 64
+
+
+def _usable(link):
+    """A link Blender would evaluate: valid (not part of a cycle, not between
+    mismatched sockets) and not muted."""
+    return link.is_valid and not getattr(link, "is_muted", False)
+
+
 def _linked_node(sock):
-    """(node, from_socket_name) feeding `sock`, or (None, None); reroutes followed."""
+    """(node, from_socket_name) feeding `sock`, or (None, None); reroutes
+    followed. An invalid or muted link, or a chain of more than 64 reroutes
+    (a cycle), counts as no link (see broken_link)."""
     if sock is None or not sock.is_linked:
         return None, None
     link = sock.links[0]
+    if not _usable(link):
+        return None, None
     node, out = link.from_node, link.from_socket
+    hops = 0
     while node is not None and node.type == "REROUTE":
-        if not node.inputs[0].is_linked:
+        hops += 1
+        if hops > _MAX_REROUTES or not node.inputs[0].is_linked:
             return None, None
         link = node.inputs[0].links[0]
+        if not _usable(link):
+            return None, None
         node, out = link.from_node, link.from_socket
     return node, (out.name if out is not None else None)
+
+
+def broken_link(sock):
+    """True when `sock` is linked but _linked_node ignores the link because it
+    is invalid (a cycle, mismatched sockets) or runs through too many reroutes
+    (muted links and dangling reroutes are the user's choice, not broken)."""
+    if sock is None or not sock.is_linked:
+        return False
+    link = sock.links[0]
+    for _ in range(_MAX_REROUTES + 1):
+        if not link.is_valid:
+            return True
+        if getattr(link, "is_muted", False):
+            return False
+        node = link.from_node
+        if node is None or node.type != "REROUTE":
+            return False
+        if not node.inputs[0].is_linked:
+            return False
+        link = node.inputs[0].links[0]
+    return True
 
 
 def output_shader(tree):
@@ -178,9 +216,12 @@ class MaterialConverter:
             m.metallic = 1.0
             m.roughness = _value(node, "Roughness", 0.5)
             self._base_texture(m, node, "Color", material.name)
+        elif node is not None:
+            approx = "shader %s is not supported, rendered as its viewport colour" % node.bl_idname
+            self._diffuse(m, tuple(material.diffuse_color))
         else:
-            approx = "shader %s is not supported, rendered as its viewport colour" % (
-                node.bl_idname if node is not None else "(none)")
+            approx = ("no shader reaches its Material Output (nothing connected, or an invalid "
+                      "link: a cycle or mismatched sockets), rendered as its viewport colour")
             self._diffuse(m, tuple(material.diffuse_color))
         if approx:
             self.warnings.add(approx)
@@ -196,16 +237,24 @@ class MaterialConverter:
 
     def _texture_of(self, node, name, owner, want_channel=False, linear=None):
         """The texture index feeding input `name` (-1 if none or unsupported)."""
-        src, out_name = _linked_node(_input(node, name))
+        sock = _input(node, name)
+        src, out_name = _linked_node(sock)
         if src is None:
+            self._note_broken(sock, name)
             return -1, None
         channel = None
         if src.type in _SEPARATE:
             channel = _CHANNELS.get(out_name)
-            src, out_name = _linked_node(src.inputs[0])
+            sep = src
+            src, out_name = _linked_node(sep.inputs[0])
             if src is None:
+                self._note_broken(sep.inputs[0], "%s's %s" % (name, sep.name))
                 return -1, None
-        if src.type != _IMAGE or src.image is None:
+        if src.type == _IMAGE and src.image is None:
+            self.warnings.add("%s is driven by an Image Texture node with no image (its "
+                              "constant is used)" % name)
+            return -1, None
+        if src.type != _IMAGE:
             self.warnings.add("%s is driven by a %s node, which is not supported "
                               "(its constant is used)" % (name, src.bl_idname))
             return -1, None
@@ -215,6 +264,11 @@ class MaterialConverter:
             channel = 0 if out_name != "Alpha" else 3
         owner_txt = "Material %s: " % owner
         return self.textures.texture(src.image, channel=channel, linear=linear, owner=owner_txt), src
+
+    def _note_broken(self, sock, name):
+        if broken_link(sock):
+            self.warnings.add("%s is linked through an invalid link (a cycle or mismatched "
+                              "sockets), which is ignored" % name)
 
     def _base_texture(self, m, node, name, owner):
         tex, _ = self._texture_of(node, name, owner)
@@ -249,7 +303,9 @@ class MaterialConverter:
             m.emission[:] = [1.0, 1.0, 1.0]
         # Alpha: the base colour image's own alpha shares its texture.
         src, out_name = _linked_node(_input(node, "Alpha"))
-        if src is not None:
+        if src is None:
+            self._note_broken(_input(node, "Alpha"), "Alpha")
+        else:
             if src.type == _IMAGE and src is base_img and out_name == "Alpha":
                 m.alpha_texture = base_tex
             else:
@@ -259,7 +315,9 @@ class MaterialConverter:
             m.alpha_mode = capi.ALPHA_BLEND
         # Normal map: Principled Normal <- Normal Map (tangent) <- Image Texture.
         nmap, _ = _linked_node(_input(node, "Normal"))
-        if nmap is not None:
+        if nmap is None:
+            self._note_broken(_input(node, "Normal"), "Normal")
+        else:
             if nmap.type == "NORMAL_MAP" and nmap.space == "TANGENT":
                 tex, _ = self._texture_of(nmap, "Color", owner, linear=True)
                 m.normal_texture = tex

@@ -58,6 +58,8 @@ CASES = [
     ("mesh_nonmanifold", "OK", [], True),
     ("scene_empty", "ERROR", ["no camera"], False),  # Blender's own refusal
     ("scene_no_lights_no_world", "OK", [], False),
+    ("mat_reroute_cycle", "OK", ["LoopMat", "Base Color"], True),
+    ("mat_broken_links", "OK", ["BrokenMat", "invalid link", "no image", "ColourOut"], True),
     ("render_1x1", "OK", [], False),
     ("sane_after_all", "OK", [], True),
 ]
