@@ -18,9 +18,16 @@ Fallbacks, each with ONE warning per material when approximated:
 - anything else, or no output: material.diffuse_color (warning).
 - use_nodes off: Cycles' diffuse of material.diffuse_color, exact.
 No material on a slot: Cycles' default surface, diffuse grey 0.8.
+
+Bad input never stops a render: an invalid link (a cycle, mismatched
+sockets) or a reroute chain that never ends counts as no link (warning); a
+NaN, infinite or out-of-range value (IOR <= 0, a negative colour, Specular
+or strength) is replaced (sanitise(), one note per input); a material the
+library still refuses becomes the default grey with a warning naming it.
 """
 
 import ctypes
+import math
 
 from . import capi
 
@@ -110,6 +117,54 @@ def output_shader(tree):
     return _linked_node(chosen.inputs.get("Surface"))[0]
 
 
+# (field, component or None, Blender's name, scale from Blender's value,
+# replacement for a non-finite value, smallest allowed value or None, whether
+# the smallest itself is refused (IOR must be > 0)).
+_CHECKED = (
+    ("base_color", 0, "Base Color red", 1.0, 0.8, 0.0, False),
+    ("base_color", 1, "Base Color green", 1.0, 0.8, 0.0, False),
+    ("base_color", 2, "Base Color blue", 1.0, 0.8, 0.0, False),
+    ("base_color", 3, "Alpha", 1.0, 1.0, None, False),
+    ("metallic", None, "Metallic", 1.0, 0.0, None, False),
+    ("roughness", None, "Roughness", 1.0, 0.5, None, False),
+    ("ior", None, "IOR", 1.0, 1.45, 0.0, True),
+    ("transmission", None, "Transmission", 1.0, 0.0, None, False),
+    ("specular", None, "Specular", 2.0, 1.0, 0.0, False),
+    ("emission", 0, "Emission red", 1.0, 0.0, 0.0, False),
+    ("emission", 1, "Emission green", 1.0, 0.0, 0.0, False),
+    ("emission", 2, "Emission blue", 1.0, 0.0, 0.0, False),
+    ("emission_strength", None, "Emission Strength", 1.0, 0.0, 0.0, False),
+    ("normal_strength", None, "Normal Map Strength", 1.0, 1.0, None, False),
+    ("alpha_cutoff", None, "alpha cutoff", 1.0, 0.5, None, False),
+)
+
+
+def _fmt(v):
+    return "%g" % v
+
+
+def sanitise(m, notes):
+    """Replaces what the ABI would refuse (NaN, infinities, a negative colour or
+    strength, IOR <= 0) by a usable value, one note each naming the input."""
+    for field, k, name, scale, default, lowest, strict in _CHECKED:
+        v = getattr(m, field) if k is None else getattr(m, field)[k]
+        new = None
+        if not math.isfinite(v):
+            new = default
+            notes.add("%s is %s (%s used)" % (name, "NaN" if v != v else _fmt(v / scale),
+                                              _fmt(default / scale)))
+        elif lowest is not None and (v < lowest or (strict and v <= lowest)):
+            new = default if strict else lowest
+            notes.add("%s %s is %s (%s used)" % (name, _fmt(v / scale),
+                                                 "not above 0" if strict else "negative",
+                                                 _fmt(new / scale)))
+        if new is not None:
+            if k is None:
+                setattr(m, field, new)
+            else:
+                getattr(m, field)[k] = new
+
+
 class _Notes:
     """Collects one material's notes (joined into one warning)."""
 
@@ -148,14 +203,24 @@ class MaterialConverter:
         if material is None:
             return self.default_id()
         if material.name not in self.ids:
-            self.ids[material.name] = self._add(self.convert(material))
+            try:
+                self.ids[material.name] = self._add(self.convert(material))
+            except capi.LucentError as e:
+                # Whatever the library still refuses: this material only falls back.
+                self.warnings.add("Material %s could not be used (%s): rendered as grey diffuse"
+                                  % (material.name, e.message))
+                self.ids[material.name] = self.default_id()
         return self.ids[material.name]
 
     def update(self, material):
         """Re-converts an edited material in place (viewport)."""
         if material.name in self.ids:
-            self.lib.check(self.lib.lucent_scene_update_material(
-                self.scene, self.ids[material.name], ctypes.byref(self.convert(material))))
+            try:
+                self.lib.check(self.lib.lucent_scene_update_material(
+                    self.scene, self.ids[material.name], ctypes.byref(self.convert(material))))
+            except capi.LucentError as e:
+                self.warnings.add("Material %s could not be updated (%s): its last version is "
+                                  "kept" % (material.name, e.message))
 
     def _add(self, m):
         out = ctypes.c_int32(-1)
@@ -170,6 +235,7 @@ class MaterialConverter:
         self.warnings = _Notes()
         try:
             m = self._convert(material)
+            sanitise(m, self.warnings)
         finally:
             notes, self.warnings = self.warnings, outer
         if notes.items:

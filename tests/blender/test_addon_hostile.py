@@ -60,6 +60,7 @@ CASES = [
     ("scene_no_lights_no_world", "OK", [], False),
     ("mat_reroute_cycle", "OK", ["LoopMat", "Base Color"], True),
     ("mat_broken_links", "OK", ["BrokenMat", "invalid link", "no image", "ColourOut"], True),
+    ("mat_bad_values", "OK", ["BadValues", ("ior", "roughness")], True),
     ("render_1x1", "OK", [], False),
     ("sane_after_all", "OK", [], True),
 ]
