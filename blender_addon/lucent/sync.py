@@ -177,8 +177,11 @@ class SceneSync:
         n = arrays.triangle_count
         if len(ids) == 1 or arrays.materials is None:
             return array("i", [ids[0]]) * n
+        # Blender lets a face's material_index be anything (negative, past the
+        # last slot); Cycles clamps it into the slots, and so does this.
         last = len(ids) - 1
-        return array("i", [ids[i if i <= last else last] for i in arrays.materials])
+        return array("i", [ids[0 if i < 0 else (i if i <= last else last)]
+                           for i in arrays.materials])
 
     def _instance(self, key, mkey, entry, matrix):
         m = axes.matrix(matrix)

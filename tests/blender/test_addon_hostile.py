@@ -56,6 +56,7 @@ CASES = [
     ("mesh_ngon_repeated", "OK", [], True),
     ("mesh_no_faces", "OK", [], True),
     ("mesh_nonmanifold", "OK", [], True),
+    ("mesh_material_index", "OK", [], True),
     ("scene_empty", "ERROR", ["no camera"], False),  # Blender's own refusal
     ("scene_no_lights_no_world", "OK", [], False),
     ("mat_reroute_cycle", "OK", ["LoopMat", "Base Color"], True),
