@@ -15,12 +15,13 @@ The arrays come from meshes.extract (foreach_get into array.array).
 """
 
 import ctypes
+import math
 import time
 from array import array
 
 import bpy
 
-from . import axes, lights, meshes
+from . import axes, capi, lights, meshes
 from .materials import MaterialConverter
 from .textures import TextureCache
 from .world import sync_world
@@ -54,6 +55,17 @@ def _uses_images(materials):
                 if node.type == "TEX_IMAGE" and node.image is not None:
                     return True
     return False
+
+
+def _invertible(m):
+    """Whether a column-major 4x4 (an affine transform) has an inverse, as the
+    library decides it (determinant finite and not within 1e-300 of 0)."""
+    if not all(math.isfinite(x) for x in m):
+        return False
+    a, b, c = m[0:3], m[4:7], m[8:11]
+    det = (a[0] * (b[1] * c[2] - b[2] * c[1]) - b[0] * (a[1] * c[2] - a[2] * c[1])
+           + c[0] * (a[1] * b[2] - a[2] * b[1]))
+    return math.isfinite(det) and abs(det) >= 1e-300
 
 
 class _Mesh:
@@ -116,7 +128,7 @@ class SceneSync:
             entry.seen = True
             key = _instance_key(inst)
             seen_instances.add(key)
-            self._instance(key, mkey, entry, inst.matrix_world)
+            self._instance(key, mkey, entry, inst.matrix_world, obj.name)
         self._remove_unseen(seen_instances, seen_lights)
         sync_world(self.lib, self.scene, depsgraph.scene.world, self.textures, self.warnings)
         self.last_seconds = time.perf_counter() - t0
@@ -147,30 +159,43 @@ class SceneSync:
         try:
             arrays = meshes.extract(mesh, want_uvs=_uses_images(mats))
             if arrays is None:
-                if entry is not None:
-                    self.lib.check(self.lib.lucent_scene_remove_mesh(self.scene, entry.abi))
-                    del self.meshes[mkey]
+                self._drop_mesh(mkey, entry)
                 return None
             ids = [self.materials.material_id(m) for m in mats] or [self.materials.default_id()]
             mat_ids = self._material_array(arrays, ids)
-            data = arrays.mesh_data(mat_ids)
-            if entry is None:
-                out = ctypes.c_int32(-1)
-                self.lib.check(self.lib.lucent_scene_add_mesh(self.scene, ctypes.byref(data),
-                                                              ctypes.byref(out)))
-                entry = _Mesh(out.value, ids)
-                self.meshes[mkey] = entry
-                self.counters["mesh_exports"] += 1
-            else:
-                self.lib.check(self.lib.lucent_scene_update_mesh(self.scene, entry.abi,
-                                                                 ctypes.byref(data)))
-                entry.material_ids = ids
-                self.counters["mesh_updates"] += 1
-            self.triangles += arrays.triangle_count
-            return entry
+            try:
+                return self._upload_mesh(mkey, entry, arrays, ids, mat_ids)
+            except capi.LucentError as e:
+                # A mesh the library refuses (NaN or infinite coordinates, ...)
+                # is left out; the rest of the scene renders.
+                self.warnings.add("Object %s: not rendered: %s" % (obj.name, e.message))
+                self._drop_mesh(mkey, entry)
+                return None
         finally:
             if temp:
                 obj.to_mesh_clear()
+
+    def _drop_mesh(self, mkey, entry):
+        if entry is not None:
+            self.lib.check(self.lib.lucent_scene_remove_mesh(self.scene, entry.abi))
+            del self.meshes[mkey]
+
+    def _upload_mesh(self, mkey, entry, arrays, ids, mat_ids):
+        data = arrays.mesh_data(mat_ids)
+        if entry is None:
+            out = ctypes.c_int32(-1)
+            self.lib.check(self.lib.lucent_scene_add_mesh(self.scene, ctypes.byref(data),
+                                                          ctypes.byref(out)))
+            entry = _Mesh(out.value, ids)
+            self.meshes[mkey] = entry
+            self.counters["mesh_exports"] += 1
+        else:
+            self.lib.check(self.lib.lucent_scene_update_mesh(self.scene, entry.abi,
+                                                             ctypes.byref(data)))
+            entry.material_ids = ids
+            self.counters["mesh_updates"] += 1
+        self.triangles += arrays.triangle_count
+        return entry
 
     @staticmethod
     def _material_array(arrays, ids):
@@ -183,10 +208,19 @@ class SceneSync:
         return array("i", [ids[0 if i < 0 else (i if i <= last else last)]
                            for i in arrays.materials])
 
-    def _instance(self, key, mkey, entry, matrix):
+    def _instance(self, key, mkey, entry, matrix, name):
         m = axes.matrix(matrix)
         mt = tuple(m)
         old = self.instances.get(key)
+        if not _invertible(m):
+            # Cycles draws nothing of an object scaled to zero; the library
+            # cannot place it at all (it inverts every instance's matrix).
+            self.warnings.add("Object %s: not rendered, its scale is zero along an axis (or its "
+                              "matrix is not invertible)" % name)
+            if old is not None:
+                self.lib.check(self.lib.lucent_scene_remove_instance(self.scene, old[0]))
+                del self.instances[key]
+            return
         if old is not None and old[1] == mkey:
             if old[2] != mt:
                 self.lib.check(self.lib.lucent_scene_set_instance_matrix(
@@ -196,10 +230,15 @@ class SceneSync:
             return
         if old is not None:
             self.lib.check(self.lib.lucent_scene_remove_instance(self.scene, old[0]))
+            del self.instances[key]
         out = ctypes.c_int32(-1)
-        self.lib.check(self.lib.lucent_scene_add_instance(self.scene, entry.abi,
-                                                          (ctypes.c_float * 16)(*m),
-                                                          ctypes.byref(out)))
+        try:
+            self.lib.check(self.lib.lucent_scene_add_instance(self.scene, entry.abi,
+                                                              (ctypes.c_float * 16)(*m),
+                                                              ctypes.byref(out)))
+        except capi.LucentError as e:
+            self.warnings.add("Object %s: not rendered: %s" % (name, e.message))
+            return
         self.instances[key] = [out.value, mkey, mt]
         self.counters["instance_adds"] += 1
 
