@@ -95,7 +95,22 @@ def convert(light_obj, matrix, warnings):
     else:
         warnings.add("Light %s: type %s is not supported" % (light_obj.name, kind))
         return None
-    if not math.isfinite(sum(out.intensity)):
-        warnings.add("Light %s: non-finite power skipped" % light_obj.name)
+    bad = list(dict.fromkeys(name for name, value in _fields(out) if not math.isfinite(value)))
+    if bad:
+        warnings.add("Light %s: not rendered, its %s %s not finite (NaN or infinite)"
+                     % (light_obj.name, ", ".join(bad), "is" if len(bad) == 1 else "are"))
         return None
     return out
+
+
+_CHECKED = (("intensity", "power"), ("position", "location"), ("direction", "rotation"),
+            ("radius", "radius"), ("angle", "angle"), ("outer_cone", "spot size"),
+            ("inner_cone", "spot blend"), ("axis_u", "rotation"), ("size", "size"))
+
+
+def _fields(out):
+    """(Blender's name, value) of every float a LucentLight carries."""
+    for field, name in _CHECKED:
+        v = getattr(out, field)
+        for x in (v if hasattr(v, "__len__") else (v,)):
+            yield name, float(x)

@@ -114,7 +114,10 @@ class SceneSync:
             if obj.type == "LIGHT":
                 key = _instance_key(inst)
                 seen_lights.add(key)
-                self._light(key, obj, inst.matrix_world)
+                try:
+                    self._light(key, obj, inst.matrix_world)
+                except capi.LucentError as e:
+                    self.warnings.add("Light %s: not rendered: %s" % (obj.name, e.message))
                 continue
             if obj.type not in _GEOMETRY:
                 continue

@@ -65,6 +65,7 @@ CASES = [
     ("mat_reroute_cycle", "OK", ["LoopMat", "Base Color"], True),
     ("mat_broken_links", "OK", ["BrokenMat", "invalid link", "no image", "ColourOut"], True),
     ("mat_bad_values", "OK", ["BadValues", ("ior", "roughness")], True),
+    ("light_bad_values", "OK", ["BadSpot", "BadArea"], True),
     ("render_1x1", "OK", [], False),
     ("sane_after_all", "OK", [], True),
 ]
