@@ -24,6 +24,11 @@ perspective when P[3][3] == 0 with yfov = 2 atan(1 / P[1][1]), and shift from
 the off-centre terms P[0][2], P[1][2] (NDC offsets: shift = offset / 2 in
 units of that dimension, rescaled to the larger one); orthographic: the view
 extents 2 / P[0][0] by 2 / P[1][1], ortho_scale the larger of them.
+Blender hands over an all-zero matrix for a camera it cannot project
+(clip_start == clip_end, ortho_scale 0, a huge shift): from_view raises
+LucentError for that or a non-finite one (the viewport prints it and draws
+nothing), never ZeroDivisionError. A scene camera the library refuses fails
+the final render with an error naming the camera (engine.py).
 """
 
 import math
@@ -108,6 +113,21 @@ def _inverse_rigid(v):
     return [rt[0] + [ti[0]], rt[1] + [ti[1]], rt[2] + [ti[2]], [0.0, 0.0, 0.0, 1.0]]
 
 
+def _check_projection(p):
+    """Raises LucentError for a window matrix the view cannot be built from:
+    Blender gives all zeros for a camera it cannot project (clip_start ==
+    clip_end, ortho_scale 0, an enormous shift), and NaN can come through."""
+    values = [float(x) for row in p for x in row]
+    if not all(math.isfinite(v) for v in values):
+        bad = "is not finite"
+    elif float(p[0][0]) == 0.0 or float(p[1][1]) == 0.0:
+        bad = "is degenerate (check the camera's clipping, scale, lens and shift)"
+    else:
+        return
+    raise capi.LucentError(capi.ERROR_INVALID_ARGUMENT,
+                           "the viewport's projection matrix %s; nothing is drawn" % bad)
+
+
 def from_view(lib, view_matrix, projection, width, height, clip=(0.01, 1000.0)):
     """A LucentCamera for a viewport: view_matrix world->view, projection the window matrix."""
     cam = lib.camera()
@@ -115,6 +135,7 @@ def from_view(lib, view_matrix, projection, width, height, clip=(0.01, 1000.0)):
     w, h = max(1, int(width)), max(1, int(height))
     cam.aspect = w / float(h)
     p = projection
+    _check_projection(p)
     larger = float(max(w, h))
     cam.sensor_fit = capi.SENSOR_FIT_AUTO
     if abs(float(p[3][3])) < 1e-6:

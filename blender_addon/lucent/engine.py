@@ -233,7 +233,12 @@ class LucentRenderEngine(bpy.types.RenderEngine):
         syncer = SceneSync(lib, scene_handle, warnings)
         cam_obj = scene.camera.evaluated_get(depsgraph) if scene.camera is not None else None
         cam = camera.from_camera_object(lib, scene, cam_obj, warnings)
-        lib.check(lib.lucent_scene_set_camera(scene_handle, ctypes.byref(cam)))
+        try:
+            lib.check(lib.lucent_scene_set_camera(scene_handle, ctypes.byref(cam)))
+        except capi.LucentError as e:
+            # The camera decides every pixel: a clear error naming it, no image.
+            raise capi.LucentError(e.status, "Camera %s cannot be rendered: %s" % (
+                scene.camera.name if scene.camera is not None else "(default)", e.message))
         syncer.sync(depsgraph)
         info["export_seconds"] = time.perf_counter() - t_sync
         info["triangles"] = syncer.triangles
@@ -321,10 +326,18 @@ class LucentRenderEngine(bpy.types.RenderEngine):
         except (capi.LucentLoadError, capi.LucentError) as e:
             self._viewport_error = str(e)
             print("Lucent: viewport: %s" % e)
+        except Exception as e:  # noqa: BLE001 (never into Blender's draw loop)
+            traceback.print_exc()
+            self._viewport_error = "%s: %s" % (type(e).__name__, e)
+            print("Lucent: viewport: internal error: %s" % self._viewport_error)
 
     def view_draw(self, context, depsgraph):
         from . import viewport
-        viewport.draw(self, context, depsgraph)
+        try:
+            viewport.draw(self, context, depsgraph)
+        except Exception as e:  # noqa: BLE001 (never into Blender's draw loop)
+            traceback.print_exc()
+            print("Lucent: viewport: internal error: %s: %s" % (type(e).__name__, e))
 
 
 def _concat(parts):

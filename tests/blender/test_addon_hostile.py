@@ -62,6 +62,9 @@ CASES = [
     ("obj_scale_zero", "OK", ["Flat0", "scale"], True),
     ("scene_empty", "ERROR", ["no camera"], False),  # Blender's own refusal
     ("scene_no_lights_no_world", "OK", [], False),
+    ("cam_clip_equal", "ERROR", ["ClipCam", "clip"], False),
+    ("cam_ortho_zero", "ERROR", ["OrthoCam", "ortho"], False),
+    ("cam_extreme", "OK", [], False),
     ("mat_reroute_cycle", "OK", ["LoopMat", "Base Color"], True),
     ("mat_broken_links", "OK", ["BrokenMat", "invalid link", "no image", "ColourOut"], True),
     ("mat_bad_values", "OK", ["BadValues", ("ior", "roughness")], True),
