@@ -12,6 +12,8 @@ headless (no GPU needed):
 - latest(): (samples, width, height, array('f') RGBA) of the newest pass.
 - counters: full_syncs, camera_sets, restarts, plus SceneSync's
   mesh_exports / mesh_updates / instance_moves / material_updates.
+- warnings: what the syncs found wrong (report.Warnings); each new one is
+  printed to the console once ("Lucent: viewport: warning: ...").
 Restarting never waits for the old render: it is cancelled and its thread
 releases it when run returns (within ~100 ms), so the UI never blocks.
 
@@ -66,6 +68,7 @@ class ViewportSession:
         self._pixels = None
         self._pixels_samples = -1
         self._stopped = False
+        self._printed = 0  # warnings printed so far
 
     # --- scene -------------------------------------------------------------
     def sync(self, depsgraph):
@@ -82,8 +85,17 @@ class ViewportSession:
                     self.syncer.sync(depsgraph, dirty_objects=dirty)
                 self.counters["incremental_syncs"] += 1
             else:
+                self._print_warnings()
                 return
+        self._print_warnings()
         self.restart()
+
+    def _print_warnings(self):
+        """The viewport cannot self.report: new warnings go to the console, once each."""
+        items = self.warnings.list()
+        for w in items[self._printed:]:
+            print("Lucent: viewport: warning: %s" % w)
+        self._printed = len(items)
 
     def set_view(self, view_matrix, projection, width, height, clip=(0.01, 1000.0)):
         """Sets the viewport camera; restarts only when the view or size changed."""

@@ -70,6 +70,8 @@ CASES = [
     ("mat_bad_values", "OK", ["BadValues", ("ior", "roughness")], True),
     ("light_bad_values", "OK", ["BadSpot", "BadArea"], True),
     ("render_1x1", "OK", [], False),
+    # The viewport while the user edits a sane scene into hostile states and back.
+    ("viewport_edits", "EDIT", ["EditMesh", "EditMat", "EditLamp", "EditCube"], True),
     ("sane_after_all", "OK", [], True),
 ]
 
@@ -590,7 +592,7 @@ def _view(sc, depsgraph):
 
 def viewport(lucent, sc):
     """The viewport path headless: (error text or None, pixels or None,
-    whether Blender's own projection matrix is degenerate)."""
+    whether Blender's own projection matrix is degenerate, its warnings)."""
     from lucent import capi, library, viewport as vp
     depsgraph = bpy.context.evaluated_depsgraph_get()
     session = vp.ViewportSession(library.get())
@@ -602,11 +604,22 @@ def viewport(lucent, sc):
         session.set_view(view, proj, WIDTH, HEIGHT)
         session.wait(30.0)
         latest = session.latest()
-        return None, (latest[3] if latest is not None else None), degenerate
+        return None, (latest[3] if latest is not None else None), degenerate, session.warnings
     except capi.LucentError as e:
-        return str(e), None, degenerate
+        return str(e), None, degenerate, session.warnings
     finally:
         session.close()
+
+
+def _missing(words, messages):
+    """The words (or alternatives, joined by ' or ') no message contains."""
+    text = " | ".join(messages).lower()
+    out = []
+    for w in words:
+        alts = w if isinstance(w, tuple) else (w,)
+        if not any(a.lower() in text for a in alts):
+            out.append(" or ".join(alts))
+    return out
 
 
 def run_case(lucent, name, status, words, lit):
@@ -632,11 +645,8 @@ def run_case(lucent, name, status, words, lit):
     got = "ERROR" if error else info.get("status")
     if got != status:
         problems.append(f"status {got}, expected {status} (error {error!r})")
-    text = " | ".join(messages).lower()
-    for w in words:
-        alts = w if isinstance(w, tuple) else (w,)
-        if not any(a.lower() in text for a in alts):
-            problems.append(f"no message names {' or '.join(alts)!r}")
+    for alts in _missing(words, messages):
+        problems.append(f"no message names {alts!r}")
     if status == "OK" and got == "OK":
         if not os.path.isfile(out):
             problems.append("no image written")
@@ -650,7 +660,10 @@ def run_case(lucent, name, status, words, lit):
         problems.append("an image was written although the render failed")
     # The viewport path on the same scene.
     try:
-        v_error, v_px, degenerate = viewport(lucent, sc)
+        v_error, v_px, degenerate, v_warnings = viewport(lucent, sc)
+        missing = _missing(words, list(v_warnings)) if status == "OK" else []
+        if missing:
+            problems.append(f"the viewport's warnings name no {' / '.join(missing)}")
         if v_error is not None:
             harness.log(f"{name}: viewport: {v_error}")
             # Blender itself gives an all-zero projection for a camera it
@@ -674,6 +687,96 @@ def run_case(lucent, name, status, words, lit):
     return True
 
 
+def _set_co(ob, index, value):
+    co = [0.0] * (3 * len(ob.data.vertices))
+    ob.data.vertices.foreach_get("co", co)
+    co[3 * index] = value
+    ob.data.vertices.foreach_set("co", co)
+    ob.data.update()
+
+
+def run_edit_case(lucent, name, words):
+    """A viewport session on a sane scene; through depsgraph_update_post (what
+    view_update gets) a vertex becomes NaN, the material's values NaN and 0,
+    the lamp's radius NaN, the cube's scale 0, then all is put right. After
+    each edit: nothing raised, finite pixels; at the end the scene is whole
+    again (3 instances, 1 light) and the warnings named each culprit."""
+    from lucent import library, viewport as vp
+    base(lamp=False)
+    ground()
+    mat = principled("EditMat", (0.3, 0.6, 0.3))
+    tri = mesh_object("EditMesh", [(-1, 0, 0.5), (1, 0, 0.5), (0, 0, 1.8)], [(0, 1, 2)],
+                      material=mat)
+    box = cube("EditCube", loc=(1.5, 0, 0.5))
+    lamp = light("EditLamp", 'POINT', (-2.0, -2.0, 3.0), 800.0, shadow_soft_size=0.1)
+    bpy.context.view_layer.update()
+    sc = bpy.context.scene
+    session = vp.ViewportSession(library.get())
+    raised, problems = [], []
+
+    def on_update(scene, depsgraph):
+        try:
+            session.sync(depsgraph)
+        except Exception as e:  # noqa: BLE001 (Blender would only print it)
+            raised.append(f"{type(e).__name__}: {e}")
+
+    p = _principled_of(mat)
+    steps = [
+        ("a vertex became NaN", lambda: _set_co(tri, 2, float("nan"))),
+        ("Roughness became NaN, IOR 0", lambda: (
+            p.inputs["Roughness"].__setattr__("default_value", float("nan")),
+            p.inputs["IOR"].__setattr__("default_value", 0.0))),
+        ("the lamp's radius became NaN",
+         lambda: setattr(lamp.data, "shadow_soft_size", float("nan"))),
+        ("the cube was scaled to 0", lambda: setattr(box, "scale", (0.0, 0.0, 0.0))),
+        ("all was put right", lambda: (
+            _set_co(tri, 2, 0.0), p.inputs["Roughness"].__setattr__("default_value", 0.5),
+            p.inputs["IOR"].__setattr__("default_value", 1.45),
+            setattr(lamp.data, "shadow_soft_size", 0.1), setattr(box, "scale", (1, 1, 1)))),
+    ]
+    t0 = time.perf_counter()
+    try:
+        dg = bpy.context.evaluated_depsgraph_get()
+        session.sync(dg)
+        view, proj = _view(sc, dg)
+        session.set_view(view, proj, WIDTH, HEIGHT)
+        session.wait(30.0)
+        bpy.app.handlers.depsgraph_update_post.append(on_update)
+        for label, edit in steps:
+            edit()
+            bpy.context.view_layer.update()
+            session.wait(30.0)
+            latest = session.latest()
+            if raised:
+                problems.append(f"after {label} the sync raised {raised}")
+                raised.clear()
+            if latest is None or not _finite(latest[3]):
+                problems.append(f"after {label}: no pixels or NaN pixels")
+        latest = session.latest()
+        if latest is not None and harness.pixel_stats(latest[3])["lit_fraction"] < 0.2:
+            problems.append("the viewport image is black after all was put right")
+        n_inst, n_lights = len(session.syncer.instances), len(session.syncer.lights)
+        if (n_inst, n_lights) != (3, 1):
+            problems.append(f"after all was put right: {n_inst} instances and {n_lights} "
+                            f"lights, expected 3 and 1")
+    finally:
+        if on_update in bpy.app.handlers.depsgraph_update_post:
+            bpy.app.handlers.depsgraph_update_post.remove(on_update)
+        session.close()
+    messages = session.warnings.list()
+    for m in messages:
+        harness.log(f"{name}: message: {m}")
+    for alts in _missing(words, messages):
+        problems.append(f"no warning names {alts!r}")
+    if problems:
+        print(f"HOSTILE {name}: FAIL {'; '.join(problems)}", flush=True)
+        return False
+    print(f"HOSTILE {name}: PASS {len(steps)} edits {time.perf_counter() - t0:.2f} s; "
+          f"{len(messages)} message(s); first: {messages[0] if messages else '(none)'}",
+          flush=True)
+    return True
+
+
 def main():
     os.makedirs(DATA, exist_ok=True)
     lucent = harness.install_addon(ARGS.zip)
@@ -683,7 +786,10 @@ def main():
     cases = selected(ARGS.only)
     for name, status, words, lit in cases:
         try:
-            ok = run_case(lucent, name, status, words, lit)
+            if status == "EDIT":
+                ok = run_edit_case(lucent, name, words)
+            else:
+                ok = run_case(lucent, name, status, words, lit)
         except Exception as e:  # noqa: BLE001 (a broken case must not hide the others)
             import traceback
             traceback.print_exc()
