@@ -68,6 +68,16 @@ def _invertible(m):
     return math.isfinite(det) and abs(det) >= 1e-300
 
 
+def _drop_attribute(arrays, message):
+    """Removes the UVs a library error names (Blender lets a UV be NaN; its
+    normals it keeps finite itself); what the render then lacks, or None when
+    the error is about something else."""
+    if message.startswith("uvs[") and arrays.uvs is not None:
+        arrays.uvs = None
+        return "without its UV map"
+    return None
+
+
 class _Mesh:
     __slots__ = ("abi", "material_ids", "seen")
 
@@ -166,14 +176,19 @@ class SceneSync:
                 return None
             ids = [self.materials.material_id(m) for m in mats] or [self.materials.default_id()]
             mat_ids = self._material_array(arrays, ids)
-            try:
-                return self._upload_mesh(mkey, entry, arrays, ids, mat_ids)
-            except capi.LucentError as e:
-                # A mesh the library refuses (NaN or infinite coordinates, ...)
-                # is left out; the rest of the scene renders.
-                self.warnings.add("Object %s: not rendered: %s" % (obj.name, e.message))
-                self._drop_mesh(mkey, entry)
-                return None
+            for attempt in range(2):
+                try:
+                    return self._upload_mesh(mkey, entry, arrays, ids, mat_ids)
+                except capi.LucentError as e:
+                    # NaN in the UVs: the object renders without them.
+                    dropped = _drop_attribute(arrays, e.message) if attempt == 0 else None
+                    if dropped is None:
+                        # A mesh the library refuses (NaN or infinite
+                        # coordinates, ...) is left out; the rest renders.
+                        self.warnings.add("Object %s: not rendered: %s" % (obj.name, e.message))
+                        self._drop_mesh(mkey, entry)
+                        return None
+                    self.warnings.add("Object %s: %s, rendered %s" % (obj.name, e.message, dropped))
         finally:
             if temp:
                 obj.to_mesh_clear()

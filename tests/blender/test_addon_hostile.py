@@ -54,6 +54,8 @@ CASES = [
     ("mesh_nan", "OK", ["NanMesh", ("not finite", "nan")], True),
     ("mesh_inf", "OK", ["InfMesh", ("not finite", "inf")], True),
     ("mesh_huge_coords", "OK", [], True),
+    ("mesh_flt_max", "OK", [], True),
+    ("mesh_nan_uv", "OK", ["NanUV", "not finite", "without its UV map"], True),
     ("mesh_loose_only", "OK", [], True),
     ("mesh_ngon_repeated", "OK", [], True),
     ("mesh_no_faces", "OK", [], True),
@@ -359,7 +361,9 @@ def CASE_mesh_zero_area():
 def CASE_mesh_one_point():
     base()
     ground()
-    mesh_object("Point", [(0.3, 0.1, 1.0)] * 8, [(0, 1, 2), (2, 3, 4, 5), (5, 6, 7)])
+    ob = mesh_object("Point", [(0.3, 0.1, 1.0)] * 8, [(0, 1, 2), (2, 3, 4, 5), (5, 6, 7)])
+    for poly in ob.data.polygons:  # smooth: zero-length vertex normals too
+        poly.use_smooth = True
 
 
 def _poison(name, value):
@@ -388,6 +392,27 @@ def CASE_mesh_huge_coords():
     mesh_object("Huge", [(-1e30, 5, 0), (1e30, 5, 0), (0, 5, 1e30)], [(0, 1, 2)])
     mesh_object("Far", [(1e30, 1e30, 1e30), (1e30 + 1e24, 1e30, 1e30), (1e30, 1e30, 2e30)],
                 [(0, 1, 2)])
+
+
+def CASE_mesh_flt_max():
+    base()
+    ground()
+    ob = mesh_object("FltMax", [(0, 5, 0), (1, 5, 0), (0, 5, 1), (2, 5, 2)], [(0, 1, 2), (1, 2, 3)])
+    ob.data.vertices[3].co = (float("inf"), float("-inf"), float("inf"))  # Blender: +-FLT_MAX
+    for poly in ob.data.polygons:
+        poly.use_smooth = True
+
+
+def CASE_mesh_nan_uv():
+    img = textured("NanUVImage", write("uv.png", png_bytes(4, 4)))
+    ob = bpy.data.objects["TexCube"]
+    ob.name = "NanUV"
+    uv = ob.data.uv_layers.active.data
+    vals = [0.0] * (2 * len(uv))
+    uv.foreach_get("uv", vals)
+    vals[5] = float("nan")
+    uv.foreach_set("uv", vals)
+    del img
 
 
 def CASE_mesh_loose_only():
