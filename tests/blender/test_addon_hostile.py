@@ -49,6 +49,8 @@ CASES = [
     ("tex_packed_empty", "OK", ["TexPackedEmpty", ("no pixels", "could not be read")], True),
     ("tex_no_filepath", "OK", ["TexNoPath", "no file path"], True),
     ("world_env_garbage", "OK", ["World", "EnvGarbage"], True),
+    ("world_bad_values", "OK", ["World", "BadWorld", "Strength"], True),
+    ("obj_other_geometry", "OK", ["NoHair"], True),
     ("mesh_zero_area", "OK", [], True),
     ("mesh_one_point", "OK", [], True),
     ("mesh_nan", "OK", ["NanMesh", ("not finite", "nan")], True),
@@ -349,6 +351,35 @@ def CASE_world_env_garbage():
     env.image = bpy.data.images.load(write("env.hdr", garbage(2048, seed=5)), check_existing=False)
     env.image.name = "EnvGarbage"
     nt.links.new(env.outputs["Color"], nt.nodes["Background"].inputs["Color"])
+
+
+def CASE_world_bad_values():
+    sc = base()
+    ground()
+    cube()
+    sc.world.name = "BadWorld"
+    bg = sc.world.node_tree.nodes["Background"]
+    bg.inputs["Strength"].default_value = float("nan")
+    bg.inputs["Color"].default_value = (float("inf"), -1.0, 0.2, 1.0)
+
+
+def CASE_obj_other_geometry():
+    """Geometry that is not a mesh and has no surface: an empty text, a curve
+    with no points, an empty metaball, a hair-curves object with no curves."""
+    base()
+    ground()
+    cube()
+    col = bpy.context.scene.collection
+    font = bpy.data.curves.new("EmptyText", 'FONT')
+    font.body = ""
+    col.objects.link(bpy.data.objects.new("EmptyText", font))
+    curve = bpy.data.curves.new("NoPoints", 'CURVE')
+    curve.splines.new('BEZIER')
+    curve.bevel_depth = 0.1
+    col.objects.link(bpy.data.objects.new("NoPoints", curve))
+    col.objects.link(bpy.data.objects.new("EmptyBall", bpy.data.metaballs.new("EmptyBall")))
+    if hasattr(bpy.data, "hair_curves"):
+        col.objects.link(bpy.data.objects.new("NoHair", bpy.data.hair_curves.new("NoHair")))
 
 
 def CASE_mesh_zero_area():
