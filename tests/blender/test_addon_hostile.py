@@ -45,6 +45,7 @@ CASES = [
     ("tex_missing", "OK", ["TexMissing", "missing"], True),
     ("tex_missing_channel", "OK", ["TexMissingRough", "missing"], True),
     ("tex_garbage_channel", "OK", ["TexGarbageRough", ("no pixels", "could not be read")], True),
+    ("tex_wide_channel", "OK", ["TexWide", "70000 x 1", "larger"], True),
     ("tex_packed_garbage", "OK", ["TexPacked", ("no pixels", "could not be read")], True),
     ("tex_packed_empty", "OK", ["TexPackedEmpty", ("no pixels", "could not be read")], True),
     ("tex_no_filepath", "OK", ["TexNoPath", "no file path"], True),
@@ -314,6 +315,11 @@ def CASE_tex_missing_channel():
 
 def CASE_tex_garbage_channel():
     textured("TexGarbageRough", write("garbage2.png", garbage(4096, seed=11)), "Roughness")
+
+
+def CASE_tex_wide_channel():
+    # Through Blender's pixels (Separate Color): wider than the ABI's 65536.
+    textured("TexWide", write("wide.png", png_bytes(70000, 1)), "Roughness")
 
 
 def _packed(name, data):
