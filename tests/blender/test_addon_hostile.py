@@ -18,9 +18,13 @@ render completes, every pixel is finite; ERROR: the operator fails and
 writes no image), the words its messages must contain (what was wrong and
 where: the image, object, material, light or camera's name), and whether
 the image must show something. The viewport must raise nothing but a
-LucentError (and that only where F12 fails too) and give finite pixels.
+LucentError (and that only where F12 fails too, or where Blender's own
+projection of the camera is all zeros), give finite pixels, and its
+warnings must name the same culprits. The EDIT case edits a live viewport
+scene into hostile states and back through depsgraph_update_post.
 
   python3 test_addon_hostile.py --blender B --zip Z --out DIR [--timeout S]
+      [--only case,case]
 """
 
 import os
@@ -145,8 +149,6 @@ if "--inside" not in sys.argv:
 # ------------------------------------------------------------------ inside Blender
 
 sys.path.insert(0, HERE)
-import math  # noqa: E402
-
 import bpy  # noqa: E402
 import mathutils  # noqa: E402
 
@@ -441,7 +443,7 @@ def CASE_mesh_flt_max():
 
 
 def CASE_mesh_nan_uv():
-    img = textured("NanUVImage", write("uv.png", png_bytes(4, 4)))
+    textured("NanUVImage", write("uv.png", png_bytes(4, 4)))
     ob = bpy.data.objects["TexCube"]
     ob.name = "NanUV"
     uv = ob.data.uv_layers.active.data
@@ -449,7 +451,6 @@ def CASE_mesh_nan_uv():
     uv.foreach_get("uv", vals)
     vals[5] = float("nan")
     uv.foreach_set("uv", vals)
-    del img
 
 
 def CASE_mesh_loose_only():
