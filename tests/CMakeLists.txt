@@ -160,5 +160,8 @@ gtest_discover_tests(test_capi_camera_math DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 # The headless-Blender tests of the addon (label blender).
 add_subdirectory(blender)
 
+# The hostile-input corpus (label hostile).
+add_subdirectory(hostile)
+
 # `lucent bench` (reference/bench) and the mesh throughput harness (label bench).
 add_subdirectory(bench)

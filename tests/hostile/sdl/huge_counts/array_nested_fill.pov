@@ -1,0 +1,7 @@
+camera { location <0, 1, -3> look_at <0, 0, 0> }
+light_source { <2, 4, -3> color rgb 1 }
+#declare A = array[1000];
+#for (I, 0, 999)
+ #declare A[I] = array[9000000];
+#end
+

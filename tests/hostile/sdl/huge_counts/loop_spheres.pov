@@ -1,0 +1,6 @@
+camera { location <0, 1, -3> look_at <0, 0, 0> }
+light_source { <2, 4, -3> color rgb 1 }
+#for (I, 0, 999999)
+ sphere { <I, 0, 0>, 1 }
+#end
+

@@ -1,0 +1,8 @@
+camera { location <0, 1, -3> look_at <0, 0, 0> }
+light_source { <2, 4, -3> color rgb 1 }
+#declare U = sphere { 0, 1 }
+#for (I, 0, 40)
+ #declare U = union { object { U } object { U translate x } }
+#end
+object { U }
+

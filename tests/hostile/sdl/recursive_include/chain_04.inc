@@ -1,0 +1,1 @@
+#include "chain_05.inc"

@@ -1,0 +1,1 @@
+#include "chain_24.inc"

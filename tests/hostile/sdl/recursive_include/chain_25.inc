@@ -1,0 +1,1 @@
+#include "chain_26.inc"

@@ -1,0 +1,1 @@
+#include "chain_29.inc"

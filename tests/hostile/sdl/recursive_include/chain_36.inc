@@ -1,0 +1,1 @@
+#include "chain_37.inc"

@@ -1,0 +1,11 @@
+// prism_splines: prism with linear, quadratic, cubic and bezier splines, linear and conic sweeps, open, a hole sub-shape, sturm
+// suite: aa
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 5, -9> look_at <0, 0.3, 0> }
+light_source { <-6, 12, -8> color rgb 1 }
+light_source { <6, 4, -5> color rgb 0.35 }
+background { rgb <0.15, 0.2, 0.3> }
+plane { y, -1 pigment { checker rgb 0.25 rgb 0.8 } }
+// Linear spline with a square hole (two closed sub-shapes).
+prism { linear_spline linear_sweep -1, 0.2, 10,
