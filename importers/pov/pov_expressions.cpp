@@ -428,6 +428,8 @@ ColorFT Parser::parse_color() {
 }
 
 Value Parser::parse_array_decl(const SourceLoc& loc) {
+  // Array initialisers may hold arrays: count the nesting like any block.
+  NestingGuard guard(*this, loc);
   auto arr = std::make_shared<PovArray>();
   while (peek_raw().sym("[")) {
     next();
