@@ -205,8 +205,15 @@ bool Parser::try_function(const Token& t, Value& out) {
     out = Value::string(std::string(1, char(c)));
   } else if (n == "concat") {
     need(1, 1000);
+    // A cap, so that a string doubled in a loop or a recursive macro stops
+    // with a message instead of taking all memory.
+    constexpr size_t kMaxString = size_t(16) << 20;
     std::string r;
-    for (size_t i = 0; i < a.size(); ++i) r += s(i);
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (r.size() + s(i).size() > kMaxString)
+        fail(t.loc, "concat(): the string would be longer than 16 MiB");
+      r += s(i);
+    }
     out = Value::string(r);
   } else if (n == "strlwr" || n == "strupr") {
     need(1, 1);
