@@ -14,6 +14,9 @@ namespace lucent::gltf {
 
 namespace {
 
+// Deepest node hierarchy walked (the walk recurses once per level).
+constexpr size_t kMaxNodeDepth = 1000;
+
 struct CameraUse {
   int camera;
   Mat4 world;
@@ -26,6 +29,7 @@ struct Walker {
   std::vector<int> mesh_map;  // glTF mesh -> SceneDesc mesh (-2: not yet, -1: no triangles)
   std::vector<CameraUse> cameras;
   std::vector<bool> on_path;
+  size_t depth = 0;  // nodes on the path from the root
   int light_nodes = 0;
 
   Walker(const Context& c, SceneDesc& o)
@@ -111,6 +115,10 @@ struct Walker {
     std::string npath = at("nodes", size_t(index));
     if (on_path[size_t(index)]) ctx.fail(npath, "the node hierarchy has a cycle through this node");
     on_path[size_t(index)] = true;
+    // The walk recurses: a chain of many thousand nodes would overflow the stack.
+    if (++depth > kMaxNodeDepth)
+      ctx.fail(npath, "the node hierarchy is more than " + std::to_string(kMaxNodeDepth) +
+                          " levels deep");
     const tinygltf::Node& n = ctx.model.nodes[size_t(index)];
     Mat4 world = parent * node_matrix(ctx, index);
     if (n.mesh >= 0) {
@@ -139,6 +147,7 @@ struct Walker {
     for (size_t k = 0; k < n.children.size(); ++k)
       node(n.children[k], world, npath + at(".children", k));
     on_path[size_t(index)] = false;
+    --depth;
   }
 };
 
