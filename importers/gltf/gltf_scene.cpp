@@ -249,6 +249,37 @@ Mat4 node_matrix(const Context& ctx, int node) {
   return t * r * s;
 }
 
+// glTF's node hierarchy is a forest: every node has at most one parent and a
+// scene's roots are nobody's children, each listed once. Without this check a
+// file whose nodes list the next one twice, 60 deep, would place 2^60 copies.
+void check_single_parents(const Context& ctx, const std::vector<int>& roots,
+                          const std::string& root_path) {
+  const tinygltf::Model& m = ctx.model;
+  std::vector<int> parent(m.nodes.size(), -1);
+  for (size_t i = 0; i < m.nodes.size(); ++i) {
+    const std::vector<int>& ch = m.nodes[i].children;
+    for (size_t k = 0; k < ch.size(); ++k) {
+      if (ch[k] < 0 || size_t(ch[k]) >= m.nodes.size()) continue;  // the walk names it
+      int& p = parent[size_t(ch[k])];
+      if (p >= 0)
+        ctx.fail(at("nodes", i) + at(".children", k),
+                 "node " + std::to_string(ch[k]) + " is already a child of " +
+                     at("nodes", size_t(p)) + " (a glTF node has at most one parent)");
+      p = int(i);
+    }
+  }
+  std::vector<bool> listed(m.nodes.size(), false);
+  for (size_t k = 0; k < roots.size(); ++k) {
+    if (roots[k] < 0 || size_t(roots[k]) >= m.nodes.size()) continue;
+    size_t r = size_t(roots[k]);
+    if (parent[r] >= 0)
+      ctx.fail(at(root_path, k), "node " + std::to_string(r) + " is a child of " +
+                                     at("nodes", size_t(parent[r])) + ", not a root");
+    if (listed[r]) ctx.fail(at(root_path, k), "node " + std::to_string(r) + " is listed twice");
+    listed[r] = true;
+  }
+}
+
 void convert_scene(const Context& ctx, SceneDesc& out) {
   const tinygltf::Model& m = ctx.model;
   Walker w(ctx, out);
@@ -273,6 +304,7 @@ void convert_scene(const Context& ctx, SceneDesc& out) {
       if (!child[i]) roots.push_back(int(i));
     root_path = "nodes";
   }
+  check_single_parents(ctx, roots, root_path);
   for (size_t k = 0; k < roots.size(); ++k) w.node(roots[k], Mat4(1.0), at(root_path, k));
 
   // Camera: --camera N, else the first one the scene places, else a default.
