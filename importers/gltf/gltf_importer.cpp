@@ -30,6 +30,9 @@ void Context::fail(const std::string& json_path, const std::string& message) con
 
 namespace {
 
+// Deeper JSON is refused: no glTF needs it, and tinygltf converts values recursively.
+constexpr size_t kMaxJsonDepth = 512;
+
 // tinygltf's image callback: keep the encoded bytes; decode_image (libpng or the OpenImageIO plugin) decodes
 // the images a material uses later.
 bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
@@ -87,6 +90,37 @@ std::vector<std::string> required_extensions(const std::string& path, bool binar
   return out;
 }
 
+// How deeply the JSON text nests arrays and objects (strings skipped).
+size_t json_depth(const std::string& text) {
+  size_t depth = 0, deepest = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+// Checks what tinygltf does not before it parses: JSON
+// nesting deep enough to overflow the stack in tinygltf's recursive
+// conversion of `extras` and `extensions` values.
+void check_container(const std::string& path, bool /*binary*/, const SourceLoc& loc) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (json_depth(text) > kMaxJsonDepth)
+    throw Error(loc, "the JSON nests arrays and objects more than " + std::to_string(kMaxJsonDepth) +
+                         " levels deep");
+}
+
 std::string trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
@@ -115,6 +149,7 @@ SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
   loader.SetImageLoader(gltf::keep_encoded, nullptr);
   std::string err, warn;
   bool binary = gltf::is_glb(path);
+  gltf::check_container(path, binary, SourceLoc{path, 0, 0});
   bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                    : loader.LoadASCIIFromFile(&model, &err, &warn, path);
   SourceLoc loc{path, 0, 0};
