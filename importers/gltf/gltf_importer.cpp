@@ -110,12 +110,18 @@ size_t json_depth(const std::string& text) {
   return deepest;
 }
 
-// Checks what tinygltf does not before it parses: JSON
+// Checks what tinygltf does not before it parses: a GLB's version, and JSON
 // nesting deep enough to overflow the stack in tinygltf's recursive
 // conversion of `extras` and `extensions` values.
-void check_container(const std::string& path, bool /*binary*/, const SourceLoc& loc) {
+void check_container(const std::string& path, bool binary, const SourceLoc& loc) {
   std::ifstream in(path, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (binary && text.size() >= 12) {
+    uint32_t version = 0;
+    std::memcpy(&version, text.data() + 4, 4);
+    if (version != 2)
+      throw Error(loc, "GLB version " + std::to_string(version) + " is not supported (only 2)");
+  }
   if (json_depth(text) > kMaxJsonDepth)
     throw Error(loc, "the JSON nests arrays and objects more than " + std::to_string(kMaxJsonDepth) +
                          " levels deep");
@@ -163,6 +169,10 @@ SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
     throw Error(loc, "cannot load glTF: " + (msg.empty() ? std::string("tinygltf failed") : msg));
   }
   gltf::Context ctx{model, path, opts};
+  if (model.asset.version.empty() || model.asset.version[0] != '2' ||
+      (model.asset.version.size() > 1 && model.asset.version[1] != '.'))
+    ctx.fail("asset.version", "glTF version '" + model.asset.version +
+                                  "' is not supported (only 2.x)");
   if (!warn.empty()) ctx.warn("tinygltf: " + gltf::trim(warn));
   for (size_t i = 0; i < model.extensionsRequired.size(); ++i)
     if (!gltf::supported(model.extensionsRequired[i]))
