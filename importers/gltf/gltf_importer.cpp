@@ -127,6 +127,18 @@ void check_container(const std::string& path, bool binary, const SourceLoc& loc)
                          " levels deep");
 }
 
+// tinygltf's file reader, for regular files only: its own takes a folder's
+// size as 2^63 bytes and throws std::bad_alloc.
+bool read_regular_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                       void* user) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    if (err) *err += "cannot read '" + path + "': not a regular file\n";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, path, user);
+}
+
 std::string trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
@@ -153,6 +165,8 @@ SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(gltf::keep_encoded, nullptr);
+  loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &gltf::read_regular_file,
+                         &tinygltf::WriteWholeFile, nullptr});
   std::string err, warn;
   bool binary = gltf::is_glb(path);
   gltf::check_container(path, binary, SourceLoc{path, 0, 0});
