@@ -42,13 +42,24 @@ bool Parser::try_light_item(LightDesc& l, const Token& t, std::optional<PovObjec
     accept_sym(",");  // optional, as POV-Ray's Parse_Comma
     l.axis2 = parse_vector();
     accept_sym(",");  // optional, as POV-Ray's Parse_Comma
-    Token n1 = peek();
-    l.size1 = int(parse_float());
-    if (l.size1 < 1) fail(n1.loc, "area_light size must be greater than zero");
+    // Sizes are checked before they become ints; the grid is allocated whole,
+    // so it is capped (a 100000 x 100000 grid ended in std::bad_alloc).
+    constexpr double kMaxAreaLights = 1000000;
+    auto size = [&](const char* which) {
+      Token n = peek();
+      double v = parse_float();
+      if (!(v >= 1)) fail(n.loc, "area_light size must be greater than zero");
+      if (!(v <= kMaxAreaLights))
+        fail(n.loc, std::string("area_light ") + which + " size is larger than 1000000");
+      return int(v);
+    };
+    l.size1 = size("first");
     accept_sym(",");  // optional, as POV-Ray's Parse_Comma
     Token n2 = peek();
-    l.size2 = int(parse_float());
-    if (l.size2 < 1) fail(n2.loc, "area_light size must be greater than zero");
+    l.size2 = size("second");
+    if (double(l.size1) * double(l.size2) > kMaxAreaLights)
+      fail(n2.loc, "area_light of " + std::to_string(l.size1) + " x " + std::to_string(l.size2) +
+                       " lights is larger than 1000000 lights");
   } else if (k == "adaptive") {
     l.adaptive = int(parse_float());
   } else if (k == "jitter") {
