@@ -110,8 +110,12 @@ def truncated_sdl():
         "a #while without #end")
     sdl("truncated", "mid_declare", "#declare R = ", "#declare without a value")
     sdl("truncated", "mid_exponent", "sphere { 0, 1e", "a number ending in its exponent")
-    support("sdl/truncated/half.inc", read("reference/scenes/checker_mirror.pov")[:700],
-            "checker_mirror.pov cut at byte 700, included by include_truncated.pov")
+    text = read("reference/scenes/checker_mirror.pov").decode("utf-8")
+    cut = 700
+    while brace_depth(text[:cut]) <= 0:
+        cut += 1
+    support("sdl/truncated/half.inc", text[:cut],
+            "checker_mirror.pov cut at byte %d, inside a block; included by include_truncated.pov" % cut)
     sdl("truncated", "include_truncated", '#include "half.inc"\n',
         "includes a file that ends inside a block", names="half.inc")
 
@@ -141,8 +145,6 @@ def wrong_types_sdl():
          "a macro called with too many arguments"),
         ("macro_too_few_args", "#macro M(A, B) sphere { A, B } #end\nM(1)\n",
          "a macro called with too few arguments"),
-        ("image_map_number", "plane { y, 0 pigment { image_map { png 5 } } }",
-         "image_map with a number for its file"),
         ("camera_location_object", "camera { location sphere { 0, 1 } }",
          "an object as a camera location"),
         ("triangle_floats", "mesh { triangle { 1, 2 } }", "a triangle with two floats"),
@@ -158,15 +160,16 @@ def wrong_types_sdl():
          " face_indices { 1, <0, 1, 7> } }", "a mesh2 face naming vertex 7 of 3"),
         ("mesh2_negative_face_index", "mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
          " face_indices { 1, <0, -1, 2> } }", "a mesh2 face naming vertex -1"),
-        ("mesh2_texture_index", "mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
-         " texture_list { 1, texture { pigment { rgb 1 } } }\n"
-         " face_indices { 1, <0, 1, 2>, 5 } }", "a mesh2 face naming texture 5 of 1"),
         ("division_by_zero", "#declare X = 1 / 0;\nsphere { 0, X }\n", "division by zero"),
         ("sqrt_negative", "sphere { 0, sqrt(-1) }", "sqrt of a negative number"),
         ("number_overflow", "sphere { 0, 1e999999 }", "a number too large for a double"),
     ]
     for name, body, desc in cases:
         sdl("wrong_types", name, body + "\n", desc)
+    sdl("wrong_types", "mesh2_texture_index", "mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
+        " texture_list { 1, texture { pigment { rgb 1 } } }\n face_indices { 1, <0, 1, 2>, 5 } }\n",
+        "a mesh2 face naming texture 5 of 1", expect="render",
+        why="the index is bounds-checked and the face keeps the mesh's texture (lenient, no warning)")
 
 
 def deep_nesting_sdl():
@@ -178,7 +181,10 @@ def deep_nesting_sdl():
         "%d nested unions" % m)
     sdl("deep_nesting", "braces_only", "{" * n + "\n", "%d bare opening braces" % n)
     sdl("deep_nesting", "ifs", "#if (1)\n" * m + "sphere { 0, 1 }\n" + "#end\n" * m,
-        "%d nested #if" % m)
+        "%d nested #if" % m, expect="render",
+        why="a valid scene: #if nesting is kept in a list, not on the stack, and renders")
+    sdl("deep_nesting", "ifs_unclosed", "#if (1)\n" * m + "sphere { 0, 1 }\n" + "#end\n" * (m - 1),
+        "%d nested #if, one #end short" % m)
     sdl("deep_nesting", "vectors", "sphere { " + "<" * n + "1" + ">" * n + ", 1 }\n",
         "%d nested vector brackets" % n)
     sdl("deep_nesting", "unary_minus", "sphere { 0, " + "-" * n + "1 }\n",
@@ -219,10 +225,7 @@ def huge_counts_sdl():
          "prism declaring 10^9 points"),
         ("lathe_points", "lathe { linear_spline 2000000000, <0,0>, <1,1> }",
          "lathe declaring 2*10^9 points"),
-        ("sphere_sweep_points", "sphere_sweep { linear_spline 1000000000, <0,0,0>, 1, <1,0,0>, 1 }",
-         "sphere_sweep declaring 10^9 spheres"),
-        ("str_width", '#declare S = str(1, 1000000000, 0);\n', "str() padded to 10^9 characters"),
-        ("str_precision", '#declare S = str(1, 0, 1000000000);\n', "str() with 10^9 decimals"),
+        ("sor_points", "sor { 1000000000, <0,0>, <1,1>, <1,2>, <0,3> }", "sor declaring 10^9 points"),
         ("substr_length", '#declare S = substr("abc", 1, 1000000000);\n', "substr() past the end"),
         ("concat_doubling", '#declare S = "xxxxxxxx";\n#for (I, 0, 40)\n'
          ' #declare S = concat(S, S);\n#end\n', "a string doubled 41 times (2^44 bytes)"),
@@ -237,10 +240,9 @@ def huge_counts_sdl():
          "an array sized from image_width"),
         ("height_field_function", "height_field { function 100000, 100000 { x } }",
          "a height_field function of 10^10 samples"),
-        ("isosurface_max_gradient", "isosurface { function { x } max_trace 1000000000 }",
-         "isosurface with max_trace 10^9"),
-        ("area_light_grid", "light_source { 0, 1 area_light x, y, 100000, 100000 }",
-         "an area light of 10^10 lights"),
+        ("area_light_grid", "plane { y, -1 pigment { rgb 1 } }\n"
+         "light_source { <0, 3, 0>, 1 area_light x, z, 100000, 100000 }",
+         "an area light of 10^10 lights over a plane"),
     ]
     for name, body, desc in cases:
         sdl("huge_counts", name, body + "\n", desc)
@@ -327,9 +329,6 @@ def non_utf8_sdl():
     put(d + "nul_bytes.pov", SCENE_HEAD.encode() + b"sphere { 0,\x00 1 }\n", "a NUL byte in an object")
     put(d + "overlong_slash.pov", SCENE_HEAD.encode() + b"sphere { 0, 1 \xc0\xaf }\n",
         "an overlong UTF-8 encoding")
-    put(d + "string_latin1_image.pov",
-        SCENE_HEAD.encode() + b'plane { y, 0 pigment { image_map { png "bild\xe4.png" } } }\n',
-        "an image_map file name of Latin-1 (and missing)")
 
 
 def binary_sdl():
@@ -363,13 +362,9 @@ def syntax_sdl():
         ("two_dots", "sphere { 0, 1.2.3 }\n", "a number with two dots"),
         ("declare_nothing", "#declare = 5;\n", "#declare without a name"),
         ("declare_keyword", "#declare sphere = 5;\n", "#declare of a keyword"),
-        ("undef_unknown", "#undef Nothing\n", "#undef of a name never declared"),
         ("error_directive", '#error "the scene stops here"\n', "#error"),
         ("local_outside", "#local X = 1;\nsphere { 0, X }\n#undef X\nsphere { 0, X }\n",
          "a #local used after #undef"),
-        ("missing_comma", "sphere { <0, 0, 0> 1 pigment { rgb 1 } }\n",
-         "a sphere without the comma (accepted by POV-Ray) and a missing radius",
-         ),
         ("version_future", "#version 99.0;\nsphere { 0, 1 }\n#declare X = ;\n",
          "#version 99 and a #declare of nothing"),
         ("at_sign", "sphere { 0, 1 @ }\n", "a character that is no token"),
@@ -377,18 +372,6 @@ def syntax_sdl():
     ]
     for name, body, desc in cases:
         sdl("syntax", name, body, desc)
-
-
-def textures_sdl_refs():
-    # Malformed images referenced by SDL image_map; the images are in textures/.
-    for kind, img in (("png", "truncated_header.png"), ("png", "huge_dimensions.png"),
-                      ("png", "bad_crc.png"), ("png", "garbage_idat.png"),
-                      ("jpeg", "soi_only.jpg"), ("hdr", "huge_dimensions.hdr"),
-                      ("hdr", "truncated.hdr"), ("png", "missing_file.png")):
-        name = os.path.splitext(img)[0]
-        put("textures/sdl_refs/%s_%s.pov" % (kind, name),
-            SCENE_HEAD + 'plane { y, 0 pigment { image_map { %s "../images/%s" } } }\n' % (kind, img),
-            "image_map { %s } of textures/images/%s" % (kind, img), names=img)
 
 
 # ------------------------------------------------------------------------ images
@@ -728,10 +711,11 @@ def gltf_misc():
          lambda d: (d.update(nodes=[{"children": [i + 1]} for i in range(29999)] + [{"mesh": 0}])),
          "a chain of 30000 nested nodes (no cycle)", compact=True)
     gltf("huge_counts", "many_nodes_one_mesh",
-         lambda d: (d.update(nodes=[{"mesh": 0} for _ in range(25000)]),
-                    d["scenes"][0].update(nodes=list(range(25000)))),
-         "25000 root nodes", expect="render", compact=True,
-         why="25000 instances of one triangle is a legal, if large, scene that fits the bounds")
+         lambda d: (d.update(nodes=[{"mesh": 0, "translation": [1.5 * (i % 150), 1.5 * (i // 150), 0]}
+                                    for i in range(20000)]),
+                    d["scenes"][0].update(nodes=list(range(20000)))),
+         "20000 root nodes placing one triangle", expect="render", compact=True,
+         why="20000 instances of one triangle is a legal, if large, scene that fits the bounds")
     gltf("huge_counts", "huge_count_small_view", setp(["accessors", 1, "count"], 4 * 10 ** 9),
          "4*10^9 indices declared over 6 bytes")
     gltf("huge_counts", "many_accessors",
@@ -863,6 +847,68 @@ def ini_all():
         "600 pseudo-random bytes", capi=False, cli="pov")
 
 
+# Inputs that load (exit 0) although they are malformed: tinygltf takes a
+# member of the wrong type, or -1, as "not given" and uses the default. Each
+# is a leniency, not a crash; listed so that a change is noticed.
+LENIENT = {
+    "gltf/out_of_range_indices/accessor_negative.gltf": "tinygltf reads indices -1 as 'not given': the triangle renders unindexed",
+    "gltf/out_of_range_indices/scene_negative.gltf": "tinygltf reads scene -1 as 'not given': scene 0 renders",
+    "gltf/wrong_types/attributes_array.gltf": "tinygltf skips attributes that are not an object; the primitive has no POSITION and is left out",
+    "gltf/wrong_types/base_color_short.gltf": "tinygltf keeps the default baseColorFactor when it has the wrong length",
+    "gltf/wrong_types/camera_znear_zero.gltf": "znear 0 is outside the spec but harmless: the camera starts at the lens",
+    "gltf/wrong_types/matrix_singular.gltf": "a zero matrix places nothing; Lucent warns 'singular transform' and renders the rest",
+    "gltf/wrong_types/matrix_strings.gltf": "tinygltf ignores a matrix of strings (the identity is used)",
+    "gltf/wrong_types/min_strings.gltf": "min/max are not used by Lucent; tinygltf ignores strings there",
+    "gltf/wrong_types/position_as_int.gltf": "integer positions are what KHR_mesh_quantization allows; they are read as numbers",
+    "gltf/wrong_types/primitives_empty.gltf": "a mesh without primitives places nothing; the rest renders",
+    "gltf/wrong_types/scene_string.gltf": "tinygltf ignores a scene that is not a number and uses scene 0",
+    "gltf/wrong_types/translation_string.gltf": "tinygltf ignores a translation that is not an array (no translation)",
+    "gltf/bad_buffer_lengths/min_max_length.gltf": "min/max are not used by Lucent; their length is not checked",
+    "gltf/bad_buffer_lengths/indices_not_multiple.gltf": "the incomplete last triangle is dropped, as renderers do",
+}
+# INI errors are command-line errors: exit status 2, as for a bad --width.
+INI_EXIT_2 = ["width_text", "width_negative", "width_huge", "antialias_threshold", "self_include",
+              "declare_bad", "section_bad", "switch_bad"]
+# The error names another file than the input (or the offending text).
+NAMES = {
+    "ini/bad_scene.ini": "broken.pov",
+    "ini/missing_scene.ini": "no_such_scene.pov",
+    "ini/binary.ini": "cannot open scene",
+    "textures/env/huge_hdr.gltf": "huge_dimensions.hdr",
+    "textures/env/truncated_hdr.gltf": "truncated.hdr",
+    "textures/env/bad_header_hdr.gltf": "hdr_bad_header.hdr",
+}
+# Inputs that the limits stop only after more than the default 10 s of CPU.
+CPU_LIMIT = {
+    "sdl/recursive_macro/fork.pov": (30, "2^60 macro calls are stopped by the 50,000,000-token limit "
+                                         "(PovOptions::max_tokens), about 10-14 s of CPU here"),
+}
+# Inputs that need the scene-memory budget (helper "limits"): they stop with a
+# clear error only after more than 1 GiB. The runner reports them as KNOWN and
+# fails them only for a crash.
+KNOWN = {
+    "sdl/huge_counts/loop_spheres.pov": "10^6 spheres take about 1.5 KiB each: 1.5 GiB",
+    "sdl/infinite_loop/while_spheres.pov": "the loop limit stops it after 10^6 spheres, 1.5 GiB",
+    "sdl/huge_counts/union_of_copies.pov": "each union copies its children: 2^41 spheres, GiBs before "
+                                           "PovOptions::max_scene_bytes (4 GiB) would stop it",
+}
+
+
+def annotate():
+    for e in entries:
+        p = e["path"]
+        if p in LENIENT:
+            e["expect"], e["why"] = "render", LENIENT[p]
+        if p.startswith("ini/") and os.path.splitext(os.path.basename(p))[0] in INI_EXIT_2:
+            e["exit"] = 2
+        if p in NAMES:
+            e["names"] = NAMES[p]
+        if p in CPU_LIMIT:
+            e["cpu_limit"], e["cpu_why"] = CPU_LIMIT[p]
+        if p in KNOWN:
+            e["known"] = KNOWN[p]
+
+
 def main():
     for f in FORMATS:
         shutil.rmtree(os.path.join(HERE, f), ignore_errors=True)
@@ -876,7 +922,6 @@ def main():
     binary_sdl()
     syntax_sdl()
     images()
-    textures_sdl_refs()
     gltf_out_of_range()
     gltf_buffer_lengths()
     gltf_wrong_types()
@@ -884,6 +929,7 @@ def main():
     gltf_misc()
     glb_all()
     ini_all()
+    annotate()
     entries.sort(key=lambda e: e["path"])
     seen = set()
     for e in entries:

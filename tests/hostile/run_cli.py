@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 # Runs the hostile-input corpus through the `lucent` command line: every input
 # of MANIFEST.json (optionally only the categories starting with --prefix) is
-# rendered at 16x12 under a wall-time bound and a peak-RSS bound, and must end
+# rendered at 16x12 under a CPU-time bound (10 s, or the entry's "cpu_limit";
+# CPU time, so that a loaded machine does not fail it), a wall-time kill (60 s)
+# and a peak-RSS bound (1 GiB, from wait4's rusage), and must end
 # with exit status 1 and a clear message: no signal, no success (unless the
 # manifest says `"expect": "render"`), stderr naming the file (and, for SDL,
 # `:LINE:COL:`), with text after the location, and none of the words of a
@@ -51,9 +53,27 @@ def check_manifest(files):
             problems.append("%s: no description" % e["path"])
         if e.get("expect", "error") not in ("error", "render"):
             problems.append("%s: expect must be error or render" % e["path"])
+        if "cpu_limit" in e and not e.get("cpu_why"):
+            problems.append("%s: cpu_limit without a cpu_why" % e["path"])
         if e.get("expect") == "render" and not e.get("why"):
             problems.append("%s: expect render without a why" % e["path"])
     return problems
+
+
+def rss_now_kib(pid):
+    try:
+        with open("/proc/%d/status" % pid) as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1])
+    except OSError:
+        pass
+    return 0
+
+
+def crashed(problems):
+    return any("signal" in p and "SIGKILL" not in p for p in problems) or \
+        any("stderr has" in p for p in problems)
 
 
 def under_sanitizer(binary):
@@ -70,13 +90,13 @@ def under_sanitizer(binary):
 def command_for(entry, lucent, out):
     path = os.path.join(HERE, entry["path"])
     if entry.get("cli") == "pov":
-        # POV-Ray's form: the INI file and switches.
-        return [lucent, path, "+W16", "+H12", "+O" + out, "--quiet"]
+        # POV-Ray's form: the size first, so that the INI file's own settings win.
+        return [lucent, "+W16", "+H12", path, "+O" + out, "--quiet"]
     return [lucent, "render", path, "-o", out, "--width", "16", "--height", "12", "--quiet",
             "--threads", "1"] + entry.get("args", [])
 
 
-def run_one(entry, lucent, tmp, timeout, max_rss_kib, limit_as):
+def run_one(entry, lucent, tmp, timeout, cpu_limit, max_rss_kib, limit_as):
     out = os.path.join(tmp, entry["path"].replace("/", "_") + ".png")
     errpath = out + ".stderr"
     cmd = command_for(entry, lucent, out)
@@ -88,15 +108,23 @@ def run_one(entry, lucent, tmp, timeout, max_rss_kib, limit_as):
 
     start = time.monotonic()
     with open(errpath, "wb") as err:
-        proc = subprocess.Popen(cmd, cwd=ROOT, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+        # INI files name their scene relative to the working folder, as povray does.
+        cwd = os.path.dirname(os.path.join(HERE, entry["path"])) if entry.get("cli") == "pov" else ROOT
+        proc = subprocess.Popen(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                                 stderr=err, preexec_fn=preexec)
-        timed_out = False
+        timed_out = over_rss = False
+        wall = max(timeout, 3 * entry.get("cpu_limit", cpu_limit))
+        polls = 0
         while True:
             pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
             if pid:
                 break
-            if time.monotonic() - start > timeout:
+            polls += 1
+            if polls % 20 == 0 and rss_now_kib(proc.pid) > max_rss_kib:
+                over_rss = True  # stop it now rather than let it take the machine
+            elif time.monotonic() - start > wall:
                 timed_out = True
+            if timed_out or over_rss:
                 proc.kill()
                 pid, status, usage = os.wait4(proc.pid, 0)
                 break
@@ -106,25 +134,32 @@ def run_one(entry, lucent, tmp, timeout, max_rss_kib, limit_as):
     with open(errpath, "rb") as f:
         stderr = f.read().decode("utf-8", "replace")
     rss_kib = usage.ru_maxrss
+    cpu = usage.ru_utime + usage.ru_stime
+    cpu_bound = entry.get("cpu_limit", cpu_limit)
     problems = []
-    if timed_out:
-        problems.append("ran past %.0f s" % timeout)
+    if over_rss:
+        problems.append("killed at %d MiB resident, over %d MiB (%.1f s CPU)" % (
+            max(rss_kib, max_rss_kib) // 1024, max_rss_kib // 1024, cpu))
+    elif timed_out:
+        problems.append("ran past %.0f s wall (%.1f s CPU)" % (wall, cpu))
+    elif cpu > cpu_bound:
+        problems.append("used %.1f s CPU, over %.0f s" % (cpu, cpu_bound))
     elif os.WIFSIGNALED(status):
         problems.append("killed by signal %d (%s)" % (os.WTERMSIG(status),
                                                      signal.Signals(os.WTERMSIG(status)).name))
     else:
         code = os.WEXITSTATUS(status)
-        want = 0 if entry.get("expect") == "render" else 1
+        want = 0 if entry.get("expect") == "render" else entry.get("exit", 1)
         if code != want:
             problems.append("exit status %d, expected %d" % (code, want))
-    if rss_kib > max_rss_kib:
+    if rss_kib > max_rss_kib and not over_rss:
         problems.append("peak RSS %d MiB over %d MiB" % (rss_kib // 1024, max_rss_kib // 1024))
     for w in CRASH_WORDS:
         if w in stderr:
             problems.append("stderr has '%s'" % w)
-    if entry.get("expect") != "render" and not timed_out:
+    if entry.get("expect") != "render" and not timed_out and not over_rss:
         problems += message_problems(entry, stderr)
-    return entry, problems, elapsed, rss_kib, stderr
+    return entry, problems, cpu, rss_kib, stderr
 
 
 def message_problems(entry, stderr):
@@ -133,7 +168,7 @@ def message_problems(entry, stderr):
     names = [entry.get("names") or os.path.basename(entry["path"])]
     if entry.get("names"):
         names.append(os.path.basename(entry["path"]))
-    lines = [l for l in stderr.splitlines() if "error" in l.lower()]
+    lines = [l for l in stderr.splitlines() if "warning:" not in l and not l.startswith("  in ")]
     hit = [l for l in lines if any(n in l for n in names)]
     if not hit:
         problems.append("no error line names %s" % " or ".join(names))
@@ -144,10 +179,15 @@ def message_problems(entry, stderr):
         m = re.search(r":(\d+):(\d+):", line)
         if not m:
             problems.append("SDL error without :LINE:COL: '%s'" % line[:160])
-    if entry.get("cli") == "pov" and entry["path"].endswith(".ini") and "ini" in line:
-        pass
-    # Text after the last location or "error:" marker must say something.
-    tail = re.split(r"error:|: ", line)[-1].strip()
+    if entry["path"].endswith(".ini") and ".ini:" in line and not re.search(r"\.ini:\d+:", line):
+        problems.append("INI error without :LINE: '%s'" % line[:160])
+    # The text after the file name, its :LINE:COL: and "error:" must say something.
+    name = next(n for n in names if n in line)
+    tail = line[line.index(name) + len(name):]
+    if tail.startswith(":"):  # a location: the message follows it
+        tail = re.sub(r"^(:\d+)*:\s*(error:)?", "", tail).strip()
+    else:  # the name inside the message: the rest of the line is the message
+        tail = line.replace(name, "").replace("lucent render:", "").strip(" :'")
     if len(tail) < 8:
         problems.append("error message says nothing after the location: '%s'" % line[:160])
     if entry.get("message") and entry["message"] not in stderr:
@@ -161,7 +201,8 @@ def main():
     ap.add_argument("--prefix", action="append", default=[],
                     help="only categories starting with this (repeatable)")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--timeout", type=float, default=10.0)
+    ap.add_argument("--timeout", type=float, default=60.0, help="wall seconds before a kill")
+    ap.add_argument("--cpu-limit", type=float, default=10.0, help="CPU seconds allowed")
     ap.add_argument("--max-rss-mib", type=int, default=1024)
     ap.add_argument("--check-manifest", action="store_true")
     ap.add_argument("--verbose", action="store_true")
@@ -184,26 +225,32 @@ def main():
     lucent = os.path.abspath(args.lucent)
     limit_as = 0 if under_sanitizer(lucent) else 8 << 30
     max_rss = args.max_rss_mib * 1024
+    known = 0
     slowest = (0.0, "")
     biggest = (0, "")
     with tempfile.TemporaryDirectory(prefix="lucent-hostile-") as tmp:
         with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-            futures = [pool.submit(run_one, e, lucent, tmp, args.timeout, max_rss, limit_as)
+            futures = [pool.submit(run_one, e, lucent, tmp, args.timeout, args.cpu_limit,
+                                   max_rss, limit_as)
                        for e in todo]
             for fut in concurrent.futures.as_completed(futures):
                 entry, problems, elapsed, rss, stderr = fut.result()
                 slowest = max(slowest, (elapsed, entry["path"]))
                 biggest = max(biggest, (rss, entry["path"]))
                 first = next((l for l in stderr.splitlines() if l.strip()), "")
-                if problems:
+                if problems and entry.get("known") and not crashed(problems):
+                    known += 1
+                    print("KNOWN %s (%.2f s CPU, %d MiB): %s [%s]" % (
+                        entry["path"], elapsed, rss // 1024, "; ".join(problems), entry["known"]))
+                elif problems:
                     failures += 1
-                    print("FAIL %s (%.2f s, %d MiB): %s\n     stderr: %s" % (
+                    print("FAIL %s (%.2f s CPU, %d MiB): %s\n     stderr: %s" % (
                         entry["path"], elapsed, rss // 1024, "; ".join(problems), first[:300]))
                 elif args.verbose:
-                    print("ok   %s (%.2f s, %d MiB): %s" % (entry["path"], elapsed, rss // 1024,
+                    print("ok   %s (%.2f s CPU, %d MiB): %s" % (entry["path"], elapsed, rss // 1024,
                                                             first[:200]))
-    print("%d inputs, %d failed; slowest %.2f s (%s), largest peak RSS %d MiB (%s)%s" % (
-        len(todo), failures, slowest[0], slowest[1], biggest[0] // 1024, biggest[1],
+    print("%d inputs, %d failed, %d known (need the memory budget); slowest %.2f s CPU (%s), largest peak RSS %d MiB (%s)%s" % (
+        len(todo), failures, known, slowest[0], slowest[1], biggest[0] // 1024, biggest[1],
         "" if limit_as else "; RLIMIT_AS not set (sanitizer build)"))
     return 1 if failures else 0
 

@@ -20,4 +20,6 @@ camera {
 
 light_source { <0.5, 8, -3> color rgb <1, 1, 1> }
 
-// Checker floor;
+// Checker floor; the squares are 0.8 units, offset so the floor (y = 0) lies
+// mid-square in y.
+plane {

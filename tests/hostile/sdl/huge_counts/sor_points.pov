@@ -1,3 +1,3 @@
 camera { location <0, 1, -3> look_at <0, 0, 0> }
 light_source { <2, 4, -3> color rgb 1 }
-plane { y, 0 pigment { image_map { png "../images/huge_dimensions.png" } } }
+sor { 1000000000, <0,0>, <1,1>, <1,2>, <0,3> }

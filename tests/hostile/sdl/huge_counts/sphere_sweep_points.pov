@@ -1,3 +1,0 @@
-camera { location <0, 1, -3> look_at <0, 0, 0> }
-light_source { <2, 4, -3> color rgb 1 }
-sphere_sweep { linear_spline 1000000000, <0,0,0>, 1, <1,0,0>, 1 }

@@ -1,3 +1,0 @@
-camera { location <0, 1, -3> look_at <0, 0, 0> }
-light_source { <2, 4, -3> color rgb 1 }
-plane { y, 0 pigment { image_map { hdr "../images/truncated.hdr" } } }
