@@ -122,6 +122,11 @@ void check_container(const std::string& path, bool binary, const SourceLoc& loc)
     if (version != 2)
       throw Error(loc, "GLB version " + std::to_string(version) + " is not supported (only 2)");
   }
+  if (binary) {  // only the JSON chunk: the BIN chunk's bytes are no JSON
+    uint32_t len = 0;
+    if (text.size() >= 20) std::memcpy(&len, text.data() + 12, 4);
+    text = text.size() >= 20 && len <= text.size() - 20 ? text.substr(20, len) : std::string();
+  }
   if (json_depth(text) > kMaxJsonDepth)
     throw Error(loc, "the JSON nests arrays and objects more than " + std::to_string(kMaxJsonDepth) +
                          " levels deep");
