@@ -272,9 +272,16 @@ void check_single_parents(const Context& ctx, const std::vector<int>& roots,
   for (size_t k = 0; k < roots.size(); ++k) {
     if (roots[k] < 0 || size_t(roots[k]) >= m.nodes.size()) continue;
     size_t r = size_t(roots[k]);
-    if (parent[r] >= 0)
+    if (parent[r] >= 0) {
+      // Up the (single) parents: back at r is a cycle, else r is not a root.
+      int up = parent[r];
+      for (size_t steps = 0; up >= 0 && size_t(up) != r && steps < m.nodes.size(); ++steps)
+        up = parent[size_t(up)];
+      if (up >= 0 && size_t(up) == r)
+        ctx.fail(at("nodes", r), "the node hierarchy has a cycle through this node");
       ctx.fail(at(root_path, k), "node " + std::to_string(r) + " is a child of " +
                                      at("nodes", size_t(parent[r])) + ", not a root");
+    }
     if (listed[r]) ctx.fail(at(root_path, k), "node " + std::to_string(r) + " is listed twice");
     listed[r] = true;
   }
