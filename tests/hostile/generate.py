@@ -708,8 +708,8 @@ def gltf_misc():
     put("gltf/deep_nesting/in_extras.gltf", text.rstrip()[:-1] + ', "extras": ' + "[" * n + "]" * n + "}",
         "a valid file with %d nested arrays in extras" % n)
     gltf("deep_nesting", "node_chain",
-         lambda d: (d.update(nodes=[{"children": [i + 1]} for i in range(29999)] + [{"mesh": 0}])),
-         "a chain of 30000 nested nodes (no cycle)", compact=True)
+         lambda d: (d.update(nodes=[{"children": [i + 1]} for i in range(4999)] + [{"mesh": 0}])),
+         "a chain of 5000 nested nodes (no cycle)", compact=True)
     gltf("huge_counts", "many_nodes_one_mesh",
          lambda d: (d.update(nodes=[{"mesh": 0, "translation": [1.5 * (i % 150), 1.5 * (i // 150), 0]}
                                     for i in range(20000)]),

@@ -2,8 +2,9 @@
 # Runs the hostile-input corpus through the `lucent` command line: every input
 # of MANIFEST.json (optionally only the categories starting with --prefix) is
 # rendered at 16x12 under a CPU-time bound (10 s, or the entry's "cpu_limit";
-# CPU time, so that a loaded machine does not fail it), a wall-time kill (60 s)
-# and a peak-RSS bound (1 GiB, from wait4's rusage), and must end
+# CPU time, so that a loaded machine does not fail it; watched while it runs),
+# a wall-time kill (240 s, for a child that hangs without using CPU) and a
+# peak-RSS bound (1 GiB, from wait4's rusage), and must end
 # with exit status 1 and a clear message: no signal, no success (unless the
 # manifest says `"expect": "render"`), stderr naming the file (and, for SDL,
 # `:LINE:COL:`), with text after the location, and none of the words of a
@@ -60,15 +61,20 @@ def check_manifest(files):
     return problems
 
 
-def rss_now_kib(pid):
+def usage_now(pid):
+    """A running child's resident KiB and CPU seconds, from /proc."""
+    rss, cpu = 0, 0.0
     try:
         with open("/proc/%d/status" % pid) as f:
             for line in f:
                 if line.startswith("VmRSS:"):
-                    return int(line.split()[1])
-    except OSError:
+                    rss = int(line.split()[1])
+        with open("/proc/%d/stat" % pid) as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        cpu = (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
         pass
-    return 0
+    return rss, cpu
 
 
 def crashed(problems):
@@ -112,19 +118,22 @@ def run_one(entry, lucent, tmp, timeout, cpu_limit, max_rss_kib, limit_as):
         cwd = os.path.dirname(os.path.join(HERE, entry["path"])) if entry.get("cli") == "pov" else ROOT
         proc = subprocess.Popen(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                                 stderr=err, preexec_fn=preexec)
-        timed_out = over_rss = False
-        wall = max(timeout, 3 * entry.get("cpu_limit", cpu_limit))
+        timed_out = over_rss = over_cpu = False
+        cpu_bound = entry.get("cpu_limit", cpu_limit)
+        wall = max(timeout, 3 * cpu_bound)
         polls = 0
         while True:
             pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
             if pid:
                 break
             polls += 1
-            if polls % 20 == 0 and rss_now_kib(proc.pid) > max_rss_kib:
-                over_rss = True  # stop it now rather than let it take the machine
-            elif time.monotonic() - start > wall:
+            if polls % 20 == 0:
+                rss, used = usage_now(proc.pid)
+                over_rss = rss > max_rss_kib  # stop it now rather than let it take the machine
+                over_cpu = used > cpu_bound + 1.0
+            if time.monotonic() - start > wall:
                 timed_out = True
-            if timed_out or over_rss:
+            if timed_out or over_rss or over_cpu:
                 proc.kill()
                 pid, status, usage = os.wait4(proc.pid, 0)
                 break
@@ -135,11 +144,12 @@ def run_one(entry, lucent, tmp, timeout, cpu_limit, max_rss_kib, limit_as):
         stderr = f.read().decode("utf-8", "replace")
     rss_kib = usage.ru_maxrss
     cpu = usage.ru_utime + usage.ru_stime
-    cpu_bound = entry.get("cpu_limit", cpu_limit)
     problems = []
     if over_rss:
         problems.append("killed at %d MiB resident, over %d MiB (%.1f s CPU)" % (
             max(rss_kib, max_rss_kib) // 1024, max_rss_kib // 1024, cpu))
+    elif over_cpu:
+        problems.append("killed after %.1f s of CPU, over %.0f s" % (cpu, cpu_bound))
     elif timed_out:
         problems.append("ran past %.0f s wall (%.1f s CPU)" % (wall, cpu))
     elif cpu > cpu_bound:
@@ -157,7 +167,7 @@ def run_one(entry, lucent, tmp, timeout, cpu_limit, max_rss_kib, limit_as):
     for w in CRASH_WORDS:
         if w in stderr:
             problems.append("stderr has '%s'" % w)
-    if entry.get("expect") != "render" and not timed_out and not over_rss:
+    if entry.get("expect") != "render" and not (timed_out or over_rss or over_cpu):
         problems += message_problems(entry, stderr)
     return entry, problems, cpu, rss_kib, stderr
 
@@ -201,7 +211,8 @@ def main():
     ap.add_argument("--prefix", action="append", default=[],
                     help="only categories starting with this (repeatable)")
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--timeout", type=float, default=60.0, help="wall seconds before a kill")
+    ap.add_argument("--timeout", type=float, default=240.0,
+                    help="wall seconds before a kill (the CPU bound kills first)")
     ap.add_argument("--cpu-limit", type=float, default=10.0, help="CPU seconds allowed")
     ap.add_argument("--max-rss-mib", type=int, default=1024)
     ap.add_argument("--check-manifest", action="store_true")
