@@ -94,15 +94,16 @@ void apply_pov_ini_option(PovSettings& s, const std::string& raw_key, const std:
   auto b = [&] { return parse_bool(key, v, origin); };
   auto num = [&] { return parse_number(key, v, origin); };
   auto whole = [&] { return parse_int(key, v, origin); };
+  // Checked here, so that the message names the INI line rather than --width.
+  auto image_size = [&] {
+    int n = whole();
+    if (n < 1 || n > 65536) fail(origin, key + " must be between 1 and 65536, found '" + v + "'");
+    return n;
+  };
   if (k == "input_file_name") s.scene = v;
   else if (k == "output_file_name") s.output = v;
-  else if (k == "width" || k == "height") {
-    // Checked here, so that the message names the INI line rather than --width.
-    int n = whole();
-    if (n < 1 || n > 65536)
-      fail(origin, key + " must be between 1 and 65536, found '" + v + "'");
-    (k == "width" ? s.width : s.height) = n;
-  }
+  else if (k == "width") s.width = image_size();
+  else if (k == "height") s.height = image_size();
   else if (k == "antialias") s.aa = b(), s.aa_given = true;
   else if (k == "antialias_threshold") s.threshold = num();
   else if (k == "antialias_depth") s.depth = whole();

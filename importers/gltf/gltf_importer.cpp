@@ -97,8 +97,10 @@ size_t json_depth(const std::string& text) {
   for (size_t i = 0; i < text.size(); ++i) {
     char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
@@ -128,8 +130,8 @@ void check_container(const std::string& path, bool binary, const SourceLoc& loc)
     text = text.size() >= 20 && len <= text.size() - 20 ? text.substr(20, len) : std::string();
   }
   if (json_depth(text) > kMaxJsonDepth)
-    throw Error(loc, "the JSON nests arrays and objects more than " + std::to_string(kMaxJsonDepth) +
-                         " levels deep");
+    throw Error(loc, "the JSON nests arrays and objects more than " +
+                         std::to_string(kMaxJsonDepth) + " levels deep");
 }
 
 // tinygltf's file reader, for regular files only: its own takes a folder's
@@ -190,8 +192,8 @@ SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
   gltf::Context ctx{model, path, opts};
   if (model.asset.version.empty() || model.asset.version[0] != '2' ||
       (model.asset.version.size() > 1 && model.asset.version[1] != '.'))
-    ctx.fail("asset.version", "glTF version '" + model.asset.version +
-                                  "' is not supported (only 2.x)");
+    ctx.fail("asset.version",
+             "glTF version '" + model.asset.version + "' is not supported (only 2.x)");
   if (!warn.empty()) ctx.warn("tinygltf: " + gltf::trim(warn));
   for (size_t i = 0; i < model.extensionsRequired.size(); ++i)
     if (!gltf::supported(model.extensionsRequired[i]))

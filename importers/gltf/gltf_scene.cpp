@@ -117,8 +117,8 @@ struct Walker {
     on_path[size_t(index)] = true;
     // The walk recurses: a chain of many thousand nodes would overflow the stack.
     if (++depth > kMaxNodeDepth)
-      ctx.fail(npath, "the node hierarchy is more than " + std::to_string(kMaxNodeDepth) +
-                          " levels deep");
+      ctx.fail(npath,
+               "the node hierarchy is more than " + std::to_string(kMaxNodeDepth) + " levels deep");
     const tinygltf::Node& n = ctx.model.nodes[size_t(index)];
     Mat4 world = parent * node_matrix(ctx, index);
     if (n.mesh >= 0) {

@@ -166,11 +166,12 @@ TEST(GltfErrors, NodeCycle) {
 TEST(GltfErrors, NodeWithTwoParents) {
   // A node listed as the child of two nodes (or twice) could multiply the
   // scene: 60 nodes each listing the next twice would place 2^60 copies.
-  expect_error(doc_with([](json& d) {
-                 d["nodes"] = json::array({{{"children", {2}}}, {{"children", {2}}}, {{"mesh", 0}}});
-                 d["scenes"][0]["nodes"] = {0, 1};
-               }),
-               "nodes[1].children[0]: node 2 is already a child of nodes[0]");
+  expect_error(
+      doc_with([](json& d) {
+        d["nodes"] = json::array({{{"children", {2}}}, {{"children", {2}}}, {{"mesh", 0}}});
+        d["scenes"][0]["nodes"] = {0, 1};
+      }),
+      "nodes[1].children[0]: node 2 is already a child of nodes[0]");
   expect_error(doc_with([](json& d) {
                  d["nodes"] = json::array({{{"children", {1}}}, {{"mesh", 0}}});
                  d["scenes"][0]["nodes"] = {0, 1};
@@ -181,7 +182,8 @@ TEST(GltfErrors, NodeWithTwoParents) {
 TEST(GltfErrors, NodeHierarchyTooDeep) {
   expect_error(doc_with([](json& d) {
                  json nodes = json::array();
-                 for (int i = 0; i < 1500; ++i) nodes.push_back({{"children", json::array({i + 1})}});
+                 for (int i = 0; i < 1500; ++i)
+                   nodes.push_back({{"children", json::array({i + 1})}});
                  nodes.push_back({{"mesh", 0}});
                  d["nodes"] = nodes;
                }),
