@@ -102,7 +102,13 @@ def command_for(entry, lucent, out):
             "--threads", "1"] + entry.get("args", [])
 
 
-def run_one(entry, lucent, tmp, timeout, cpu_limit, max_rss_kib, limit_as):
+def cpu_scale(sanitized):
+    """LUCENT_HOSTILE_CPU_SCALE, else 3 under a sanitizer (ASan runs 2-3x slower), else 1."""
+    env = os.environ.get("LUCENT_HOSTILE_CPU_SCALE")
+    return float(env) if env else (3.0 if sanitized else 1.0)
+
+
+def run_one(entry, lucent, tmp, timeout, cpu_limit, max_rss_kib, limit_as, scale=1.0):
     out = os.path.join(tmp, entry["path"].replace("/", "_") + ".png")
     errpath = out + ".stderr"
     cmd = command_for(entry, lucent, out)
@@ -119,7 +125,7 @@ def run_one(entry, lucent, tmp, timeout, cpu_limit, max_rss_kib, limit_as):
         proc = subprocess.Popen(cmd, cwd=cwd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                                 stderr=err, preexec_fn=preexec)
         timed_out = over_rss = over_cpu = False
-        cpu_bound = entry.get("cpu_limit", cpu_limit)
+        cpu_bound = entry.get("cpu_limit", cpu_limit) * scale
         wall = max(timeout, 3 * cpu_bound)
         polls = 0
         while True:
@@ -234,7 +240,9 @@ def main():
         print("no inputs match %s" % args.prefix)
         return 1
     lucent = os.path.abspath(args.lucent)
-    limit_as = 0 if under_sanitizer(lucent) else 8 << 30
+    sanitized = under_sanitizer(lucent)
+    limit_as = 0 if sanitized else 8 << 30
+    scale = cpu_scale(sanitized)
     max_rss = args.max_rss_mib * 1024
     known = 0
     slowest = (0.0, "")
@@ -242,7 +250,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="lucent-hostile-") as tmp:
         with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
             futures = [pool.submit(run_one, e, lucent, tmp, args.timeout, args.cpu_limit,
-                                   max_rss, limit_as)
+                                   max_rss, limit_as, scale)
                        for e in todo]
             for fut in concurrent.futures.as_completed(futures):
                 entry, problems, elapsed, rss, stderr = fut.result()

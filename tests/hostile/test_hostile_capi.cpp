@@ -53,6 +53,12 @@ std::vector<Input> inputs_with_prefix(const std::string& prefix, size_t& known) 
   return out;
 }
 
+// LUCENT_HOSTILE_CPU_SCALE multiplies the CPU bounds (for sanitizer builds).
+double cpu_scale() {
+  const char* s = std::getenv("LUCENT_HOSTILE_CPU_SCALE");
+  return s && std::atof(s) > 0 ? std::atof(s) : 1.0;
+}
+
 // CPU seconds of the calling thread (the load runs on it): a loaded machine
 // does not make an input fail the bound.
 double thread_cpu_s() {
@@ -104,7 +110,7 @@ TEST_P(HostileCapi, EveryInputFailsCleanly) {
     LucentStatus st = load_and_render(dev, kCorpus + in.path, err);
     double s = thread_cpu_s() - t0;
     if (s > slowest) slowest = s, slowest_path = in.path;
-    EXPECT_LT(s, in.cpu_limit) << in.path << " took " << s << " s of CPU";
+    EXPECT_LT(s, in.cpu_limit * cpu_scale()) << in.path << " took " << s << " s of CPU";
     if (in.expect_render) {
       EXPECT_EQ(st, LUCENT_OK) << in.path << ": " << err;
       continue;
@@ -115,16 +121,17 @@ TEST_P(HostileCapi, EveryInputFailsCleanly) {
     bool named = err.find(name) != std::string::npos ||
                  (!in.names.empty() && err.find(in.names) != std::string::npos);
     EXPECT_TRUE(named) << in.path << ": the error does not name the file: " << err;
-    for (const char* word : {"bad_alloc", "basic_string", "vector::", "what()", "unknown exception"})
+    for (const char* word :
+         {"bad_alloc", "basic_string", "vector::", "what()", "unknown exception"})
       EXPECT_EQ(err.find(word), std::string::npos) << in.path << ": unclear error: " << err;
   }
   lucent_device_release(dev);
-  std::printf("%zu inputs under %s (%zu known memory hogs left to run_cli.py); slowest %.2f s CPU (%s)\n",
-              inputs.size(), GetParam().c_str(), known, slowest, slowest_path.c_str());
+  std::printf(
+      "%zu inputs under %s (%zu known memory hogs left to run_cli.py); slowest %.2f s CPU (%s)\n",
+      inputs.size(), GetParam().c_str(), known, slowest, slowest_path.c_str());
 }
 
-INSTANTIATE_TEST_SUITE_P(Corpus, HostileCapi,
-                         testing::Values("sdl/", "gltf/", "glb/", "textures/"),
+INSTANTIATE_TEST_SUITE_P(Corpus, HostileCapi, testing::Values("sdl/", "gltf/", "glb/", "textures/"),
                          [](const testing::TestParamInfo<std::string>& i) {
                            return i.param.substr(0, i.param.size() - 1);
                          });
