@@ -30,6 +30,9 @@ void Context::fail(const std::string& json_path, const std::string& message) con
 
 namespace {
 
+// Deeper JSON is refused: no glTF needs it, and tinygltf converts values recursively.
+constexpr size_t kMaxJsonDepth = 512;
+
 // tinygltf's image callback: keep the encoded bytes; decode_image (libpng or the OpenImageIO plugin) decodes
 // the images a material uses later.
 bool keep_encoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
@@ -87,6 +90,62 @@ std::vector<std::string> required_extensions(const std::string& path, bool binar
   return out;
 }
 
+// How deeply the JSON text nests arrays and objects (strings skipped).
+size_t json_depth(const std::string& text) {
+  size_t depth = 0, deepest = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+// Checks what tinygltf does not before it parses: a GLB's version, and JSON
+// nesting deep enough to overflow the stack in tinygltf's recursive
+// conversion of `extras` and `extensions` values.
+void check_container(const std::string& path, bool binary, const SourceLoc& loc) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (binary && text.size() >= 12) {
+    uint32_t version = 0;
+    std::memcpy(&version, text.data() + 4, 4);
+    if (version != 2)
+      throw Error(loc, "GLB version " + std::to_string(version) + " is not supported (only 2)");
+  }
+  if (binary) {  // only the JSON chunk: the BIN chunk's bytes are no JSON
+    uint32_t len = 0;
+    if (text.size() >= 20) std::memcpy(&len, text.data() + 12, 4);
+    text = text.size() >= 20 && len <= text.size() - 20 ? text.substr(20, len) : std::string();
+  }
+  if (json_depth(text) > kMaxJsonDepth)
+    throw Error(loc, "the JSON nests arrays and objects more than " +
+                         std::to_string(kMaxJsonDepth) + " levels deep");
+}
+
+// tinygltf's file reader, for regular files only: its own takes a folder's
+// size as 2^63 bytes and throws std::bad_alloc.
+bool read_regular_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                       void* user) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    if (err) *err += "cannot read '" + path + "': not a regular file\n";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, path, user);
+}
+
 std::string trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
@@ -113,8 +172,11 @@ SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(gltf::keep_encoded, nullptr);
+  loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &gltf::read_regular_file,
+                         &tinygltf::WriteWholeFile, nullptr});
   std::string err, warn;
   bool binary = gltf::is_glb(path);
+  gltf::check_container(path, binary, SourceLoc{path, 0, 0});
   bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                    : loader.LoadASCIIFromFile(&model, &err, &warn, path);
   SourceLoc loc{path, 0, 0};
@@ -128,6 +190,10 @@ SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
     throw Error(loc, "cannot load glTF: " + (msg.empty() ? std::string("tinygltf failed") : msg));
   }
   gltf::Context ctx{model, path, opts};
+  if (model.asset.version.empty() || model.asset.version[0] != '2' ||
+      (model.asset.version.size() > 1 && model.asset.version[1] != '.'))
+    ctx.fail("asset.version",
+             "glTF version '" + model.asset.version + "' is not supported (only 2.x)");
   if (!warn.empty()) ctx.warn("tinygltf: " + gltf::trim(warn));
   for (size_t i = 0; i < model.extensionsRequired.size(); ++i)
     if (!gltf::supported(model.extensionsRequired[i]))

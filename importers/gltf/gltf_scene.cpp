@@ -14,6 +14,9 @@ namespace lucent::gltf {
 
 namespace {
 
+// Deepest node hierarchy walked (the walk recurses once per level).
+constexpr size_t kMaxNodeDepth = 1000;
+
 struct CameraUse {
   int camera;
   Mat4 world;
@@ -26,6 +29,7 @@ struct Walker {
   std::vector<int> mesh_map;  // glTF mesh -> SceneDesc mesh (-2: not yet, -1: no triangles)
   std::vector<CameraUse> cameras;
   std::vector<bool> on_path;
+  size_t depth = 0;  // nodes on the path from the root
   int light_nodes = 0;
 
   Walker(const Context& c, SceneDesc& o)
@@ -111,6 +115,10 @@ struct Walker {
     std::string npath = at("nodes", size_t(index));
     if (on_path[size_t(index)]) ctx.fail(npath, "the node hierarchy has a cycle through this node");
     on_path[size_t(index)] = true;
+    // The walk recurses: a chain of many thousand nodes would overflow the stack.
+    if (++depth > kMaxNodeDepth)
+      ctx.fail(npath,
+               "the node hierarchy is more than " + std::to_string(kMaxNodeDepth) + " levels deep");
     const tinygltf::Node& n = ctx.model.nodes[size_t(index)];
     Mat4 world = parent * node_matrix(ctx, index);
     if (n.mesh >= 0) {
@@ -139,6 +147,7 @@ struct Walker {
     for (size_t k = 0; k < n.children.size(); ++k)
       node(n.children[k], world, npath + at(".children", k));
     on_path[size_t(index)] = false;
+    --depth;
   }
 };
 
@@ -240,6 +249,44 @@ Mat4 node_matrix(const Context& ctx, int node) {
   return t * r * s;
 }
 
+// glTF's node hierarchy is a forest: every node has at most one parent and a
+// scene's roots are nobody's children, each listed once. Without this check a
+// file whose nodes list the next one twice, 60 deep, would place 2^60 copies.
+void check_single_parents(const Context& ctx, const std::vector<int>& roots,
+                          const std::string& root_path) {
+  const tinygltf::Model& m = ctx.model;
+  std::vector<int> parent(m.nodes.size(), -1);
+  for (size_t i = 0; i < m.nodes.size(); ++i) {
+    const std::vector<int>& ch = m.nodes[i].children;
+    for (size_t k = 0; k < ch.size(); ++k) {
+      if (ch[k] < 0 || size_t(ch[k]) >= m.nodes.size()) continue;  // the walk names it
+      int& p = parent[size_t(ch[k])];
+      if (p >= 0)
+        ctx.fail(at("nodes", i) + at(".children", k),
+                 "node " + std::to_string(ch[k]) + " is already a child of " +
+                     at("nodes", size_t(p)) + " (a glTF node has at most one parent)");
+      p = int(i);
+    }
+  }
+  std::vector<bool> listed(m.nodes.size(), false);
+  for (size_t k = 0; k < roots.size(); ++k) {
+    if (roots[k] < 0 || size_t(roots[k]) >= m.nodes.size()) continue;
+    size_t r = size_t(roots[k]);
+    if (parent[r] >= 0) {
+      // Up the (single) parents: back at r is a cycle, else r is not a root.
+      int up = parent[r];
+      for (size_t steps = 0; up >= 0 && size_t(up) != r && steps < m.nodes.size(); ++steps)
+        up = parent[size_t(up)];
+      if (up >= 0 && size_t(up) == r)
+        ctx.fail(at("nodes", r), "the node hierarchy has a cycle through this node");
+      ctx.fail(at(root_path, k), "node " + std::to_string(r) + " is a child of " +
+                                     at("nodes", size_t(parent[r])) + ", not a root");
+    }
+    if (listed[r]) ctx.fail(at(root_path, k), "node " + std::to_string(r) + " is listed twice");
+    listed[r] = true;
+  }
+}
+
 void convert_scene(const Context& ctx, SceneDesc& out) {
   const tinygltf::Model& m = ctx.model;
   Walker w(ctx, out);
@@ -264,6 +311,7 @@ void convert_scene(const Context& ctx, SceneDesc& out) {
       if (!child[i]) roots.push_back(int(i));
     root_path = "nodes";
   }
+  check_single_parents(ctx, roots, root_path);
   for (size_t k = 0; k < roots.size(); ++k) w.node(roots[k], Mat4(1.0), at(root_path, k));
 
   // Camera: --camera N, else the first one the scene places, else a default.
