@@ -20,6 +20,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra)
+include(cmake/sanitizers.cmake)
 
 find_package(embree 3.13 REQUIRED)
 find_package(TBB REQUIRED)
