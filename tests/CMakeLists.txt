@@ -123,7 +123,7 @@ set_target_properties(capi_header_c99 PROPERTIES C_STANDARD 99 C_STANDARD_REQUIR
 target_compile_options(capi_header_c99 PRIVATE -Wall -Wextra -pedantic-errors)
 target_include_directories(capi_header_c99 PRIVATE ${PROJECT_SOURCE_DIR})
 file(GLOB capi_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/test_capi*.cpp)
-list(FILTER capi_tests EXCLUDE REGEX "test_capi_export\\.cpp$")  # its own executable, below
+list(FILTER capi_tests EXCLUDE REGEX "test_capi_(export|leaks)\\.cpp$")  # own executables, below
 add_executable(test_capi ${capi_tests} $<TARGET_OBJECTS:capi_header_c99>)
 target_link_libraries(test_capi PRIVATE lucent_capi GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_capi PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -133,6 +133,15 @@ add_test(NAME capi.exports_only_lucent_symbols
          COMMAND sh -c "nm -D --defined-only \"$1\" | awk '{print $3}' | grep -v '^lucent_' | grep -v '^LUCENT_0$' | grep . && exit 1 || exit 0"
                  sh $<TARGET_FILE:lucent_capi>)
 set_tests_properties(capi.exports_only_lucent_symbols PROPERTIES LABELS capi)
+
+# The leak test (README "Sanitizers and leaks"): 1,000 scenes and 100 renders in
+# one process, its own executable so that its resident set and a valgrind run
+# see nothing else.
+add_executable(test_capi_leaks capi/test_capi_leaks.cpp)
+target_link_libraries(test_capi_leaks PRIVATE lucent_capi GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_capi_leaks PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(test_capi_leaks DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi TIMEOUT 900)
 
 # The export for host importers (capi/capi_export.cpp) tested over the core
 # and the POV-Ray importer directly, so it builds apart from the rest of the
