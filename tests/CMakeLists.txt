@@ -142,6 +142,18 @@ target_link_libraries(test_capi_leaks PRIVATE lucent_capi GTest::gtest GTest::gt
 target_compile_definitions(test_capi_leaks PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(test_capi_leaks DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi TIMEOUT 900)
+# The same loop, 100 scenes and 10 renders, under valgrind memcheck on the
+# normal build (not the sanitizer build: ASan and valgrind exclude each other):
+# any definitely, indirectly or possibly lost block fails it. About 20 s here.
+find_program(VALGRIND_EXECUTABLE valgrind)
+if(VALGRIND_EXECUTABLE AND NOT LUCENT_SANITIZE)
+  add_test(NAME capi.leaks_valgrind
+           COMMAND ${CMAKE_COMMAND} -E env LUCENT_LEAK_SCENES=100 LUCENT_LEAK_RENDERS=10 LUCENT_LEAK_NO_OIIO=1
+                   ${VALGRIND_EXECUTABLE} --leak-check=full --error-exitcode=1 --num-callers=30
+                   --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/valgrind.supp
+                   $<TARGET_FILE:test_capi_leaks>)
+  set_tests_properties(capi.leaks_valgrind PROPERTIES LABELS capi TIMEOUT 300)
+endif()
 
 # The export for host importers (capi/capi_export.cpp) tested over the core
 # and the POV-Ray importer directly, so it builds apart from the rest of the

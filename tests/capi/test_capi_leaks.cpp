@@ -7,8 +7,9 @@
 // everything. In the normal build the resident set after the loop must stay
 // within kRssBoundMiB of the resident set after a warm-up; under ASan the RSS
 // bound is left out (its quarantine holds freed memory) and LeakSanitizer
-// checks at exit; under valgrind run it with fewer iterations:
-//   LUCENT_LEAK_SCENES=20 LUCENT_LEAK_RENDERS=4 valgrind --leak-check=full ...
+// checks at exit; under valgrind run it with fewer iterations and without
+// the OpenImageIO plugin (see no_oiio_):
+//   LUCENT_LEAK_SCENES=20 LUCENT_LEAK_RENDERS=4 LUCENT_LEAK_NO_OIIO=1 valgrind --leak-check=full ...
 #include <malloc.h>
 #include <unistd.h>
 
@@ -122,8 +123,11 @@ class LeakLoop {
     int32_t tex = -1, tex_lin = -1, tex_file = -1, tex_png = -1;
     ASSERT_EQ(lucent_scene_add_texture_pixels(s, pixels_.data(), 32, 32, 4, 0, &tex), LUCENT_OK);
     ASSERT_EQ(lucent_scene_add_texture_pixels(s, pixels_.data(), 16, 16, 3, 1, &tex_lin), LUCENT_OK);
-    ASSERT_EQ(lucent_scene_add_texture_file(s, ppm_.c_str(), 0, &tex_file), LUCENT_OK) << last_error();
-    if (i % 10 == 0) ASSERT_EQ(lucent_scene_add_texture_file(s, kPng.c_str(), 1, &tex_png), LUCENT_OK) << last_error();
+    const std::string& file = no_oiio_ ? kPng : ppm_;
+    ASSERT_EQ(lucent_scene_add_texture_file(s, file.c_str(), 0, &tex_file), LUCENT_OK) << last_error();
+    if (i % 10 == 0) {
+      ASSERT_EQ(lucent_scene_add_texture_file(s, kPng.c_str(), 1, &tex_png), LUCENT_OK) << last_error();
+    }
 
     LucentPbrMaterial m;
     lucent_pbr_material_init(&m);
@@ -203,7 +207,7 @@ class LeakLoop {
     EXPECT_EQ(lucent_scene_add_instance(s, 12345, kIdentity, &ignored), LUCENT_ERROR_INVALID_ARGUMENT);
     EXPECT_EQ(lucent_scene_add_texture_file(s, "/nonexistent/leak.png", 0, &ignored), LUCENT_ERROR_IO);
 
-    if (render) render_once(s, i);
+    if (render) render_once(s, i, renders_ % 2 ? LUCENT_INTEGRATOR_PATH : LUCENT_INTEGRATOR_AUTO);
     lucent_scene_release(s);
     ++built_;
   }
@@ -230,15 +234,15 @@ class LeakLoop {
       for (int32_t k = 0; k < nl; ++k) ASSERT_EQ(lucent_export_light(e, k, &l), LUCENT_OK);
       lucent_export_release(e);
     }
-    if (render) render_once(s, i);
+    if (render) render_once(s, i, LUCENT_INTEGRATOR_AUTO);  // Whitted for .pov, path for .glb
     lucent_scene_release(s);
     ++loaded_;
   }
 
  private:
-  void render_once(LucentScene* s, int i) {
+  void render_once(LucentScene* s, int i, int32_t integrator) {
     LucentRenderSettings st = settings(8, 6, 2);
-    st.integrator = i % 4 < 2 ? LUCENT_INTEGRATOR_PATH : LUCENT_INTEGRATOR_AUTO;
+    st.integrator = integrator;
     st.progressive = i % 2;
     st.passes = (1u << LUCENT_PASS_DEPTH) | (1u << LUCENT_PASS_NORMAL) | (1u << LUCENT_PASS_ALBEDO);
     st.threads = 2;
@@ -277,6 +281,10 @@ class LeakLoop {
  private:
   Counters& counters_;
   std::string ppm_;
+  // LUCENT_LEAK_NO_OIIO=1 reads the PNG (libpng) instead of the PPM, so the
+  // OpenImageIO plugin is never loaded: valgrind 3.19 stops with SIGILL at an
+  // RDTSCP in libhwy's initialiser (an OpenImageIO dependency) when it is.
+  bool no_oiio_ = env_count("LUCENT_LEAK_NO_OIIO", 0) != 0;
   Grid grid_;
   std::vector<float> pixels_, normals_, tangents_, uvs_, colors_;
   std::vector<uint32_t> loops_;
@@ -331,8 +339,9 @@ TEST(CApiLeaks, ThousandScenesAndHundredRendersReleaseEverything) {
 #ifdef LUCENT_TEST_ASAN
   std::printf("leak loop: ASan build: the RSS bound is left to LeakSanitizer's check at exit\n");
 #else
-  if (scenes >= 1000 && renders >= 100)
+  if (scenes >= 1000 && renders >= 100) {
     EXPECT_LT(after - warm, kRssBoundMiB) << "the resident set grew over the loop: a leak";
+  }
 #endif
 }
 
