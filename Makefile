@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 REPORT_ARGS ?=
 
-.PHONY: deps configure build addon demo test reference report reference-report stability-report clean
+.PHONY: deps configure build addon demo test test-asan reference report reference-report stability-report clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -26,6 +26,34 @@ demo: build
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The sanitizer build (README "Sanitizers and leaks"): g++ with ASan and UBSan
+# (cmake/sanitizers.cmake) in $(ASAN_BUILD), then every test of the labels in
+# ASAN_LABELS under them: the unit, importer and C ABI suites. Left out: the
+# POV-Ray and Cycles reference suites (pov_suite, cycles_suite, reference) and
+# blender and bench, which render full-size images to compare or time them; under
+# ASan that would take hours, and their code paths are the ones the unit,
+# importer and C ABI tests already run. Tests that spawn bin/lucent run the
+# sanitized binary. LeakSanitizer checks each test process at exit.
+ASAN_BUILD ?= build-asan
+ASAN_LABELS ?= math geometry image sampling bsdf render pov gltf capi stability hostile fuzz
+# Tests that are wrong under ASan for a reason of ASan's own, by name (a ctest
+# regex), each with the reason: (none so far)
+ASAN_EXCLUDE ?=
+ASAN_SUPP := $(CURDIR)/tests/sanitizers
+ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1 \
+  LSAN_OPTIONS=suppressions=$(ASAN_SUPP)/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$(ASAN_SUPP)/ubsan.supp
+empty :=
+space := $(empty) $(empty)
+asan_label_re := ^($(subst $(space),|,$(strip $(ASAN_LABELS))))$$
+
+test-asan: deps
+	@cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DLUCENT_SANITIZE=address,undefined,float-cast-overflow \
+	  $(CMAKE_FLAGS) > /dev/null || { cmake -S . -B $(ASAN_BUILD); exit 1; }
+	@cmake --build $(ASAN_BUILD) -j $(JOBS)
+	@cd $(ASAN_BUILD) && $(ASAN_ENV) ctest --output-on-failure --no-tests=error -j $(JOBS) \
+	  -L '$(asan_label_re)' $(if $(strip $(ASAN_EXCLUDE)),-E '$(ASAN_EXCLUDE)')
 
 report: build
 	@python3 reference/make_report.py --lucent $(BUILD)/bin/lucent \
