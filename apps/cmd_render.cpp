@@ -187,10 +187,11 @@ std::pair<double, double> range(OptionParser& p, bool integers) {
   size_t colon = text.find(':');
   char* end1 = nullptr;
   char* end2 = nullptr;
-  double a = colon == std::string::npos ? 0.0 : std::strtod(text.substr(0, colon).c_str(), &end1);
+  // Both numbers are read in place: A must end exactly at the colon, B at the end.
+  double a = colon == std::string::npos ? 0.0 : std::strtod(text.c_str(), &end1);
   double b = colon == std::string::npos ? 0.0 : std::strtod(text.c_str() + colon + 1, &end2);
-  bool ok = colon != std::string::npos && colon > 0 && end1 && *end1 == '\0' && end2 && *end2 == '\0' &&
-            std::isfinite(a) && std::isfinite(b);
+  bool ok = colon != std::string::npos && colon > 0 && end1 == text.c_str() + colon && end2 &&
+            *end2 == '\0' && std::isfinite(a) && std::isfinite(b);
   if (ok && integers) ok = a == std::floor(a) && b == std::floor(b);
   if (!ok) p.fail(option + " takes " + (integers ? "FIRST:LAST frames" : "START:END") + ", not '" + text + "'");
   return {a, b};
