@@ -4,7 +4,9 @@
 // strings; the handle becomes undefined at the end of the file, so
 // `#while (defined(Handle))` works) and #fclose. Files are opened relative to
 // the folder of the file being parsed; writes stay inside the scene's own
-// folder (or the current one), so a scene cannot write elsewhere.
+// folder (or the current one), so a scene cannot write elsewhere; reads
+// only from the folders #include may read (Parser::may_read). With
+// PovOptions::sandbox_dir both stay inside that folder.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +60,15 @@ void Parser::directive_fileio(const Token& t) {
     fs::path path = fs::path(name.str).is_absolute() ? fs::path(name.str) : here / name.str;
     auto f = std::make_shared<PovFile>();
     if (mode.ident("read")) {
+      // Reads obey #include's rule (POV-Ray's "restricted" file I/O): a regular file inside the
+      // scene's, the current file's or an include folder; never a device or a FIFO, which
+      // would block or never end.
+      std::error_code ec;
+      if (!fs::is_regular_file(path, ec))
+        fail(at.loc, "cannot open '" + name.str + "' for reading: " +
+                         (fs::exists(path, ec) ? "not a regular file" : "no such file"));
+      if (!may_read(path.string()))
+        fail(at.loc, "refusing to read '" + name.str + "': it lies outside the include paths");
       std::ifstream in(path, std::ios::binary);
       if (!in) fail(at.loc, "cannot open '" + name.str + "' for reading");
       std::stringstream ss;
@@ -65,7 +76,11 @@ void Parser::directive_fileio(const Token& t) {
       f->tokens = lex_pov(ss.str(), path.string());
     } else {
       fs::path cwd = fs::current_path();
-      if (!inside_folder(path, scene_dir.empty() ? fs::path(".") : scene_dir) && !inside_folder(path, cwd))
+      bool allowed = opts_.sandbox_dir.empty()
+                         ? inside_folder(path, scene_dir.empty() ? fs::path(".") : scene_dir) ||
+                               inside_folder(path, cwd)
+                         : inside_folder(path, opts_.sandbox_dir);
+      if (!allowed)
         fail(at.loc, "refusing to write '" + name.str + "': it lies outside the scene's folder");
       f->writing = true;
       f->out.open(path, mode.ident("append") ? std::ios::app : std::ios::trunc);

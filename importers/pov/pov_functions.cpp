@@ -196,8 +196,7 @@ bool Parser::try_function(const Token& t, Value& out) {
     out = Value::number(std::strtod(s(0).c_str(), nullptr));
   } else if (n == "file_exists") {
     need(1, 1);
-    std::error_code ec;
-    out = Value::number(std::filesystem::is_regular_file(s(0), ec) ? 1.0 : 0.0);
+    out = Value::number(readable_file(s(0)) ? 1.0 : 0.0);
   } else if (n == "chr") {
     need(1, 1);
     int c = int(f(0));

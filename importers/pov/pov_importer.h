@@ -93,6 +93,11 @@ struct PovOptions {
   long max_array_elements = 10000000;
   uint64_t max_tokens = 50000000;
   uint64_t max_scene_bytes = uint64_t(4) << 30;
+  // When set, the only folder the scene may touch: #include, #fopen (read
+  // and write), height_field and file_exists() see nothing outside it, and
+  // the current folder is no longer a place #write may write to. The fuzzer
+  // confines scenes to a temporary folder this way.
+  std::string sandbox_dir;
   // Unsupported features become errors instead of warnings.
   bool strict = false;
   // Receives warnings and #debug/#warning text; null: printed to stderr.

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -149,6 +150,14 @@ class Parser {
   void push_file(const std::string& path, const SourceLoc& from);
   void push_text(const std::string& text, const std::string& name, const SourceLoc& from = {});
   std::string resolve_include(const std::string& name, const SourceLoc& loc) const;
+  // The folders a scene may read from, canonical: the scene's, the current
+  // file's, PovOptions::include_paths and the system include folder.
+  std::vector<std::filesystem::path> read_roots() const;
+  // True when `path` lies inside read_roots() (and inside
+  // PovOptions::sandbox_dir when that is set).
+  bool may_read(const std::string& path) const;
+  // file_exists(): `name` is a regular file #include would find and may read.
+  bool readable_file(const std::string& name) const;
   void pop_source();
   // Counts `bytes` of scene data against PovOptions::max_scene_bytes.
   void account(uint64_t bytes, const SourceLoc& loc);

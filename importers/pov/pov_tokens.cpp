@@ -129,7 +129,7 @@ std::string Parser::call_chain(const Source* extra) const {
   return out;
 }
 
-std::string Parser::resolve_include(const std::string& name, const SourceLoc& loc) const {
+std::vector<fs::path> Parser::read_roots() const {
   std::vector<fs::path> roots;
   std::string here = sources_.empty() ? std::string() : sources_.front().file;
   roots.push_back(fs::path(here).parent_path());
@@ -145,17 +145,46 @@ std::string Parser::resolve_include(const std::string& name, const SourceLoc& lo
     if (r.empty()) r = ".";
     canon_roots.push_back(fs::weakly_canonical(fs::absolute(r, ec), ec));
   }
-  auto inside = [&](const fs::path& p) {
-    for (const fs::path& r : canon_roots) {
-      auto rel = p.lexically_relative(r);
-      if (!rel.empty() && *rel.begin() != "..") return true;
-    }
+  return canon_roots;
+}
+
+namespace {
+
+bool lies_inside(const fs::path& canonical, const fs::path& root) {
+  auto rel = canonical.lexically_relative(root);
+  return !rel.empty() && *rel.begin() != ".." && !rel.is_absolute();
+}
+
+}  // namespace
+
+bool Parser::may_read(const std::string& path) const {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  if (ec) return false;
+  if (!opts_.sandbox_dir.empty() &&
+      !lies_inside(p, fs::weakly_canonical(fs::absolute(opts_.sandbox_dir, ec), ec)))
     return false;
-  };
-  for (const fs::path& r : canon_roots) {
+  for (const fs::path& r : read_roots())
+    if (lies_inside(p, r)) return true;
+  return false;
+}
+
+bool Parser::readable_file(const std::string& name) const {
+  std::error_code ec;
+  for (const fs::path& r : read_roots()) {
+    fs::path cand = fs::weakly_canonical(r / name, ec);
+    if (fs::is_regular_file(cand, ec) && may_read(cand.string())) return true;
+  }
+  return false;
+}
+
+std::string Parser::resolve_include(const std::string& name, const SourceLoc& loc) const {
+  std::error_code ec;
+  for (const fs::path& r : read_roots()) {
     fs::path cand = fs::weakly_canonical(r / name, ec);
     if (fs::is_regular_file(cand, ec)) {
-      if (!inside(cand)) fail(loc, "refusing to include '" + name + "': it lies outside the include paths");
+      if (!may_read(cand.string()))
+        fail(loc, "refusing to include '" + name + "': it lies outside the include paths");
       return cand.string();
     }
   }
