@@ -87,6 +87,41 @@ std::vector<std::string> required_extensions(const std::string& path, bool binar
   return out;
 }
 
+// tinygltf's file callbacks: every file it reads (the glTF itself, .bin
+// buffers, images) must be a regular file (never a device or a FIFO, which
+// would block or never end) and, with GltfOptions::sandbox_dir, lie inside
+// that folder; it never writes.
+bool may_read(const std::string& path, void* user) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  const std::string* sandbox = static_cast<const std::string*>(user);
+  if (sandbox->empty()) return true;
+  namespace fs = std::filesystem;
+  fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  fs::path root = fs::weakly_canonical(fs::absolute(*sandbox, ec), ec);
+  fs::path rel = p.lexically_relative(root);
+  return !ec && !rel.empty() && *rel.begin() != ".." && !rel.is_absolute();
+}
+
+bool file_exists(const std::string& path, void* user) { return may_read(path, user); }
+
+std::string expand_path(const std::string& path, void*) { return path; }
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                     void* user) {
+  if (!may_read(path, user)) {
+    if (err) *err += "refusing to read '" + path + "': not a regular file in the allowed folder\n";
+    return false;
+  }
+  return tinygltf::ReadWholeFile(out, err, path, nullptr);
+}
+
+bool write_whole_file(std::string* err, const std::string& path, const std::vector<unsigned char>&,
+                      void*) {
+  if (err) *err += "refusing to write '" + path + "'\n";
+  return false;
+}
+
 std::string trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
@@ -107,12 +142,17 @@ SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
     throw Error("cannot open glTF file '" + path + "': no such file");
   if (std::filesystem::is_directory(path, ec))
     throw Error("cannot open glTF file '" + path + "': is a directory");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error("cannot open glTF file '" + path + "': not a regular file");
   if (opts.image_width <= 0 || opts.image_height <= 0)
     throw Error("load_gltf_scene: the image size must be positive");
 
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(gltf::keep_encoded, nullptr);
+  std::string sandbox = opts.sandbox_dir;
+  loader.SetFsCallbacks({gltf::file_exists, gltf::expand_path, gltf::read_whole_file,
+                         gltf::write_whole_file, &sandbox});
   std::string err, warn;
   bool binary = gltf::is_glb(path);
   bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)

@@ -45,6 +45,9 @@ struct GltfOptions {
   double env_strength = 1.0;       // --env-strength S
   // The render's size, for a perspective camera without aspectRatio.
   int image_width = 320, image_height = 240;
+  // When set, the only folder the importer reads from: buffers and images
+  // outside it (a "../" or absolute URI) are refused.
+  std::string sandbox_dir;
   // Warnings (points/lines skipped, tinygltf's warnings, ...) are appended
   // here when set, else printed to stderr.
   std::vector<std::string>* warnings = nullptr;
