@@ -43,10 +43,28 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(glm QUIET)
 
+# LUCENT_FUZZ: a build of only the libFuzzer targets (tests/fuzz, `make fuzz`),
+# with clang, ASan and UBSan; everything they link is instrumented for the
+# fuzzer's coverage. The OpenImageIO plugin (dlopened, not fuzzed) is added
+# before the flags and stays uninstrumented.
+option(LUCENT_FUZZ "Build only the libFuzzer targets (clang, -fsanitize=fuzzer,address,undefined)" OFF)
+if(LUCENT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "LUCENT_FUZZ needs clang: configure with CC=clang CXX=clang++ (make fuzz does)")
+endif()
+
 add_subdirectory(plugins)
+if(LUCENT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fsanitize=fuzzer-no-link
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_subdirectory(core)
-add_subdirectory(reference)
 add_subdirectory(importers)
+if(LUCENT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+add_subdirectory(reference)
 add_subdirectory(apps)
 add_subdirectory(capi)
 add_subdirectory(blender_addon)

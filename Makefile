@@ -4,7 +4,8 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 REPORT_ARGS ?=
 
-.PHONY: deps configure build addon demo test reference report reference-report stability-report clean
+.PHONY: deps configure build addon demo test reference report reference-report stability-report clean \
+        fuzz-build fuzz fuzz-ci
 
 deps:
 	@./scripts/install-deps.sh
@@ -51,6 +52,26 @@ stability-report: build
 	python3 reference/stability/make_report.py --figures $(BUILD)/stability/figures \
 	  --out $(BUILD)/reference/stability --tests tests/stability; rp=$$?; \
 	test $$st = 0 && test $$rp = 0
+
+# Fuzzing (tests/fuzz, README "Fuzzing"): a clang build of only the three
+# libFuzzer targets in $(FUZZ_BUILD); `make fuzz` runs each for FUZZ_SECONDS,
+# `make fuzz-ci` for FUZZ_CI_SECONDS and fails on any finding. Findings go to
+# $(FUZZ_BUILD)/fuzz/findings/<target>/.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 600
+FUZZ_CI_SECONDS ?= 120
+
+fuzz-build: deps
+	@cmake -S . -B $(FUZZ_BUILD) -DLUCENT_FUZZ=ON -DCMAKE_BUILD_TYPE=Debug \
+	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ > /dev/null || \
+	  { cmake -S . -B $(FUZZ_BUILD); exit 1; }
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS)
+
+fuzz: fuzz-build
+	@tests/fuzz/run_fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+fuzz-ci: fuzz-build
+	@tests/fuzz/run_fuzz.sh $(FUZZ_BUILD) $(FUZZ_CI_SECONDS)
 
 clean:
 	rm -rf $(BUILD) out

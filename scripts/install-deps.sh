@@ -12,6 +12,7 @@ packages=(
   libtinygltf-dev nlohmann-json3-dev libgtest-dev
   povray povray-includes povray-examples
   blender python3-numpy
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -162,3 +162,6 @@ add_subdirectory(blender)
 
 # `lucent bench` (reference/bench) and the mesh throughput harness (label bench).
 add_subdirectory(bench)
+
+# The fuzz targets as replay programs: every kept finding and seed runs once (label fuzz).
+add_subdirectory(fuzz)

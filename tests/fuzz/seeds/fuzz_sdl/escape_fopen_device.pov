@@ -1,0 +1,2 @@
+#fopen F "/dev/zero" read
+#read (F, X)

@@ -1,0 +1,2 @@
+#fopen F "../../../../../../etc/passwd" read
+#read (F, X)

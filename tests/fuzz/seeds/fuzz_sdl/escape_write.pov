@@ -1,0 +1,3 @@
+#fopen F "../lucent-fuzz-escape.txt" write
+#write (F, "escaped\n")
+#fclose F
