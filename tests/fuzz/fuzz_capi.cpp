@@ -287,7 +287,8 @@ void scene_op(Bytes& in, State& st, int op) {
     }
     case 1: {  // texture from pixels: the buffer holds what the size claims, or is null
       int32_t w = in.index(), h = in.index(), ch = in.index();
-      int64_t want = int64_t(w) * int64_t(h) * int64_t(ch);
+      bool small = w > 0 && h > 0 && ch > 0 && w <= 4096 && h <= 4096 && ch <= 4096;
+      int64_t want = small ? int64_t(w) * h * ch : (w > 0 && h > 0 && ch > 0 ? INT64_MAX : 0);
       std::vector<float> px(want > 0 && want <= 4096 ? size_t(want) : 1);
       fill_floats(in, px.data(), std::min<size_t>(px.size(), 32));
       bool null_pixels = want > 4096 || in.u8() == 255;
