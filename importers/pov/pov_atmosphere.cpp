@@ -43,14 +43,14 @@ bool Parser::try_light_item(LightDesc& l, const Token& t, std::optional<PovObjec
     l.axis2 = parse_vector();
     accept_sym(",");  // optional, as POV-Ray's Parse_Comma
     Token n1 = peek();
-    l.size1 = int(parse_float());
+    l.size1 = parse_int();
     if (l.size1 < 1) fail(n1.loc, "area_light size must be greater than zero");
     accept_sym(",");  // optional, as POV-Ray's Parse_Comma
     Token n2 = peek();
-    l.size2 = int(parse_float());
+    l.size2 = parse_int();
     if (l.size2 < 1) fail(n2.loc, "area_light size must be greater than zero");
   } else if (k == "adaptive") {
-    l.adaptive = int(parse_float());
+    l.adaptive = parse_int();
   } else if (k == "jitter") {
     l.jitter = true;
   } else if (k == "circular") {
@@ -146,7 +146,7 @@ FogDesc Parser::parse_fog(const SourceLoc& loc) {
       f.distance = parse_float();
     } else if (k == "fog_type") {
       Token n = peek();
-      f.type = int(parse_float());
+      f.type = parse_int();
       if (f.type < 1 || f.type > 2) warn(n.loc, "unknown fog type (constant fog used)");
     } else if (k == "fog_alt") {
       f.alt = parse_float();
@@ -161,7 +161,7 @@ FogDesc Parser::parse_fog(const SourceLoc& loc) {
       f.turbulence = parse_vector();
     } else if (k == "octaves") {
       f.turbulent = true;
-      f.octaves = std::clamp(int(parse_float()), 1, 10);
+      f.octaves = std::clamp(parse_int(), 1, 10);
     } else if (k == "omega") {
       f.turbulent = true;
       f.omega = parse_float();

@@ -113,7 +113,7 @@ void Parser::directive_declare(const Token& t, bool local) {
   std::vector<int> index;
   Token eq = next();
   while (eq.sym("[")) {
-    index.push_back(int(parse_float()));
+    index.push_back(parse_int());
     expect_sym("]");
     eq = next();
   }
@@ -156,7 +156,7 @@ bool Parser::defined_test() {
   bool defined = v != nullptr || is_open_file(name.text);
   std::vector<int> index;
   while (accept_sym("[")) {
-    index.push_back(int(parse_float()));
+    index.push_back(parse_int());
     expect_sym("]");
   }
   if (!index.empty()) {

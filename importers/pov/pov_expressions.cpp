@@ -3,6 +3,7 @@
 // the primaries (numbers, strings, vectors, colours, identifiers, arrays);
 // plus colour parsing and the right-hand sides of #declare.
 #include <cmath>
+#include <cstdio>
 
 #include "core/base/error.h"
 #include "importers/pov/pov_parser.h"
@@ -433,9 +434,12 @@ Value Parser::parse_array_decl(const SourceLoc& loc) {
     next();
     double n = parse_float();
     expect_sym("]");
-    if (!(n >= 1) || n > double(opts_.max_array_elements))
+    if (!(n >= 1) || n > double(opts_.max_array_elements)) {
+      char given[64];
+      std::snprintf(given, sizeof given, "%.15g", n);
       fail(loc, "array size must be between 1 and " + std::to_string(opts_.max_array_elements) +
-                    " (PovOptions::max_array_elements), not " + std::to_string(long(n)));
+                    " (PovOptions::max_array_elements), not " + given);
+    }
     arr->dims.push_back(int(n));
   }
   if (arr->dims.empty()) fail(loc, "array needs a size, as array[N]");

@@ -64,7 +64,7 @@ Value Parser::parse_function_decl(const Token& kw) {
   } else if (first.ident("internal")) {
     next();
     expect_sym("(", "after internal");
-    def->internal = int(parse_float());
+    def->internal = parse_int();
     expect_sym(")", "after internal(N");
     expect_sym("}", "after internal(N)");
   } else {

@@ -77,7 +77,7 @@ bool Parser::try_function(const Token& t, Value& out) {
       return true;
     }
     expect_sym(",");
-    int d = int(parse_float());
+    int d = parse_int();
     expect_sym(")");
     if (d < 1 || d > int(v->array->dims.size())) fail(id.loc, "dimension_size: no such dimension");
     out = Value::number(double(v->array->dims[size_t(d - 1)]));
@@ -128,11 +128,12 @@ bool Parser::try_function(const Token& t, Value& out) {
     out = Value::number(u->second(f(0)));
   } else if (n == "seed") {
     need(1, 1);
+    if (!(std::fabs(f(0)) < 9.2e18)) fail(at[0], "seed(): the seed must be a finite number");
     rand_streams_.push_back(uint32_t(int64_t(f(0))));
     out = Value::number(double(rand_streams_.size() - 1));
   } else if (n == "rand") {
     need(1, 1);
-    out = Value::number(next_rand(int(f(0)), t.loc));
+    out = Value::number(next_rand(int_of(f(0), at[0]), t.loc));
   } else if (n == "atan2" || n == "div" || n == "mod" || n == "pow") {
     need(2, 2);
     double x = f(0), y = f(1);
@@ -199,7 +200,7 @@ bool Parser::try_function(const Token& t, Value& out) {
     out = Value::number(readable_file(s(0)) ? 1.0 : 0.0);
   } else if (n == "chr") {
     need(1, 1);
-    int c = int(f(0));
+    int c = int_of(f(0), at[0]);
     if (c < 1 || c > 255) fail(at[0], "chr(): code out of range");
     out = Value::string(std::string(1, char(c)));
   } else if (n == "concat") {
@@ -215,7 +216,7 @@ bool Parser::try_function(const Token& t, Value& out) {
   } else if (n == "substr") {
     need(3, 3);
     const std::string& str = s(0);
-    int p = int(f(1)), l = int(f(2));
+    int p = int_of(f(1), at[1]), l = int_of(f(2), at[2]);
     if (p < 1 || l < 0 || size_t(p - 1 + l) > str.size()) fail(t.loc, "substr(): range outside the string");
     out = Value::string(str.substr(size_t(p - 1), size_t(l)));
   } else if (n == "str" || n == "vstr") {
@@ -223,7 +224,7 @@ bool Parser::try_function(const Token& t, Value& out) {
     // decimals (6 when P < 0). vstr(N, V, Sep, L, P) joins N terms.
     size_t li = n == "str" ? 1 : 3;
     need(li + 2, li + 2);
-    int l = int(f(li)), p = int(f(li + 1));
+    int l = int_of(f(li), at[li]), p = int_of(f(li + 1), at[li + 1]);
     if (p < 0) p = 6;
     auto fmt = [&](double x) {
       char buf[512];
@@ -234,7 +235,7 @@ bool Parser::try_function(const Token& t, Value& out) {
     if (n == "str") {
       out = Value::string(fmt(f(0)));
     } else {
-      int terms = int(f(0));
+      int terms = int_of(f(0), at[0]);
       numeric(a[1], at[1]);
       std::string r;
       for (int i = 0; i < terms && i < 5; ++i) {

@@ -390,7 +390,7 @@ void Parser::parse_mesh2_body(PovObject& o) {
   auto read_list = [&](const Token& kw, auto&& read_one) {
     expect_sym("{", ("after " + kw.text).c_str());
     double n = parse_float();
-    if (n < 0 || n > 5e7) fail(kw.loc, kw.text + ": bad count");
+    if (!(n >= 0 && n <= 5e7)) fail(kw.loc, kw.text + ": bad count");
     for (long i = 0; i < long(n); ++i) {
       accept_sym(",");  // POV-Ray lets the commas be left out
       read_one();
@@ -401,8 +401,7 @@ void Parser::parse_mesh2_body(PovObject& o) {
   auto read_face = [&](std::vector<std::array<int, 3>>& out) {
     Token at = peek();
     Vec3 f = parse_vector();
-    out.push_back({int(f.x), int(f.y), int(f.z)});
-    (void)at;
+    out.push_back({int_of(f.x, at.loc), int_of(f.y, at.loc), int_of(f.z, at.loc)});
   };
   for (;;) {
     Token t = next();
@@ -430,7 +429,7 @@ void Parser::parse_mesh2_body(PovObject& o) {
           Token comma = next();
           Token n = peek_raw();
           if (n.kind == TokenKind::Number || n.sym("(")) {
-            tex = int(parse_float());
+            tex = parse_int();
             for (int i = 0; i < 2 && peek_raw().sym(","); ++i) {
               Token c2 = next();
               if (peek_raw().sym("<")) {

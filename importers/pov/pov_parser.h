@@ -72,6 +72,11 @@ class Parser {
   // ---- expressions (pov_expressions.cpp, pov_functions.cpp) ----
   Value parse_expression();
   double parse_float();
+  // parse_float() as an int: NaN, Inf and values outside int's range are
+  // errors at the value (a C++ conversion of those would be undefined).
+  int parse_int();
+  // `v`, read at `loc`, as an int, with the same checks.
+  int int_of(double v, const SourceLoc& loc) const;
   Vec3 parse_vector();
   ColorFT parse_color();  // a colour: `rgb <..>`, `color red 1`, an identifier, a vector
   Value parse_rvalue();   // anything #declare accepts

@@ -136,7 +136,7 @@ bool Parser::try_pattern_modifier(PatternParams& pp, const Token& t) {
   if (k == "turbulence") {
     pp.turbulence = parse_vector();
   } else if (k == "octaves") {
-    pp.octaves = int(parse_float());
+    pp.octaves = parse_int();
   } else if (k == "omega") {
     pp.omega = parse_float();
   } else if (k == "lambda") {
@@ -160,7 +160,7 @@ bool Parser::try_pattern_modifier(PatternParams& pp, const Token& t) {
     Token n = peek_raw();
     if (n.kind == TokenKind::Number || n.sym("(")) pp.poly_exponent = parse_float();
   } else if (k == "noise_generator") {
-    pp.noise_generator = int(parse_float());
+    pp.noise_generator = parse_int();
   } else if (k == "brick_size") {
     pp.brick_size = parse_vector();
   } else if (k == "mortar") {

@@ -30,14 +30,14 @@ void Parser::parse_radiosity_settings(const Token& keyword) {
     if (k == "count") {
       r.count = int(positive(t, std::floor(parse_float()), "count"));
       r.direction_pool = std::max(1600, r.count);
-      if (accept_sym(",")) r.direction_pool = int(parse_float());
-      else if (starts_float(peek_raw())) r.direction_pool = int(parse_float());
+      if (accept_sym(",")) r.direction_pool = parse_int();
+      else if (starts_float(peek_raw())) r.direction_pool = parse_int();
       if (r.direction_pool < r.count)
         fail(t.loc, "radiosity count can not be more than the direction pool size (its second value)");
     } else if (k == "error_bound") {
       r.error_bound = positive(t, parse_float(), "error_bound");
     } else if (k == "recursion_limit") {
-      r.recursion_limit = int(parse_float());
+      r.recursion_limit = parse_int();
       if (r.recursion_limit < 1 || r.recursion_limit > 20)
         fail(t.loc, "radiosity recursion_limit must be in the range 1 to 20");
     } else if (k == "brightness") {
@@ -54,11 +54,11 @@ void Parser::parse_radiosity_settings(const Token& keyword) {
     } else if (k == "maximum_reuse") {
       r.maximum_reuse = positive(t, parse_float(), "maximum_reuse");
     } else if (k == "nearest_count") {
-      r.nearest_count = int(parse_float());
+      r.nearest_count = parse_int();
       if (r.nearest_count < 1 || r.nearest_count > 20)
         fail(t.loc, "radiosity nearest_count must be a value from 1 to 20");
       r.nearest_count_pretrace = 0;
-      if (accept_sym(",") || starts_float(peek_raw())) r.nearest_count_pretrace = int(parse_float());
+      if (accept_sym(",") || starts_float(peek_raw())) r.nearest_count_pretrace = parse_int();
       if (r.nearest_count_pretrace < 0 || r.nearest_count_pretrace >= r.nearest_count)
         fail(t.loc, "radiosity nearest_count for adaptive pretrace must be non-negative and "
                     "smaller than the general nearest_count");

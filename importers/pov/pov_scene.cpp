@@ -236,8 +236,8 @@ void Parser::parse_global_settings() {
       next();
     } else if (k == "number_of_waves" || k == "noise_generator" || k == "max_intersections" ||
                k == "mm_per_unit" || k == "hf_gray_16" || k == "irid_wavelength") {
-      if (k == "number_of_waves") number_of_waves_ = int(parse_float());
-      else if (k == "noise_generator") scene_.globals.noise_generator = int(parse_float());
+      if (k == "number_of_waves") number_of_waves_ = parse_int();
+      else if (k == "noise_generator") scene_.globals.noise_generator = parse_int();
       else if (k == "irid_wavelength") parse_color();
       else if (k == "hf_gray_16") parse_bool_optional(true);
       else parse_float();

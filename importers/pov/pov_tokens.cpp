@@ -129,6 +129,20 @@ std::string Parser::call_chain(const Source* extra) const {
   return out;
 }
 
+int Parser::int_of(double v, const SourceLoc& loc) const {
+  if (!(v > -2147483648.0 && v < 2147483648.0)) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    fail(loc, std::string("expected an integer, not ") + buf);
+  }
+  return int(v);
+}
+
+int Parser::parse_int() {
+  SourceLoc loc = peek().loc;
+  return int_of(parse_float(), loc);
+}
+
 std::vector<fs::path> Parser::read_roots() const {
   std::vector<fs::path> roots;
   std::string here = sources_.empty() ? std::string() : sources_.front().file;
