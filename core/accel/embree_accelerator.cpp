@@ -2,6 +2,7 @@
 // instanced triangle meshes, and a linear list for unbounded solids.
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -121,6 +122,31 @@ void embree_error(void*, RTCError code, const char* message) {
   std::fprintf(stderr, "lucent: embree error %d: %s\n", int(code), message ? message : "");
 }
 
+// Embree maps each ray into an instance's space with the inverse of its
+// transform, and aborts (an assertion in Debian's libembree3) when that ray is
+// not finite. So an instance whose linear part is singular or nearly so (a
+// zero scale, which Blender uses to hide objects; a projective C ABI matrix
+// whose affine part is flat) is left out of the render instead of ending the
+// process. (Cycles would show an instance flattened along one axis as a
+// sheet; Lucent shows nothing there.) Found by fuzz_capi
+// (tests/fuzz/regressions/fuzz_capi/singular-instance-matrix).
+bool instance_traceable(const Mat4& to_world) {
+  glm::dmat3 a(to_world);
+  double largest = 0.0;
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) largest = std::max(largest, std::abs(a[c][r]));
+  for (int r = 0; r < 3; ++r)
+    if (!(std::abs(to_world[3][r]) <= 1e18)) return false;
+  if (!(largest > 0.0 && largest <= 1e18)) return false;
+  double det = glm::determinant(a / largest);
+  if (!(std::abs(det) > 1e-12)) return false;
+  glm::dmat3 inv = glm::inverse(a);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      if (!(std::abs(inv[c][r]) <= 1e12)) return false;
+  return true;
+}
+
 }  // namespace
 
 struct Accelerator::Impl {
@@ -212,6 +238,7 @@ Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> 
   }
   for (size_t i = 0; i < m.state.instances.size(); ++i) {
     const AccelMeshInstance& inst = m.state.instances[i];
+    if (!instance_traceable(inst.to_world)) continue;
     RTCGeometry g = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(g, m.mesh_scenes.at(size_t(inst.mesh)));
     float xf[16];
