@@ -46,13 +46,14 @@ class Bytes {
     return k == 250 ? std::numeric_limits<int32_t>::min() : std::numeric_limits<int32_t>::max();
   }
   float f32() {
-    static const float kNice[] = {0.0f,  1.0f,   -1.0f, 0.5f,  2.0f,   10.0f,  -10.0f, 1e-6f,
-                                  1e30f, -1e30f, 0.1f,  3.14f, 100.0f, 1.5f,   0.25f,  -0.0f};
+    static const float kNice[] = {0.0f,  1.0f,   -1.0f, 0.5f,  2.0f,   10.0f, -10.0f, 1e-6f,
+                                  1e30f, -1e30f, 0.1f,  3.14f, 100.0f, 1.5f,  0.25f,  -0.0f};
     uint8_t k = u8();
     if (k < 192) return kNice[k % 16];
     if (k < 200) return std::numeric_limits<float>::quiet_NaN();
-    if (k < 208) return k & 1 ? std::numeric_limits<float>::infinity()
-                              : -std::numeric_limits<float>::infinity();
+    if (k < 208)
+      return k & 1 ? std::numeric_limits<float>::infinity()
+                   : -std::numeric_limits<float>::infinity();
     uint32_t bits = u32();
     float f;
     std::memcpy(&f, &bits, 4);
@@ -160,7 +161,8 @@ struct MeshArrays {
     materials.resize(nt);
     for (int32_t& m : materials) m = in.index();
     size_t most = std::max({nv, nt * 3, nl, size_t(1)});
-    auto attr = [&](std::vector<float>& v, int comps, uint8_t bit, const float*& ptr, int32_t& dom) {
+    auto attr = [&](std::vector<float>& v, int comps, uint8_t bit, const float*& ptr,
+                    int32_t& dom) {
       if (!(flags & bit)) return;
       v.resize(most * size_t(comps));
       fill_floats(in, v.data(), std::min<size_t>(v.size(), 64));
@@ -189,21 +191,54 @@ void pbr_material(Bytes& in, LucentPbrMaterial& m) {
   int n = in.u8() % 8;
   for (int i = 0; i < n; ++i) {
     switch (in.u8() % 18) {
-      case 0: fill_floats(in, m.base_color, 4); break;
-      case 1: m.metallic = in.f32(); break;
-      case 2: m.roughness = in.f32(); break;
-      case 3: fill_floats(in, m.emission, 3); m.emission_strength = in.f32(); break;
-      case 4: m.transmission = in.f32(); m.ior = in.f32(); break;
-      case 5: m.double_sided = in.index(); break;
-      case 6: m.alpha_mode = in.index(); m.alpha_cutoff = in.f32(); break;
-      case 7: m.specular = in.f32(); break;
-      case 8: m.base_color_texture = in.index(); break;
-      case 9: m.metallic_texture = in.index(); break;
-      case 10: m.roughness_texture = in.index(); break;
-      case 11: m.normal_texture = in.index(); m.normal_strength = in.f32(); break;
-      case 12: m.emission_texture = in.index(); break;
-      case 13: m.alpha_texture = in.index(); break;
-      default: break;
+      case 0:
+        fill_floats(in, m.base_color, 4);
+        break;
+      case 1:
+        m.metallic = in.f32();
+        break;
+      case 2:
+        m.roughness = in.f32();
+        break;
+      case 3:
+        fill_floats(in, m.emission, 3);
+        m.emission_strength = in.f32();
+        break;
+      case 4:
+        m.transmission = in.f32();
+        m.ior = in.f32();
+        break;
+      case 5:
+        m.double_sided = in.index();
+        break;
+      case 6:
+        m.alpha_mode = in.index();
+        m.alpha_cutoff = in.f32();
+        break;
+      case 7:
+        m.specular = in.f32();
+        break;
+      case 8:
+        m.base_color_texture = in.index();
+        break;
+      case 9:
+        m.metallic_texture = in.index();
+        break;
+      case 10:
+        m.roughness_texture = in.index();
+        break;
+      case 11:
+        m.normal_texture = in.index();
+        m.normal_strength = in.f32();
+        break;
+      case 12:
+        m.emission_texture = in.index();
+        break;
+      case 13:
+        m.alpha_texture = in.index();
+        break;
+      default:
+        break;
     }
   }
 }
@@ -230,17 +265,45 @@ void camera(Bytes& in, LucentCamera& c) {
   int n = in.u8() % 8;
   for (int i = 0; i < n; ++i) {
     switch (in.u8() % 12) {
-      case 0: c.kind = in.index(); break;
-      case 1: fill_floats(in, c.position, 3); break;
-      case 2: fill_floats(in, c.forward, 3); break;
-      case 3: fill_floats(in, c.up, 3); break;
-      case 4: c.aspect = in.f32(); c.yfov = in.f32(); break;
-      case 5: c.focal_length = in.f32(); c.sensor_width = in.f32(); c.sensor_height = in.f32(); break;
-      case 6: c.sensor_fit = in.index(); c.ortho_scale = in.f32(); break;
-      case 7: c.shift_x = in.f32(); c.shift_y = in.f32(); break;
-      case 8: c.clip_start = in.f32(); c.clip_end = in.f32(); break;
-      case 9: c.aperture_radius = in.f32(); c.focus_distance = in.f32(); break;
-      default: break;
+      case 0:
+        c.kind = in.index();
+        break;
+      case 1:
+        fill_floats(in, c.position, 3);
+        break;
+      case 2:
+        fill_floats(in, c.forward, 3);
+        break;
+      case 3:
+        fill_floats(in, c.up, 3);
+        break;
+      case 4:
+        c.aspect = in.f32();
+        c.yfov = in.f32();
+        break;
+      case 5:
+        c.focal_length = in.f32();
+        c.sensor_width = in.f32();
+        c.sensor_height = in.f32();
+        break;
+      case 6:
+        c.sensor_fit = in.index();
+        c.ortho_scale = in.f32();
+        break;
+      case 7:
+        c.shift_x = in.f32();
+        c.shift_y = in.f32();
+        break;
+      case 8:
+        c.clip_start = in.f32();
+        c.clip_end = in.f32();
+        break;
+      case 9:
+        c.aperture_radius = in.f32();
+        c.focus_distance = in.f32();
+        break;
+      default:
+        break;
     }
   }
 }
@@ -344,7 +407,9 @@ void scene_op(Bytes& in, State& st, int op) {
       lucent_scene_update_mesh(sc, idx, &mesh.data);
       break;
     }
-    case 8: lucent_scene_remove_mesh(sc, in.index()); break;
+    case 8:
+      lucent_scene_remove_mesh(sc, in.index());
+      break;
     case 9:
     case 10: {
       int32_t idx = in.index();
@@ -357,7 +422,9 @@ void scene_op(Bytes& in, State& st, int op) {
         lucent_scene_set_instance_matrix(sc, idx, null_matrix ? nullptr : m);
       break;
     }
-    case 11: lucent_scene_remove_instance(sc, in.index()); break;
+    case 11:
+      lucent_scene_remove_instance(sc, in.index());
+      break;
     case 12: {
       LucentLight l;
       light(in, l);
@@ -371,7 +438,9 @@ void scene_op(Bytes& in, State& st, int op) {
       lucent_scene_update_light(sc, idx, &l);
       break;
     }
-    case 14: lucent_scene_remove_light(sc, in.index()); break;
+    case 14:
+      lucent_scene_remove_light(sc, in.index());
+      break;
     case 15: {
       float c[3];
       fill_floats(in, c, 3);
@@ -386,7 +455,8 @@ void scene_op(Bytes& in, State& st, int op) {
       lucent_scene_set_world_texture(sc, tex, strength, in.u8() & 1 ? nullptr : r);
       break;
     }
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -404,7 +474,8 @@ void load_file(Bytes& in, State& st) {
   if (k % 4 < 3) {
     path = lucent::fuzz::sandbox() + "/scene.pov";
     std::string text = kScenes[k % 4];
-    lucent::fuzz::write_input("scene.pov", reinterpret_cast<const uint8_t*>(text.data()), text.size());
+    lucent::fuzz::write_input("scene.pov", reinterpret_cast<const uint8_t*>(text.data()),
+                              text.size());
   } else {  // the input's next bytes as a glTF file (glTF cannot write files)
     std::string bytes = in.text(255);
     path = lucent::fuzz::write_input("scene.gltf", reinterpret_cast<const uint8_t*>(bytes.data()),
@@ -424,7 +495,8 @@ void render_op(Bytes& in, State& st, int op) {
       settings(in, s);
       LucentRender* r = nullptr;
       bool null_settings = in.u8() == 255;
-      if (lucent_render_create(st.scenes.pick(in), null_settings ? nullptr : &s, &r) == LUCENT_OK && r)
+      if (lucent_render_create(st.scenes.pick(in), null_settings ? nullptr : &s, &r) == LUCENT_OK &&
+          r)
         st.renders.v.push_back(r);
       break;
     }
@@ -440,7 +512,9 @@ void render_op(Bytes& in, State& st, int op) {
       st.running = nullptr;
       break;
     }
-    case 2: lucent_render_cancel(st.renders.pick(in)); break;
+    case 2:
+      lucent_render_cancel(st.renders.pick(in));
+      break;
     case 3: {
       double done = 0;
       int32_t samples = 0, running = 0;
@@ -476,7 +550,8 @@ void render_op(Bytes& in, State& st, int op) {
       }
       break;
     }
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -485,7 +560,8 @@ void export_op(Bytes& in, State& st, int op) {
     case 0: {
       LucentExport* e = nullptr;
       int32_t detail = in.u8() < 240 ? 1 + in.u8() % 2 : in.index();
-      if (lucent_scene_export(st.scenes.pick(in), detail, in.u8() == 255 ? nullptr : &e) == LUCENT_OK &&
+      if (lucent_scene_export(st.scenes.pick(in), detail, in.u8() == 255 ? nullptr : &e) ==
+              LUCENT_OK &&
           e)
         st.exports.v.push_back(e);
       break;
@@ -498,7 +574,8 @@ void export_op(Bytes& in, State& st, int op) {
       if (lucent_export_object(e, in.index(), &o) == LUCENT_OK) {
         if (o.name) (void)std::strlen(o.name);
         volatile float touch = 0;  // the last element each array claims to have
-        if (o.vertex_count) touch = o.positions[o.vertex_count * 3 - 1] + o.normals[o.vertex_count * 3 - 1];
+        if (o.vertex_count)
+          touch = o.positions[o.vertex_count * 3 - 1] + o.normals[o.vertex_count * 3 - 1];
         if (o.triangle_count) touch = float(o.indices[o.triangle_count * 3 - 1]);
         (void)touch;
       }
@@ -520,7 +597,8 @@ void export_op(Bytes& in, State& st, int op) {
       }
       break;
     }
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -548,21 +626,27 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         break;
       }
       case 1:
-        lucent_device_set_error_callback(st.devices.pick(in), in.u8() & 1 ? on_error : nullptr, &st);
+        lucent_device_set_error_callback(st.devices.pick(in), in.u8() & 1 ? on_error : nullptr,
+                                         &st);
         break;
       case 2:
-        if (!st.devices.v.empty()) release_one(st.devices, st.devices.pick_index(in), lucent_device_release);
+        if (!st.devices.v.empty())
+          release_one(st.devices, st.devices.pick_index(in), lucent_device_release);
         break;
       case 3: {
         LucentScene* sc = nullptr;
-        if (lucent_scene_create(st.devices.pick(in), in.u8() == 255 ? nullptr : &sc) == LUCENT_OK && sc)
+        if (lucent_scene_create(st.devices.pick(in), in.u8() == 255 ? nullptr : &sc) == LUCENT_OK &&
+            sc)
           st.scenes.v.push_back(sc);
         break;
       }
       case 4:
-        if (!st.scenes.v.empty()) release_one(st.scenes, st.scenes.pick_index(in), lucent_scene_release);
+        if (!st.scenes.v.empty())
+          release_one(st.scenes, st.scenes.pick_index(in), lucent_scene_release);
         break;
-      case 5: load_file(in, st); break;
+      case 5:
+        load_file(in, st);
+        break;
       case 6: {
         const char* e = lucent_last_error();
         if (e) (void)std::strlen(e);
@@ -589,7 +673,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (int step = 0; step < 4; ++step) {
     switch ((order >> (2 * step)) & 3) {
       case 0:
-        while (!st.renders.v.empty()) release_one(st.renders, st.renders.v.size() - 1, lucent_render_release);
+        while (!st.renders.v.empty())
+          release_one(st.renders, st.renders.v.size() - 1, lucent_render_release);
         break;
       case 1:
         while (!st.exports.v.empty()) release_one(st.exports, 0, lucent_export_release);
@@ -598,7 +683,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         while (!st.scenes.v.empty()) release_one(st.scenes, 0, lucent_scene_release);
         break;
       default:
-        while (!st.devices.v.empty()) release_one(st.devices, st.devices.v.size() - 1, lucent_device_release);
+        while (!st.devices.v.empty())
+          release_one(st.devices, st.devices.v.size() - 1, lucent_device_release);
         break;
     }
   }

@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
     }
   }
   if (files.empty()) {
-    std::fprintf(stderr, "usage: %s FILE|FOLDER...  (runs the fuzz target once per file)\n", argv[0]);
+    std::fprintf(stderr, "usage: %s FILE|FOLDER...  (runs the fuzz target once per file)\n",
+                 argv[0]);
     return 2;
   }
   for (const std::string& f : files) {
@@ -40,7 +41,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cannot read %s\n", f.c_str());
       return 1;
     }
-    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
     std::fprintf(stderr, "running %s (%zu bytes)\n", f.c_str(), bytes.size());
     LLVMFuzzerTestOneInput(bytes.data(), bytes.size());
   }

@@ -40,12 +40,14 @@ TEST(PovFuzzFindings, Mesh2FaceIndexOutsideIntRange) {
 }
 
 TEST(PovFuzzFindings, CountsAndIndicesThatAreNotInts) {
-  expect_error("#declare N = sqrt(-1);\nmesh2 { vertex_vectors { N } }\n", "vertex_vectors: bad count");
+  expect_error("#declare N = sqrt(-1);\nmesh2 { vertex_vectors { N } }\n",
+               "vertex_vectors: bad count");
   expect_error("#declare C = chr(1e300);\n", "f.pov:1:18: expected an integer, not 1e+300");
   expect_error("#declare S = substr(\"abc\", 1e20, 1);\n", "expected an integer, not 1e+20");
   expect_error("#declare S = str(1, -2147483648, 0);\n", "expected an integer, not -2.14748e+09");
   expect_error("#declare R = seed(1e300);\n", "seed(): the seed must be a finite number");
-  expect_error("#declare R = seed(1);\n#declare X = rand(1e12);\n", "expected an integer, not 1e+12");
+  expect_error("#declare R = seed(1);\n#declare X = rand(1e12);\n",
+               "expected an integer, not 1e+12");
   expect_error("#declare A = array[3];\n#declare A[1e10] = 1;\n", "expected an integer, not 1e+10");
   expect_error("#declare A = array[1e300];\n", "(PovOptions::max_array_elements), not 1e+300");
   expect_error("#declare A = array[3];\n#declare D = dimension_size(A, 1e19);\n",
@@ -54,13 +56,16 @@ TEST(PovFuzzFindings, CountsAndIndicesThatAreNotInts) {
 }
 
 TEST(PovFuzzFindings, TheUsualIntsStillWork) {
-  EXPECT_EQ(error_of("#declare S = substr(\"abcdef\", 2, 3);\n#if (strcmp(S, \"bcd\") != 0) #error \"substr\" #end\n"
-                     "#declare C = chr(65);\n#declare T = str(1.5, -6, 2);\n"
-                     "#if (strcmp(T, \"001.50\") != 0) #error concat(\"str gave \", T) #end\n"
-                     "#declare R = rand(seed(42));\n#declare A = array[2][3];\n#declare A[1][2] = 5;\n"
-                     "#if (dimension_size(A, 2) != 3) #error \"dims\" #end\n"
-                     "mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 1, <0,1,2> } }\n"),
-            "");
+  EXPECT_EQ(
+      error_of("#declare S = substr(\"abcdef\", 2, 3);\n#if (strcmp(S, \"bcd\") != 0) #error "
+               "\"substr\" #end\n"
+               "#declare C = chr(65);\n#declare T = str(1.5, -6, 2);\n"
+               "#if (strcmp(T, \"001.50\") != 0) #error concat(\"str gave \", T) #end\n"
+               "#declare R = rand(seed(42));\n#declare A = array[2][3];\n#declare A[1][2] = 5;\n"
+               "#if (dimension_size(A, 2) != 3) #error \"dims\" #end\n"
+               "mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 1, <0,1,2> "
+               "} }\n"),
+      "");
 }
 
 }  // namespace

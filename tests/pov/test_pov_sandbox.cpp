@@ -54,7 +54,9 @@ TEST(PovSandbox, FopenReadRefusesDevices) {
   o.warning_sink = [](const PovWarning&) {};
   std::string s = f.write("s.pov", "#fopen F \"/dev/zero\" read\n#read (F, X)\n");
   std::string err = error_of(s, o);
-  EXPECT_NE(err.find("s.pov:1:10: cannot open '/dev/zero' for reading: not a regular file"), std::string::npos) << err;
+  EXPECT_NE(err.find("s.pov:1:10: cannot open '/dev/zero' for reading: not a regular file"),
+            std::string::npos)
+      << err;
 }
 
 TEST(PovSandbox, FopenReadRefusesFilesOutsideTheIncludeFolders) {
@@ -85,14 +87,16 @@ TEST(PovSandbox, SandboxConfinesIncludesReadsWritesAndFileExists) {
   PovOptions o = sandboxed(f);
   o.include_paths.push_back(f.dir.string());  // an include path outside the sandbox is not enough
   std::string inc = f.write("inner/a.pov", "#include \"outside.inc\"\n");
-  EXPECT_NE(error_of(inc, o).find("a.pov:1:1: refusing to include 'outside.inc'"), std::string::npos)
+  EXPECT_NE(error_of(inc, o).find("a.pov:1:1: refusing to include 'outside.inc'"),
+            std::string::npos)
       << error_of(inc, o);
   std::string abs = f.write("inner/b.pov", "#include \"/etc/passwd\"\n");
   EXPECT_NE(error_of(abs, o).find("refusing to include '/etc/passwd'"), std::string::npos);
   std::string rd = f.write("inner/c.pov", "#fopen F \"../outside.inc\" read\n");
   EXPECT_NE(error_of(rd, o).find("refusing to read '../outside.inc'"), std::string::npos);
   // Writes: the current folder is no longer a target; only the sandbox is.
-  std::string wr = f.write("inner/d.pov", "#fopen F \"" + (fs::current_path() / "x.txt").string() + "\" write\n");
+  std::string wr = f.write("inner/d.pov",
+                           "#fopen F \"" + (fs::current_path() / "x.txt").string() + "\" write\n");
   EXPECT_NE(error_of(wr, o).find("refusing to write"), std::string::npos);
   EXPECT_FALSE(fs::exists(fs::current_path() / "x.txt"));
   std::string ex = f.write("inner/e.pov",
