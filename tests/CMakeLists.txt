@@ -186,3 +186,6 @@ add_subdirectory(hostile)
 
 # `lucent bench` (reference/bench) and the mesh throughput harness (label bench).
 add_subdirectory(bench)
+
+# The fuzz targets as replay programs: every kept finding and seed runs once (label fuzz).
+add_subdirectory(fuzz)

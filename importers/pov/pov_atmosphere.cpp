@@ -61,7 +61,7 @@ bool Parser::try_light_item(LightDesc& l, const Token& t, std::optional<PovObjec
       fail(n2.loc, "area_light of " + std::to_string(l.size1) + " x " + std::to_string(l.size2) +
                        " lights is larger than 1000000 lights");
   } else if (k == "adaptive") {
-    l.adaptive = int(parse_float());
+    l.adaptive = parse_int();
   } else if (k == "jitter") {
     l.jitter = true;
   } else if (k == "circular") {
@@ -157,7 +157,7 @@ FogDesc Parser::parse_fog(const SourceLoc& loc) {
       f.distance = parse_float();
     } else if (k == "fog_type") {
       Token n = peek();
-      f.type = int(parse_float());
+      f.type = parse_int();
       if (f.type < 1 || f.type > 2) warn(n.loc, "unknown fog type (constant fog used)");
     } else if (k == "fog_alt") {
       f.alt = parse_float();
@@ -172,7 +172,7 @@ FogDesc Parser::parse_fog(const SourceLoc& loc) {
       f.turbulence = parse_vector();
     } else if (k == "octaves") {
       f.turbulent = true;
-      f.octaves = std::clamp(int(parse_float()), 1, 10);
+      f.octaves = std::clamp(parse_int(), 1, 10);
     } else if (k == "omega") {
       f.turbulent = true;
       f.omega = parse_float();
