@@ -1,8 +1,11 @@
 // `lucent render`: parse the options, load or build the scene, render it,
 // write the image atomically, and print the statistics (also as JSON).
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cctype>
+#include <csignal>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,7 +17,11 @@
 #include "apps/commands.h"
 #include "apps/option_parser.h"
 #include "core/base/error.h"
+#include "core/base/input_files.h"
+#include "core/base/limits.h"
+#include "core/base/memory_budget.h"
 #include "core/image/image_io.h"
+#include "core/image/temp_file.h"
 #include "core/render/renderer.h"
 #include "core/render/auto_settings.h"
 #include "core/render/integrator_choice.h"
@@ -59,6 +66,9 @@ const char* kRenderUsage =
     "  --radiosity-samples N POV-Ray radiosity: gather rays per point (default 256)\n"
     "  --radiosity-deeper-samples M   ... per point below the first level (default 1)\n"
     "  --threads N           worker threads (default: all cores)\n"
+    "  --max-memory SIZE     memory budget for building the scene (meshes, textures, BVH):\n"
+    "                        bytes or 512M, 4G, ...; default 3/4 of the physical memory or\n"
+    "                        of the cgroup limit, whichever is smaller\n"
     "  --seed S              sampling seed (stratified jitter)\n"
     "  --bits 8|16           PNG bit depth (default 8)\n"
     "  --stats-json FILE     write the statistics as JSON\n"
@@ -82,6 +92,37 @@ const char* kRenderUsage =
     "                        no lights and no --env)\n"
     "  --env-strength S      scales the environment (default 1)\n";
 
+// SIGINT and SIGTERM during a render: the handler only raises this flag (an
+// atomic store is async-signal-safe); the render stops at its next block or
+// pass, nothing is written (a write under way finishes first, so no temporary
+// file is left behind) and lucent exits with 128 + the signal.
+std::atomic<bool> g_cancel{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_stop_signal(int sig) {
+  g_signal = sig;
+  g_cancel.store(true);
+}
+
+// Installs on_stop_signal for SIGINT and SIGTERM while alive.
+class StopSignals {
+ public:
+  StopSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
 struct RenderOptions {
   std::string scene;    // file path
   std::string builtin;  // or a built-in scene
@@ -91,6 +132,7 @@ struct RenderOptions {
   PovOptions pov;
   GltfOptions gltf;
   int bits = 8;
+  uint64_t max_memory = 0;  // 0: default_memory_limit()
   bool quiet = false;
   bool explain = false;
   bool auto_settings = false;
@@ -152,7 +194,8 @@ nlohmann::json decisions_json(const std::vector<AutoDecision>& decisions) {
   return out;
 }
 
-nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o) {
+nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o, uint64_t memory_budget,
+                          uint64_t memory_peak) {
   return {{"scene", o.builtin.empty() ? o.scene : o.builtin},
           {"output", o.output},
           {"width", s.width},
@@ -176,6 +219,10 @@ nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o) {
           {"integrator", s.integrator},
           {"explanation", s.explanation},
           {"path_spp", s.path_spp},
+          {"bad_samples", s.bad_samples},
+          {"bad_pixels", s.bad_pixels},
+          {"memory_budget", memory_budget},
+          {"memory_charged_peak", memory_peak},
           {"auto", o.auto_settings},
           {"decisions", decisions_json(o.decisions)}};
 }
@@ -224,8 +271,16 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
     else if (a == "--demo") o.builtin = "demo";
     else if (a == "--builtin") o.builtin = p.value();
     else if (a == "-o" || a == "--output") o.output = p.value();
-    else if (a == "--width") o.settings.width = p.int_value(1, 65536);
-    else if (a == "--height") o.settings.height = p.int_value(1, 65536);
+    else if (a == "--width") o.settings.width = p.int_value(1, kMaxImageSide);
+    else if (a == "--height") o.settings.height = p.int_value(1, kMaxImageSide);
+    else if (a == "--max-memory") {
+      std::string v = p.value();
+      try {
+        o.max_memory = parse_memory_size(v);
+      } catch (const Error& e) {
+        p.fail(std::string("--max-memory: ") + e.what());
+      }
+    }
     else if (a == "--aa") {
       std::string m = p.value();
       if (m == "none") aa.mode = AaSettings::Mode::None;
@@ -339,6 +394,14 @@ int cmd_render(const Args& args) {
     std::fprintf(stderr, "lucent render: no scene given; rendering the built-in demo scene\n");
     o.builtin = "demo";
   }
+  std::string memory_why;
+  uint64_t memory_limit = o.max_memory ? o.max_memory : default_memory_limit(&memory_why);
+  auto budget = std::make_shared<MemoryBudget>(
+      memory_limit, o.max_memory ? std::string("--max-memory")
+                                 : "the default, " + memory_why + "; change it with --max-memory");
+  MemoryBudgetScope budget_scope(budget);
+  InputFileLog inputs;
+  StopSignals stop_signals;
   try {
     check_image_writable(o.output);  // before the render, not after it
     SceneDesc desc;
@@ -363,6 +426,13 @@ int cmd_render(const Args& args) {
         return 1;
       }
     }
+    // Never write over the input: the scene, nor any file it read (includes,
+    // image maps, glTF buffers and images, INI files).
+    for (const std::string& in : recorded_input_files())
+      for (const std::string* out : {&o.output, &o.stats_json})
+        if (!out->empty() && same_file(*out, in))
+          throw Error("refusing to write '" + *out + "': the scene read it ('" + in +
+                      "'), and an input is never overwritten");
     ProgressReporter progress(!o.quiet);
     o.settings.progress = [&progress](double f) { progress(f); };
     auto t_build = std::chrono::steady_clock::now();
@@ -387,23 +457,43 @@ int cmd_render(const Args& args) {
                                             reinterpret_cast<const float*>(film.pixels().data()));
       write_image(o.output, image, wo);
     };
-    if (o.settings.progressive) o.settings.on_pass = [&](const Film& f, int) { write_film(f); };
+    if (o.settings.progressive)
+      o.settings.on_pass = [&](const Film& f, int) {
+        if (!g_cancel.load()) write_film(f);
+      };
+    o.settings.cancel = &g_cancel;
     RenderStats stats;
     Film film = render_built(desc, *built, built->camera(), o.settings, &stats);
     stats.build_seconds = build_seconds;
+    if (g_cancel.load()) {
+      std::fprintf(stderr, "lucent render: interrupted (%s): %s\n",
+                   g_signal == SIGINT ? "SIGINT" : "SIGTERM",
+                   o.settings.progressive ? "the output holds the last finished pass, if any"
+                                          : "nothing written; the output file is as it was");
+      return 128 + int(g_signal);
+    }
     write_film(film);
+    if (stats.bad_samples || stats.bad_pixels)
+      std::fprintf(stderr,
+                   "lucent render: warning: %llu NaN or infinite samples dropped and %llu such "
+                   "pixels made black (a numerical failure; please report the scene)\n",
+                   (unsigned long long)stats.bad_samples, (unsigned long long)stats.bad_pixels);
     if (!o.quiet) print_stats(stats, o.output);
     if (!o.stats_json.empty()) {
-      std::string tmp = o.stats_json + ".tmp";
-      {
-        std::ofstream js(tmp);
-        if (!js) throw Error("cannot write statistics to '" + o.stats_json + "'");
-        js << stats_json(stats, o).dump(2) << "\n";
-        if (!js) throw Error("cannot write statistics to '" + o.stats_json + "'");
-      }
-      std::filesystem::rename(tmp, o.stats_json);
+      // Atomically, as the image: a temporary file beside it, then a rename.
+      std::string text = stats_json(stats, o, budget->limit(), budget->peak()).dump(2) + "\n";
+      TempFile tmp(o.stats_json);
+      tmp.write_all(reinterpret_cast<const unsigned char*>(text.data()), text.size());
+      tmp.commit();
     }
     return 0;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "lucent render: out of memory: an allocation failed with %s of the memory budget "
+                 "of %s charged (the machine has less free memory than the budget assumes; lower "
+                 "--max-memory or free memory)\n",
+                 format_bytes(budget->used()).c_str(), format_bytes(budget->limit()).c_str());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lucent render: %s\n", e.what());
     return 1;

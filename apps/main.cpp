@@ -6,6 +6,7 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "core/base/input_files.h"
 #include "apps/option_parser.h"
 #include "apps/pov_switches.h"
 
@@ -33,6 +34,7 @@ void print_usage() {
 
 int main(int argc, char** argv) {
   using namespace lucent::cli;
+  lucent::InputFileLog inputs;  // INI files and everything a scene reads: never overwritten
   if (argc < 2) {
     // No command: render the demo scene, and say so, into a file name that is
     // not taken yet (never over a file the user already has).

@@ -11,6 +11,7 @@
 
 #include "apps/option_parser.h"
 #include "apps/pov_settings.h"
+#include "core/base/input_files.h"
 
 namespace lucent::cli {
 
@@ -165,6 +166,7 @@ void apply_pov_ini(PovSettings& s, const std::string& spec, const SettingOrigin&
     fail(origin, "INI files nested too deep (more than " + std::to_string(kMaxIniDepth) + ") at '" + spec + "'");
   std::ifstream in(file);
   if (!in) fail(origin, "cannot open INI file '" + file + "'");
+  record_input_file(file);
   ++s.ini_depth;
   bool active = true, section_found = section.empty();
   std::string line;

@@ -18,6 +18,7 @@
 
 #include "capi/include/lucent.h"
 #include "core/base/error.h"
+#include "core/base/memory_budget.h"
 #include "core/render/renderer.h"
 #include "core/scene/scene.h"
 #include "importers/pov/pov_diagnostics.h"
@@ -28,6 +29,7 @@ namespace lucent::capi {
 // as long as the last of them.
 struct DeviceState {
   int threads = 0;  // 0: all cores
+  std::atomic<uint64_t> memory_limit{0};  // bytes for scene building (set at creation)
   LucentErrorFn error_fn = nullptr;
   void* error_user = nullptr;
 };
@@ -60,7 +62,8 @@ struct InstanceRecord {
 // viewport that only moves the camera never rebuilds geometry.
 class Snapshot {
  public:
-  explicit Snapshot(std::shared_ptr<const SceneDesc> desc);
+  // `budget`: charged with what the scene holds; the build charges it further.
+  Snapshot(std::shared_ptr<const SceneDesc> desc, std::shared_ptr<MemoryBudget> budget);
   ~Snapshot();  // waits for a build under way
   const SceneDesc& desc() const { return *desc_; }
   const std::shared_ptr<const SceneDesc>& desc_ptr() const { return desc_; }
@@ -74,6 +77,7 @@ class Snapshot {
 
  private:
   std::shared_ptr<const SceneDesc> desc_;
+  std::shared_ptr<MemoryBudget> budget_;
   bool eye_dependent_ = false;
   std::mutex mutex_;
   std::condition_variable done_cv_;
@@ -107,6 +111,10 @@ struct LucentScene {
   std::shared_ptr<const lucent::SceneDesc> desc() const { return snapshot()->desc_ptr(); }
   // Called by every edit except the camera's.
   void edited() { snapshot_.reset(); }
+  // The bytes the tables hold (meshes, textures, materials' own images).
+  uint64_t data_bytes() const;
+  // A memory budget with the device's limit, already charged with data_bytes().
+  std::shared_ptr<lucent::MemoryBudget> budget() const;
 
   // Held by on_scene() around every call on the scene: edits, render
   // creation and export may come from different threads.
@@ -191,10 +199,14 @@ LucentStatus guarded(LucentStatus error_status, F&& f) {
     return f();
   } catch (const BadArgument& e) {
     return fail(kBad, e.what());
+  } catch (const lucent::MemoryLimitError& e) {
+    return fail(LUCENT_ERROR_OUT_OF_MEMORY, e.what());
   } catch (const lucent::Error& e) {
     return fail(error_status, e.loc().line > 0 ? lucent::format_pov_diagnostic(e) : std::string(e.what()));
   } catch (const std::bad_alloc&) {
-    return fail(LUCENT_ERROR_OUT_OF_MEMORY, "out of memory");
+    return fail(LUCENT_ERROR_OUT_OF_MEMORY,
+                "out of memory: an allocation failed (the machine has less free memory than the "
+                "memory budget allows; see lucent_device_set_memory_limit)");
   } catch (const std::exception& e) {
     return fail(LUCENT_ERROR_INTERNAL, e.what());
   } catch (...) {

@@ -197,8 +197,11 @@ LucentStatus lucent_scene_add_texture_file(LucentScene* scene, const char* path,
     if (!path) return fail(kBad, "path is null");
     if (!out) return fail(kBad, "out_texture is null");
     ImagePtr im;
+    lucent::MemoryBudgetScope budget(scene->budget());  // the decoder charges it
     try {
       im = read_image_file(path, linear != 0);
+    } catch (const lucent::MemoryLimitError&) {
+      throw;  // LUCENT_ERROR_OUT_OF_MEMORY
     } catch (const std::runtime_error& e) {
       return fail(LUCENT_ERROR_IO, e.what());
     }
@@ -216,6 +219,8 @@ LucentStatus lucent_scene_add_texture_pixels(LucentScene* scene, const float* pi
     if (!lucent::capi::in(width, 1, 65536) || !lucent::capi::in(height, 1, 65536))
       return fail(kBad, "texture width and height must be 1 to 65536");
     if (!lucent::capi::in(channels, 1, 4)) return fail(kBad, "texture channels must be 1 to 4");
+    scene->budget()->check(uint64_t(width) * uint64_t(height) * uint64_t(channels) * sizeof(float),
+                           "a " + std::to_string(width) + "x" + std::to_string(height) + " texture");
     auto im = std::make_shared<ImageDesc>();
     im->name = "pixels";
     im->width = width;

@@ -58,6 +58,13 @@ MeshDesc mesh_desc(const LucentMeshData* m, int material_count) {
   constexpr size_t kMax = size_t(1) << 30;
   if (nv > kMax || nt > kMax || m->loop_count > kMax) bad("a mesh may have at most 2^30 vertices, loops and triangles");
   const size_t nc = nt * 3;
+  // Before copying: positions, indices and every attribute given (at most one per corner).
+  {
+    uint64_t per_vertex = sizeof(Vec3) + (m->normals ? sizeof(Vec3) : 0) + (m->uvs ? sizeof(Vec2) : 0) +
+                          (m->tangents ? sizeof(Vec4) : 0) + (m->colors ? sizeof(Vec4) : 0);
+    check_memory(1, uint64_t(nv) * per_vertex + uint64_t(nc) * sizeof(uint32_t),
+                 "a mesh of " + std::to_string(nv) + " vertices and " + std::to_string(nt) + " triangles");
+  }
   check_finite(m->positions, nv * 3, "positions");
   for (size_t i = 0; i < nc; ++i)
     if (m->indices[i] >= nv)

@@ -111,6 +111,7 @@ LucentStatus lucent_scene_set_camera(LucentScene* scene, const LucentCamera* cam
 LucentStatus lucent_scene_add_mesh(LucentScene* scene, const LucentMeshData* data, int32_t* out_mesh) {
   return on_scene(scene, [&] {
     if (scene->meshes.size() >= size_t(INT32_MAX)) return fail(kBad, "too many meshes");
+    lucent::MemoryBudgetScope budget(scene->budget());  // mesh_desc checks the new mesh against it
     auto m = std::make_shared<const lucent::MeshDesc>(lucent::capi::mesh_desc(data, int(scene->materials.size())));
     scene->meshes.push_back(std::move(m));
     scene->edited();
@@ -122,6 +123,7 @@ LucentStatus lucent_scene_add_mesh(LucentScene* scene, const LucentMeshData* dat
 LucentStatus lucent_scene_update_mesh(LucentScene* scene, int32_t mesh, const LucentMeshData* data) {
   return on_scene(scene, [&] {
     if (!live_mesh(*scene, mesh)) return fail(kBad, no_such("mesh", mesh, scene->meshes.size()));
+    lucent::MemoryBudgetScope budget(scene->budget());
     auto m = std::make_shared<const lucent::MeshDesc>(lucent::capi::mesh_desc(data, int(scene->materials.size())));
     scene->meshes[size_t(mesh)] = std::move(m);
     scene->edited();

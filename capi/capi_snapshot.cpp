@@ -25,7 +25,8 @@ void remap(TextureRef& ref, int own_base) {
 
 }  // namespace
 
-Snapshot::Snapshot(std::shared_ptr<const SceneDesc> desc) : desc_(std::move(desc)), eye_dependent_(eye_dependent(*desc_)) {}
+Snapshot::Snapshot(std::shared_ptr<const SceneDesc> desc, std::shared_ptr<MemoryBudget> budget)
+    : desc_(std::move(desc)), budget_(std::move(budget)), eye_dependent_(eye_dependent(*desc_)) {}
 
 Snapshot::~Snapshot() {
   if (builder_.joinable()) builder_.join();
@@ -50,6 +51,7 @@ std::shared_ptr<const Scene> Snapshot::scene_for(const CameraDesc& camera, const
         std::shared_ptr<const Scene> scene;
         std::exception_ptr error;
         try {
+          MemoryBudgetScope scope(budget_);
           if (eye_dependent_) {
             SceneDesc d = *desc_;
             d.camera = camera;
@@ -96,9 +98,33 @@ void adopt(LucentScene& s, SceneDesc&& d) {
 
 }  // namespace lucent::capi
 
+uint64_t LucentScene::data_bytes() const {
+  uint64_t bytes = 0;
+  auto image = [&](const lucent::ImageDesc* im) {
+    if (im) bytes += im->pixels.size() * sizeof(float);
+  };
+  for (const auto& m : meshes)
+    if (m) bytes += m->bytes();
+  for (const auto& t : textures) image(t.get());
+  for (const lucent::capi::MaterialRecord& r : materials)
+    for (const auto& im : r.own) image(im.get());
+  image(world_decoded.get());
+  return bytes;
+}
+
+std::shared_ptr<lucent::MemoryBudget> LucentScene::budget() const {
+  auto b = std::make_shared<lucent::MemoryBudget>(
+      device ? device->memory_limit.load() : lucent::default_memory_limit(), "lucent_device_set_memory_limit");
+  b->charge(data_bytes(), "the scene's meshes and textures");
+  return b;
+}
+
 std::shared_ptr<lucent::capi::Snapshot> LucentScene::snapshot() const {
   using namespace lucent;
   if (snapshot_) return snapshot_;
+  // The snapshot copies the tables: charged before copying, and the build charges the rest.
+  std::shared_ptr<MemoryBudget> b = budget();
+  b->charge(data_bytes(), "the render snapshot's copy of the meshes and textures");
   auto d = std::make_shared<SceneDesc>(base);
   d->objects.clear();
   for (const auto& t : textures) d->images.push_back(*t);
@@ -150,6 +176,6 @@ std::shared_ptr<lucent::capi::Snapshot> LucentScene::snapshot() const {
       e.image = world_texture;
     }
   }
-  snapshot_ = std::make_shared<capi::Snapshot>(std::move(d));
+  snapshot_ = std::make_shared<capi::Snapshot>(std::move(d), std::move(b));
   return snapshot_;
 }

@@ -34,6 +34,7 @@ LucentStatus lucent_device_create(int32_t threads, LucentDevice** out) {
     auto d = std::make_unique<LucentDevice>();
     d->state = std::make_shared<lucent::capi::DeviceState>();
     d->state->threads = threads;
+    d->state->memory_limit = lucent::default_memory_limit();
     *out = d.release();
     return LUCENT_OK;
   });
@@ -43,6 +44,12 @@ LucentStatus lucent_device_set_error_callback(LucentDevice* device, LucentErrorF
   if (!device) return fail(kBad, "device is null");
   device->state->error_fn = fn;
   device->state->error_user = user;
+  return LUCENT_OK;
+}
+
+LucentStatus lucent_device_set_memory_limit(LucentDevice* device, uint64_t bytes) {
+  if (!device) return fail(kBad, "device is null");
+  device->state->memory_limit = bytes ? bytes : lucent::default_memory_limit();
   return LUCENT_OK;
 }
 
@@ -111,6 +118,8 @@ LucentStatus lucent_scene_load_file(LucentDevice* device, const char* path, int3
   if (!in(image_width, 1, 65536) || !in(image_height, 1, 65536))
     return report(dev, fail(kBad, "image_width and image_height must be 1 to 65536"));
   return report(dev, guarded(LUCENT_ERROR_SCENE, [&] {
+    lucent::MemoryBudgetScope budget(std::make_shared<lucent::MemoryBudget>(
+        dev ? dev->memory_limit.load() : lucent::default_memory_limit(), "lucent_device_set_memory_limit"));
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
       return fail(LUCENT_ERROR_IO, std::string("cannot open scene '") + path + "'");

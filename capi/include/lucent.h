@@ -241,6 +241,14 @@ LUCENT_API const char* lucent_last_error(void);
 LUCENT_API LucentStatus lucent_device_create(int32_t threads, LucentDevice** out_device);
 /* Sets (or clears with null) the device's error callback. Not while the device is in use elsewhere. */
 LUCENT_API LucentStatus lucent_device_set_error_callback(LucentDevice* device, LucentErrorFn fn, void* user);
+/* Sets the memory budget for scene building on this device's scenes, in bytes: a scene's meshes
+ * and textures, the render snapshot's copy of them and the built scene (its BVH included). A
+ * call that would take a scene over it fails with LUCENT_ERROR_OUT_OF_MEMORY and a message
+ * ("scene building needs about 5.2 GiB (...), more than the memory budget of 4.0 GiB ...")
+ * before allocating. 0 restores the default: 3/4 of the physical memory or of the cgroup
+ * limit, whichever is smaller. Scenes made before the call keep the limit they had for data
+ * already added; later calls on them use the new one. */
+LUCENT_API LucentStatus lucent_device_set_memory_limit(LucentDevice* device, uint64_t bytes);
 /* Releases a device (null is allowed); its scenes and renders keep it alive. */
 LUCENT_API void lucent_device_release(LucentDevice* device);
 

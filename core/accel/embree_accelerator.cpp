@@ -9,6 +9,7 @@
 
 #include "core/accel/accelerator.h"
 #include "core/base/error.h"
+#include "core/base/memory_budget.h"
 
 namespace lucent {
 
@@ -118,12 +119,27 @@ void mesh_visibility_filter(const RTCFilterFunctionNArguments* args) {
 }
 
 void embree_error(void*, RTCError code, const char* message) {
+  // Out of memory is reported as an error by the accelerator (the budget's message).
+  if (code == RTC_ERROR_OUT_OF_MEMORY) return;
   std::fprintf(stderr, "lucent: embree error %d: %s\n", int(code), message ? message : "");
+}
+
+// Embree's memory monitor: its allocations are charged to the scene-building
+// budget, and one that would exceed it is refused (Embree then fails the
+// build with RTC_ERROR_OUT_OF_MEMORY). Called from Embree's threads.
+bool embree_memory(void* user, ssize_t bytes, bool post) {
+  auto* budget = static_cast<MemoryBudget*>(user);
+  if (bytes <= 0) {
+    budget->release(uint64_t(-bytes));
+    return true;
+  }
+  return budget->try_charge(uint64_t(bytes), post);
 }
 
 }  // namespace
 
 struct Accelerator::Impl {
+  std::shared_ptr<MemoryBudget> budget;  // outlives the device (its frees are reported)
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<RTCScene> mesh_scenes;
@@ -137,6 +153,9 @@ struct Accelerator::Impl {
 
   void check(const char* what) {
     RTCError e = rtcGetDeviceError(device);
+    if (e == RTC_ERROR_OUT_OF_MEMORY && budget) budget->check_refused("Embree's BVH");
+    if (e == RTC_ERROR_OUT_OF_MEMORY)
+      throw Error(std::string("out of memory: embree failed to ") + what);
     if (e != RTC_ERROR_NONE) throw Error(std::string("embree failed to ") + what + " (error " +
                                          std::to_string(int(e)) + ")");
   }
@@ -149,6 +168,8 @@ Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> 
   m.device = rtcNewDevice(nullptr);
   if (!m.device) throw Error("cannot create the Embree device");
   rtcSetDeviceErrorFunction(m.device, embree_error, nullptr);
+  m.budget = current_memory_budget();
+  if (m.budget) rtcSetDeviceMemoryMonitorFunction(m.device, embree_memory, m.budget.get());
   m.scene = rtcNewScene(m.device);
   rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_HIGH);
@@ -192,6 +213,12 @@ Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> 
     RTCGeometry g = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
                                                           RTC_FORMAT_FLOAT3, 3 * sizeof(float), pos.size()));
+    if (!v) {
+      rtcReleaseGeometry(g);
+      rtcReleaseScene(ms);
+      m.check("allocate a mesh's vertices");
+      throw Error("embree could not allocate a mesh's vertices");
+    }
     for (size_t k = 0; k < pos.size(); ++k) {
       v[3 * k + 0] = float(pos[k].x);
       v[3 * k + 1] = float(pos[k].y);
@@ -199,6 +226,12 @@ Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> 
     }
     auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
         g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), idx.size() / 3));
+    if (!t) {
+      rtcReleaseGeometry(g);
+      rtcReleaseScene(ms);
+      m.check("allocate a mesh's triangles");
+      throw Error("embree could not allocate a mesh's triangles");
+    }
     for (size_t k = 0; k < idx.size(); ++k) t[k] = idx[k];
     if (needs_filter[i]) {
       rtcSetGeometryIntersectFilterFunction(g, mesh_visibility_filter);
@@ -207,8 +240,9 @@ Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> 
     rtcCommitGeometry(g);
     rtcAttachGeometry(ms, g);
     rtcReleaseGeometry(g);
-    rtcCommitScene(ms);
     m.mesh_scenes.push_back(ms);
+    rtcCommitScene(ms);
+    m.check("build a mesh's BVH");
   }
   for (size_t i = 0; i < m.state.instances.size(); ++i) {
     const AccelMeshInstance& inst = m.state.instances[i];

@@ -10,6 +10,9 @@
 #include <fstream>
 
 #include "core/base/error.h"
+#include "core/base/input_files.h"
+#include "core/base/limits.h"
+#include "core/base/memory_budget.h"
 #include "core/image/oiio_plugin.h"
 #include "core/image/png_codec.h"
 
@@ -37,6 +40,13 @@ DecodedImage adopt(const LucentOiioApi& api, LucentOiioPixels& px) {
     LucentOiioPixels& px;
     ~Release() { api.free_pixels(&px); }
   } release{api, px};
+  if (px.width > kMaxTextureSide || px.height > kMaxTextureSide)
+    throw Error("the image is " + std::to_string(px.width) + "x" + std::to_string(px.height) +
+                ", more than the limit of " + std::to_string(kMaxTextureSide) +
+                " pixels per side (kMaxTextureSide)");
+  charge_memory(uint64_t(px.width) * uint64_t(px.height) * uint64_t(std::max(px.channels, 0)),
+                px.type == LUCENT_OIIO_FLOAT ? 8 : 2 + 4,
+                "a " + std::to_string(px.width) + "x" + std::to_string(px.height) + " image");
   DecodedImage img;
   img.width = px.width;
   img.height = px.height;
@@ -122,6 +132,7 @@ std::vector<float> normalized_pixels(const DecodedImage& img, int channels) {
 }
 
 DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha) {
+  record_input_file(path);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error("cannot read " + path + ": no such file");
   if (fs::is_directory(path, ec)) throw Error("cannot read " + path + ": is a directory");

@@ -13,6 +13,8 @@
 #include <string>
 
 #include "core/base/error.h"
+#include "core/base/limits.h"
+#include "core/base/memory_budget.h"
 
 namespace lucent {
 
@@ -148,6 +150,15 @@ DecodedImage png_decode(const unsigned char* data, size_t size) {
   if (h.stored_bytes > 1100.0 * double(size))
     throw Error("truncated file (the header promises " + std::to_string(h.width) + "x" +
                 std::to_string(h.height) + " pixels)");
+
+  if (h.width > png_uint_32(kMaxTextureSide) || h.height > png_uint_32(kMaxTextureSide))
+    throw Error("the image is " + std::to_string(h.width) + "x" + std::to_string(h.height) +
+                ", more than the limit of " + std::to_string(kMaxTextureSide) +
+                " pixels per side (kMaxTextureSide)");
+  // Before allocating: the decoded values (16-bit), the 8-bit rows and the
+  // float copy a texture makes of them.
+  charge_memory(uint64_t(h.width) * h.height * uint64_t(h.channels), 2 + 1 + 4,
+                "a " + std::to_string(h.width) + "x" + std::to_string(h.height) + " image");
 
   DecodedImage img;
   img.width = int(h.width);

@@ -25,5 +25,9 @@ inline double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0
 inline bool is_finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
+inline bool is_finite(const Vec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+inline bool is_finite(const Vec4& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
 
 }  // namespace lucent

@@ -6,6 +6,8 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <mutex>
 
 #include "core/render/aov.h"
@@ -43,6 +45,7 @@ Film render_path(const Scene& scene, const RenderSettings& settings, int threads
   Film film(w, h);
   RayCounters totals;
   std::mutex merge;
+  std::atomic<uint64_t> bad_samples{0};
   int done = 0;
   tbb::task_arena arena(threads);
   for (int n : pass_sizes(settings.spp, settings.progressive)) {
@@ -66,6 +69,10 @@ Film render_path(const Scene& scene, const RenderSettings& settings, int threads
               FirstHit first;
               Ray ray = camera.ray(x + jitter.x, y + jitter.y, lens);
               Color l = integrator.li(ray, seq, counters, alpha, camera.tmax(ray), aovs.active() ? &first : nullptr);
+              if (!is_finite(l) || !std::isfinite(alpha)) {
+                bad_samples.fetch_add(1, std::memory_order_relaxed);  // dropped, counted
+                continue;
+              }
               acc += glm::dvec4(l, double(alpha));
               if (aovs.active()) aovs.add(x, y, first, camera);
             }
@@ -89,6 +96,7 @@ Film render_path(const Scene& scene, const RenderSettings& settings, int threads
   stats.refracted_rays = totals.refracted;
   stats.shadow_rays = totals.shadow;
   stats.path_spp = done;
+  stats.bad_samples = bad_samples.load();
   stats.cancelled = done < settings.spp;
   return film;
 }

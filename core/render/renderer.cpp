@@ -15,6 +15,8 @@
 #include <mutex>
 
 #include "core/base/error.h"
+#include "core/base/limits.h"
+#include "core/base/memory_budget.h"
 #include "core/render/aov.h"
 #include "core/render/camera.h"
 #include "core/render/integrator_choice.h"
@@ -33,10 +35,18 @@ double seconds_since(Clock::time_point t0) {
 }
 
 void check_settings(const RenderSettings& s) {
-  constexpr int kMaxSide = 65536;
-  if (s.width < 1 || s.height < 1 || s.width > kMaxSide || s.height > kMaxSide)
+  if (s.width < 1 || s.height < 1 || s.width > kMaxImageSide || s.height > kMaxImageSide)
     throw Error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-                " is out of range (1 to " + std::to_string(kMaxSide) + " per side)");
+                " is out of range (1 to " + std::to_string(kMaxImageSide) +
+                " per side, kMaxImageSide)");
+  uint64_t pixels = uint64_t(s.width) * uint64_t(s.height);
+  if (pixels > kMaxImagePixels)
+    throw Error("image size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " is " +
+                std::to_string(pixels) + " pixels, more than the limit of " +
+                std::to_string(kMaxImagePixels) + " (kMaxImagePixels)");
+  // The film and its copy for the output (RGBA floats), against the budget.
+  check_memory(pixels, 2 * 4 * sizeof(float),
+               "the " + std::to_string(s.width) + "x" + std::to_string(s.height) + " image");
   if (s.aa.depth < 1 || s.aa.depth > 9) throw Error("antialias depth must be 1 to 9");
   if (s.aa.spp < 1 || s.aa.spp > 65536) throw Error("samples per pixel must be 1 to 65536");
   if (s.aa.block_size < 1) throw Error("block size must be positive");
@@ -73,6 +83,21 @@ void working_to_linear(const GlobalSettings& g, Film& film) {
       glm::vec4 c = film.get(x, y);
       film.set(x, y, {convert(c.r), convert(c.g), convert(c.b), c.a});
     }
+}
+
+// A pixel with a NaN or infinite channel (a numerical failure the checks on
+// input did not catch) would poison the image silently: it is made black and
+// counted, and the count is reported (RenderStats::bad_pixels).
+uint64_t sanitize_film(Film& film) {
+  uint64_t bad = 0;
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) {
+      glm::vec4 c = film.get(x, y);
+      if (std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a)) continue;
+      ++bad;
+      film.set(x, y, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    }
+  return bad;
 }
 
 }  // namespace
@@ -118,6 +143,7 @@ Film render_built(const SceneDesc& desc, const Scene& built, const CameraDesc& c
     st.integrator = "path";
     st.explanation = choice.features;
     st.explanation.insert(st.explanation.begin(), choice.summary);
+    st.bad_pixels = sanitize_film(film);
     if (stats_out) *stats_out = st;
     return film;
   }
@@ -172,6 +198,7 @@ Film render_built(const SceneDesc& desc, const Scene& built, const CameraDesc& c
 
   if (settings.aovs) whitted_aovs(*scene, camera, w, h, threads, *settings.aovs);
   working_to_linear(desc.globals, film);
+  const uint64_t bad_pixels = sanitize_film(film);
   if (stats_out) {
     RenderStats& st = *stats_out;
     st = RenderStats{};
@@ -190,6 +217,7 @@ Film render_built(const SceneDesc& desc, const Scene& built, const CameraDesc& c
     st.height = h;
     st.threads = threads;
     st.integrator = "whitted";
+    st.bad_pixels = bad_pixels;
     st.cancelled = settings.cancel && settings.cancel->load();
     st.explanation = choice.features;
     st.explanation.insert(st.explanation.begin(), choice.summary);

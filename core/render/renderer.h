@@ -76,6 +76,10 @@ struct RenderStats {
   std::vector<std::string> explanation;  // why it was chosen (integrator_choice.h)
   int path_spp = 0;                      // path tracer: samples per pixel done
   bool cancelled = false;
+  // NaN or infinite values that reached the image: path samples dropped (they
+  // add nothing to their pixel) and pixels made black. Both 0 in a sound render.
+  uint64_t bad_samples = 0;
+  uint64_t bad_pixels = 0;
 
   uint64_t total_rays() const { return camera_rays + reflected_rays + refracted_rays + shadow_rays + radiosity_rays; }
   double samples_per_pixel() const { return width && height ? double(camera_rays) / (double(width) * height) : 0.0; }

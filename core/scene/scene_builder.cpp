@@ -7,6 +7,8 @@
 #include <variant>
 
 #include "core/base/error.h"
+#include "core/base/limits.h"
+#include "core/base/memory_budget.h"
 #include "core/geometry/blob.h"
 #include "core/geometry/box.h"
 #include "core/geometry/cone.h"
@@ -59,7 +61,12 @@ class SceneBuilder {
     s.materials_.emplace_back(desc_.default_material);
     for (const Material& m : s.materials_) s.all_opaque_ = s.all_opaque_ && m.opaque();
     default_material_ = int(s.materials_.size()) - 1;
-    for (const MeshDesc& m : desc_.meshes) check_mesh(m, desc_.materials.size());
+    for (size_t i = 0; i < desc_.meshes.size(); ++i) {
+      const MeshDesc& m = desc_.meshes[i];
+      check_mesh(m, i, desc_.materials.size());
+      // The scene's copy, and Embree's (float vertices, its BVH is charged by Embree itself).
+      charge_memory(m.bytes() + m.positions.size() * 12 + m.indices.size() * 4, m.label(i), m.loc);
+    }
     s.meshes_ = desc_.meshes;
 
     std::vector<AccelSolid> solids;
@@ -164,7 +171,12 @@ class SceneBuilder {
       throw Error(c.loc, "camera direction, right and up must be non-zero");
   }
 
-  static void check_mesh(const MeshDesc& m, size_t material_count) {
+  static void check_mesh(const MeshDesc& m, size_t index, size_t material_count) {
+    std::string label = m.label(index);
+    if (m.positions.size() > kMaxMeshElements || m.indices.size() / 3 > kMaxMeshElements)
+      throw Error(m.loc, label + " has " + std::to_string(m.positions.size()) + " vertices and " +
+                             std::to_string(m.indices.size() / 3) + " triangles, more than the limit of " +
+                             std::to_string(kMaxMeshElements) + " of each (kMaxMeshElements)");
     for (int tm : m.triangle_materials)
       if (tm >= int(material_count))
         throw Error(m.loc, "mesh triangle material " + std::to_string(tm) + " out of range");
@@ -180,8 +192,17 @@ class SceneBuilder {
       throw Error(m.loc, "mesh uv count does not match its vertex count");
     if (!m.triangle_materials.empty() && m.triangle_materials.size() != m.indices.size() / 3)
       throw Error(m.loc, "mesh per-triangle material count does not match its triangle count");
-    for (const Vec3& p : m.positions)
-      if (!is_finite(p)) throw Error(m.loc, "mesh vertex is not finite");
+    auto finite_all = [&](const auto& values, const char* what) {
+      for (size_t k = 0; k < values.size(); ++k)
+        if (!is_finite(values[k]))
+          throw Error(m.loc, label + ": " + what + " " + std::to_string(k) + " is not finite (NaN or infinity)");
+    };
+    finite_all(m.positions, "vertex");
+    finite_all(m.normals, "normal");
+    finite_all(m.uvs, "uv");
+    finite_all(m.uvs1, "uv1");
+    finite_all(m.tangents, "tangent");
+    finite_all(m.colors, "colour");
   }
 
   std::unique_ptr<Shape> make_shape(const ShapeDesc& shape, const SourceLoc& loc) const {

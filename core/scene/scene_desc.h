@@ -170,6 +170,17 @@ struct MeshDesc {
   std::vector<uint32_t> indices;  // 3 per triangle
   std::vector<int> triangle_materials;  // empty, or one per triangle
   SourceLoc loc;
+
+  // The bytes its arrays hold (what a copy of it costs the memory budget).
+  uint64_t bytes() const {
+    return positions.size() * sizeof(Vec3) + normals.size() * sizeof(Vec3) +
+           (uvs.size() + uvs1.size()) * sizeof(Vec2) + (tangents.size() + colors.size()) * sizeof(Vec4) +
+           indices.size() * sizeof(uint32_t) + triangle_materials.size() * sizeof(int);
+  }
+  // "mesh 'name'" or "mesh N" for messages.
+  std::string label(size_t index) const {
+    return name.empty() ? "mesh " + std::to_string(index) : "mesh '" + name + "'";
+  }
 };
 
 // ---- Atmosphere -----------------------------------------------------------

@@ -3,8 +3,10 @@
 // (zeros) and sparse substitutions. Every byte range is checked against its
 // bufferView and buffer before anything is read; a bad one is an Error with
 // the JSON path and the offending byte range.
+#include <cmath>
 #include <cstring>
 
+#include "core/base/memory_budget.h"
 #include "importers/gltf/gltf_internal.h"
 
 namespace lucent::gltf {
@@ -120,6 +122,18 @@ const unsigned char* view_bytes(const Context& ctx, int view, const std::string&
   return buf.data.data() + bv.byteOffset;
 }
 
+// Charges an accessor's values (doubles) to the memory budget before they are
+// allocated; over the budget is an error naming the accessor.
+void charge(const Context& ctx, const std::string& path, const std::string& name,
+            const AccessorData& d) {
+  try {
+    charge_memory(uint64_t(d.count) * uint64_t(d.components), sizeof(double),
+                  name + ", " + std::to_string(d.count) + " elements");
+  } catch (const MemoryLimitError& e) {
+    ctx.fail(path, e.what());
+  }
+}
+
 // Checks that `count` elements of `elem` bytes, `stride` apart from
 // `offset`, lie inside a view of `length` bytes.
 void check_range(const Context& ctx, const std::string& path, const std::string& what,
@@ -173,6 +187,7 @@ AccessorData read_accessor(const Context& ctx, int index, const std::string& pat
       ctx.fail(path, name + ": byteStride " + std::to_string(stride) +
                          " is smaller than the element (" + std::to_string(elem) + " bytes)");
     check_range(ctx, path, name, a.byteOffset, a.count, stride, elem, a.bufferView, length);
+    charge(ctx, path, name, d);
     d.values.resize(d.count * size_t(d.components));
     for (size_t i = 0; i < d.count; ++i) {
       const unsigned char* e = bytes + a.byteOffset + i * stride;
@@ -189,6 +204,7 @@ AccessorData read_accessor(const Context& ctx, int index, const std::string& pat
     if (d.count > (size_t(1) << 26))
       ctx.fail(path, name + ": count " + std::to_string(d.count) +
                          " is too large for an accessor without a bufferView");
+    charge(ctx, path, name, d);
     d.values.assign(d.count * size_t(d.components), 0.0);
   }
 
@@ -230,6 +246,14 @@ AccessorData read_accessor(const Context& ctx, int index, const std::string& pat
       }
     }
   }
+  // NaN or infinity would poison whatever they reach (a BVH, a material, a
+  // light): refused, naming the element.
+  if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT)
+    for (size_t i = 0; i < d.values.size(); ++i)
+      if (!std::isfinite(d.values[i]))
+        ctx.fail(path, name + ": element " + std::to_string(i / size_t(d.components)) +
+                           " component " + std::to_string(i % size_t(d.components)) +
+                           " is not a finite number (NaN or infinity)");
   return d;
 }
 

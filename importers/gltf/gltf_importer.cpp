@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/input_files.h"
 #include "importers/gltf/gltf_internal.h"
 
 namespace lucent {
@@ -127,6 +128,13 @@ SceneDesc load_gltf_scene(const std::string& path, const GltfOptions& opts) {
     std::string msg = gltf::trim(err.empty() ? warn : err);
     throw Error(loc, "cannot load glTF: " + (msg.empty() ? std::string("tinygltf failed") : msg));
   }
+  // The files read besides this one (so that no output is written over them).
+  record_input_file(path);
+  std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  for (const tinygltf::Buffer& b : model.buffers)
+    if (!b.uri.empty() && b.uri.rfind("data:", 0) != 0) record_input_file((dir / b.uri).string());
+  for (const tinygltf::Image& im : model.images)
+    if (!im.uri.empty() && im.uri.rfind("data:", 0) != 0) record_input_file((dir / im.uri).string());
   gltf::Context ctx{model, path, opts};
   if (!warn.empty()) ctx.warn("tinygltf: " + gltf::trim(warn));
   for (size_t i = 0; i < model.extensionsRequired.size(); ++i)

@@ -4,6 +4,7 @@
 // conversion. Not part of the importer's public interface.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +31,15 @@ struct Context {
 // "name[i]".
 inline std::string at(const std::string& name, size_t i) {
   return name + "[" + std::to_string(i) + "]";
+}
+
+// Numbers from the JSON (a literal like 1e400 reads as infinity) must be
+// finite: NaN or infinity is an error naming `path` and the index.
+inline void require_finite(const Context& ctx, const std::string& path,
+                           const std::vector<double>& values) {
+  for (size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      ctx.fail(path, "number " + std::to_string(i) + " is not finite (NaN or infinity)");
 }
 
 // ---- Accessors (gltf_accessor.cpp) ----------------------------------------

@@ -194,6 +194,10 @@ int MaterialTable::material(int index, const std::string& path) {
   std::string mp = at("materials", size_t(index));
   auto pbr = std::make_shared<PbrMaterialDesc>();
   const tinygltf::PbrMetallicRoughness& mr = gm.pbrMetallicRoughness;
+  require_finite(ctx_, mp + ".pbrMetallicRoughness.baseColorFactor", mr.baseColorFactor);
+  require_finite(ctx_, mp + ".pbrMetallicRoughness", {mr.metallicFactor, mr.roughnessFactor});
+  require_finite(ctx_, mp + ".emissiveFactor", gm.emissiveFactor);
+  require_finite(ctx_, mp, {gm.normalTexture.scale, gm.occlusionTexture.strength, gm.alphaCutoff});
   if (mr.baseColorFactor.size() == 4)
     pbr->base_color = {mr.baseColorFactor[0], mr.baseColorFactor[1], mr.baseColorFactor[2],
                        mr.baseColorFactor[3]};

@@ -63,6 +63,9 @@ struct Walker {
       ctx.fail(path, "light " + std::to_string(index) + " does not exist (the file has " +
                          std::to_string(ctx.model.lights.size()) + ")");
     const tinygltf::Light& gl = ctx.model.lights[size_t(index)];
+    std::string json_light = "extensions.KHR_lights_punctual.lights[" + std::to_string(index) + "]";
+    require_finite(ctx, json_light + ".color", gl.color);
+    require_finite(ctx, json_light, {gl.intensity, gl.range, gl.spot.innerConeAngle, gl.spot.outerConeAngle});
     PhysicalLightDesc l;
     l.name = gl.name;
     l.loc = ctx.loc();
@@ -212,6 +215,10 @@ CameraDesc default_camera(const Context& ctx, const SceneDesc& out) {
 Mat4 node_matrix(const Context& ctx, int node) {
   const tinygltf::Node& n = ctx.model.nodes[size_t(node)];
   std::string path = at("nodes", size_t(node));
+  require_finite(ctx, path + ".matrix", n.matrix);
+  require_finite(ctx, path + ".translation", n.translation);
+  require_finite(ctx, path + ".rotation", n.rotation);
+  require_finite(ctx, path + ".scale", n.scale);
   if (!n.matrix.empty()) {
     if (n.matrix.size() != 16) ctx.fail(path + ".matrix", "a matrix has 16 numbers");
     Mat4 m;

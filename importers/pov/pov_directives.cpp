@@ -173,7 +173,7 @@ bool Parser::defined_test() {
 }
 
 void Parser::directive_if(const Token& t, bool defined_kind, bool negate) {
-  bool c = defined_kind ? defined_test() : truthy(parse_float());
+  bool c = defined_kind ? defined_test() : truthy(parse_float_any());
   if (negate) c = !c;
   for (;;) {
     if (c) {
@@ -182,7 +182,7 @@ void Parser::directive_if(const Token& t, bool defined_kind, bool negate) {
     }
     Token stop = skip_inactive(t.loc, true, false);
     if (stop.text == "end") return;
-    c = stop.text == "else" ? true : truthy(parse_float());
+    c = stop.text == "else" ? true : truthy(parse_float_any());
   }
 }
 
@@ -236,7 +236,7 @@ void Parser::directive_end(const Token& t) {
 }
 
 void Parser::directive_while(const Token& t) {
-  bool c = truthy(parse_float());
+  bool c = truthy(parse_float_any());
   const TokenList* list = sources_.back().tokens.get();
   if (c) {
     controls_.push_back({Control::Kind::While, sources_.size() - 1, t.index, {}, 0, 0, 0, 0, t.loc});

@@ -2,6 +2,7 @@
 // comparisons, + -, * /, unary operators, `.x`-style component access, and
 // the primaries (numbers, strings, vectors, colours, identifiers, arrays);
 // plus colour parsing and the right-hand sides of #declare.
+#include <algorithm>
 #include <cmath>
 
 #include "core/base/error.h"
@@ -62,7 +63,7 @@ Value Parser::parse_expression() {
   return parse_conditional(false);
 }
 
-double Parser::parse_float() {
+double Parser::parse_float_any() {
   Token at = peek();
   Value v = parse_expression();
   if (v.kind != Value::Kind::Float)
@@ -70,9 +71,32 @@ double Parser::parse_float() {
   return v.v[0];
 }
 
+// A NaN or infinite number in a scene's values (sizes, positions, colours,
+// transforms, the camera, ...) would poison the render: an error where the
+// expression starts. (POV-Ray goes on with them; only conditions may be
+// infinite, through parse_float_any.)
+void Parser::require_finite(const Value& v, const SourceLoc& loc) {
+  for (int i = 0; i < std::max(v.terms, 1); ++i)
+    if (!std::isfinite(v.v[size_t(i)]))
+      fail(loc, std::string("expected a finite number, but this ") + (v.terms > 1 ? "vector's component " +
+                std::to_string(i) + " is " : "value is ") +
+                (std::isnan(v.v[size_t(i)]) ? "NaN" : "infinite") +
+                " (a division by zero, or an overflow such as 1e400 or pow(10, 400))");
+}
+
+double Parser::parse_float() {
+  Token at = peek();
+  Value v = parse_expression();
+  if (v.kind != Value::Kind::Float)
+    fail(at.loc, std::string("expected a float, found a ") + kind_name(v.kind));
+  require_finite(v, at.loc);
+  return v.v[0];
+}
+
 Vec3 Parser::parse_vector() {
   Token at = peek();
   Value v = numeric(parse_expression(), at.loc);
+  require_finite(v, at.loc);
   if (v.terms == 1) return Vec3(v.v[0]);
   return Vec3(v.v[0], v.v[1], v.terms > 2 ? v.v[2] : 0.0);
 }
@@ -376,6 +400,7 @@ ColorFT Parser::parse_color() {
       if (any) break;
       Token at = peek();
       Value e = numeric(parse_expression(), at.loc);
+      require_finite(e, at.loc);
       if (e.kind == Value::Kind::Color) {
         c = e;
       } else if (e.terms == 1) {
@@ -397,6 +422,7 @@ ColorFT Parser::parse_color() {
     std::string form = srgb ? k.substr(1) : k;
     Token at = peek();
     Value e = numeric(parse_expression(), at.loc);
+      require_finite(e, at.loc);
     size_t need = form == "rgb" ? 3 : form == "rgbft" ? 5 : 4;
     if (e.terms == 1) {
       for (size_t i = 0; i < need; ++i) e.v[i] = e.v[0];

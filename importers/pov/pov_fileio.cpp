@@ -60,6 +60,7 @@ void Parser::directive_fileio(const Token& t) {
     if (mode.ident("read")) {
       std::ifstream in(path, std::ios::binary);
       if (!in) fail(at.loc, "cannot open '" + name.str + "' for reading");
+      note_read_file(path.string());
       std::stringstream ss;
       ss << in.rdbuf();
       f->tokens = lex_pov(ss.str(), path.string());
@@ -67,6 +68,9 @@ void Parser::directive_fileio(const Token& t) {
       fs::path cwd = fs::current_path();
       if (!inside_folder(path, scene_dir.empty() ? fs::path(".") : scene_dir) && !inside_folder(path, cwd))
         fail(at.loc, "refusing to write '" + name.str + "': it lies outside the scene's folder");
+      if (was_read(path.string()))
+        fail(at.loc, "refusing to write '" + name.str + "': the scene has read it (a scene file, "
+                     "include or data file is never overwritten)");
       f->writing = true;
       f->out.open(path, mode.ident("append") ? std::ios::app : std::ios::trunc);
       if (!f->out) fail(at.loc, "cannot open '" + name.str + "' for writing");

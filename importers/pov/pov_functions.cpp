@@ -125,7 +125,17 @@ bool Parser::try_function(const Token& t, Value& out) {
       {"tanh", [](double x) { return std::tanh(x); }}};
   if (auto u = kUnary.find(n); u != kUnary.end()) {
     need(1, 1);
-    out = Value::number(u->second(f(0)));
+    double x = f(0);
+    // POV-Ray's parse errors for these (with its wording), and an error for
+    // any other NaN a finite argument gives (acos(2), ...).
+    char num[64];
+    std::snprintf(num, sizeof num, "%f", x);
+    if (n == "sqrt" && x < 0.0) fail(at[0], "sqrt of negative number " + std::string(num));
+    if ((n == "ln" || n == "log") && x <= 0.0) fail(at[0], n + " of negative number " + std::string(num));
+    double r = u->second(x);
+    if (std::isnan(r) && !std::isnan(x))
+      fail(at[0], n + "(" + std::string(num) + ") is not a number (outside the function's domain)");
+    out = Value::number(r);
   } else if (n == "seed") {
     need(1, 1);
     rand_streams_.push_back(uint32_t(int64_t(f(0))));

@@ -6,6 +6,8 @@
 #include <map>
 
 #include "core/base/error.h"
+#include "core/base/limits.h"
+#include "core/base/memory_budget.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
@@ -389,8 +391,14 @@ void Parser::parse_mesh2_body(PovObject& o) {
   std::vector<int> face_tex;
   auto read_list = [&](const Token& kw, auto&& read_one) {
     expect_sym("{", ("after " + kw.text).c_str());
+    Token count_at = peek();
     double n = parse_float();
-    if (n < 0 || n > 5e7) fail(kw.loc, kw.text + ": bad count");
+    if (!(n >= 0.0)) fail(count_at.loc, kw.text + ": the count must be a number >= 0");
+    if (n > double(kMaxMeshElements))
+      fail(count_at.loc, kw.text + ": count " + std::to_string(uint64_t(n)) + " is more than the limit of " +
+                             std::to_string(kMaxMeshElements) + " elements per mesh (kMaxMeshElements)");
+    // Before reading: the list and the mesh made of it (about 48 bytes an entry).
+    check_memory(uint64_t(n), 48, kw.text + " of " + std::to_string(uint64_t(n)) + " entries", count_at.loc);
     for (long i = 0; i < long(n); ++i) {
       accept_sym(",");  // POV-Ray lets the commas be left out
       read_one();

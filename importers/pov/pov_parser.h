@@ -70,7 +70,9 @@ class Parser {
 
   // ---- expressions (pov_expressions.cpp, pov_functions.cpp) ----
   Value parse_expression();
-  double parse_float();
+  double parse_float();      // finite (NaN and infinity are errors)
+  double parse_float_any();  // any value: #if, #elseif and #while conditions
+  void require_finite(const Value& v, const SourceLoc& loc);
   Vec3 parse_vector();
   ColorFT parse_color();  // a colour: `rgb <..>`, `color red 1`, an identifier, a vector
   Value parse_rvalue();   // anything #declare accepts
@@ -150,6 +152,10 @@ class Parser {
   void push_text(const std::string& text, const std::string& name, const SourceLoc& from = {});
   std::string resolve_include(const std::string& name, const SourceLoc& loc) const;
   void pop_source();
+  // Remembers a file the scene read (scene, include, #fopen read), for the
+  // command line's output check and so that #fopen write never overwrites it.
+  void note_read_file(const std::string& path);
+  bool was_read(const std::string& path) const;
   // Counts `bytes` of scene data against PovOptions::max_scene_bytes.
   void account(uint64_t bytes, const SourceLoc& loc);
   // "\n  in macro Foo called from a.pov:12:3" lines, innermost first, for the
@@ -259,6 +265,7 @@ class Parser {
   bool chain_added_ = false;
   int nesting_ = 0;
   uint64_t tokens_read_ = 0;
+  std::vector<std::string> read_files_;
   uint64_t scene_bytes_ = 0;  // scene data held (arrays, objects, meshes), roughly
   Token last_;  // the last token read (for end-of-input errors)
 

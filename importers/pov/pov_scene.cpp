@@ -388,6 +388,7 @@ SceneDesc Parser::parse_text(const std::string& text, const std::string& name) {
 }
 
 SceneDesc Parser::parse_file(const std::string& path) {
+  note_read_file(path);
   std::ifstream probe(path);
   if (!probe) throw Error("cannot open scene '" + path + "'");
   std::stringstream ss;

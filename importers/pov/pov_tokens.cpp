@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "core/base/error.h"
+#include "core/base/input_files.h"
+#include "core/base/memory_budget.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
@@ -98,6 +100,7 @@ void Parser::push_text(const std::string& text, const std::string& name, const S
 }
 
 void Parser::push_file(const std::string& path, const SourceLoc& from) {
+  note_read_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(from, "cannot open '" + path + "'");
   std::stringstream ss;
@@ -105,7 +108,21 @@ void Parser::push_file(const std::string& path, const SourceLoc& from) {
   push_text(ss.str(), path, from);
 }
 
+void Parser::note_read_file(const std::string& path) {
+  record_input_file(path);
+  read_files_.push_back(path);
+}
+
+bool Parser::was_read(const std::string& path) const {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const std::string& f : read_files_)
+    if (fs::equivalent(path, f, ec)) return true;
+  return false;
+}
+
 void Parser::account(uint64_t bytes, const SourceLoc& loc) {
+  charge_memory(bytes, "scene data", loc);  // the memory budget (--max-memory)
   scene_bytes_ += bytes;
   if (scene_bytes_ > opts_.max_scene_bytes)
     fail(loc, "the scene needs more than " + std::to_string(opts_.max_scene_bytes >> 20) +
