@@ -28,13 +28,13 @@ LucentStatus check(const LucentCamera& c) {
     return fail(kBad, "camera.struct_size is too small: call lucent_camera_init first");
   if (!in(c.kind, 0, 1)) return fail(kBad, "camera.kind must be 0 (perspective) or 1 (orthographic)");
   if (!in(c.sensor_fit, 0, 2)) return fail(kBad, "camera.sensor_fit must be 0, 1 or 2");
-  if (!finite(c.position, 3) || !finite(c.forward, 3) || !finite(c.up, 3))
-    return fail(kBad, "camera position, forward and up must be finite");
-  const float scalars[] = {c.aspect,      c.yfov,        c.focal_length, c.sensor_width,  c.sensor_height,
-                           c.ortho_scale, c.shift_x,     c.shift_y,      c.clip_start,    c.aperture_radius,
-                           c.focus_distance};
-  if (!finite(scalars, sizeof(scalars) / sizeof(float)))
-    return fail(kBad, "camera values must be finite (clip_end may be +infinity)");
+  std::string bad = lucent::capi::not_finite(
+      "camera", {{"position", c.position, 3}, {"forward", c.forward, 3}, {"up", c.up, 3}, {"aspect", &c.aspect},
+                 {"yfov", &c.yfov}, {"focal_length", &c.focal_length}, {"sensor_width", &c.sensor_width},
+                 {"sensor_height", &c.sensor_height}, {"ortho_scale", &c.ortho_scale}, {"shift_x", &c.shift_x},
+                 {"shift_y", &c.shift_y}, {"clip_start", &c.clip_start}, {"aperture_radius", &c.aperture_radius},
+                 {"focus_distance", &c.focus_distance}});
+  if (!bad.empty()) return fail(kBad, bad + " (only clip_end may be +infinity)");
   if (std::isnan(c.clip_end)) return fail(kBad, "camera.clip_end is NaN");
   if (!(c.aspect > 0.0f)) return fail(kBad, "camera.aspect must be > 0");
   Vec3 f = vec3(c.forward), u = vec3(c.up);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -174,6 +175,29 @@ inline bool finite(const float* v, size_t n) {
 }
 
 inline Vec3 vec3(const float* v) { return Vec3(v[0], v[1], v[2]); }
+
+// A struct's float field (or array of them) for not_finite().
+struct FloatField {
+  const char* name;
+  const float* v;
+  size_t n = 1;
+};
+
+// "" when every value is finite; else a message naming the first field (and
+// index) that is NaN or infinite: "light.position[1] is not finite (NaN)".
+inline std::string not_finite(const char* what, std::initializer_list<FloatField> fields) {
+  for (const FloatField& f : fields)
+    for (size_t i = 0; i < f.n; ++i)
+      if (!std::isfinite(f.v[i])) {
+        std::string m = what;
+        m += '.';
+        m += f.name;
+        if (f.n > 1) m += '[' + std::to_string(i) + ']';
+        m += std::isnan(f.v[i]) ? " is not finite (NaN)" : " is not finite (infinite)";
+        return m;
+      }
+  return "";
+}
 
 // Shared by the source files (each defined where its comment says).
 CameraDesc camera_desc(const LucentCamera& c);              // capi_camera.cpp

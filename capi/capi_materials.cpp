@@ -65,10 +65,12 @@ lucent::capi::MaterialRecord pbr_record(const LucentScene& s, const LucentPbrMat
   if (!m) throw BadArgument("material is null");
   if (m->struct_size < sizeof(LucentPbrMaterial))
     throw BadArgument("material.struct_size is too small: call lucent_pbr_material_init first");
-  const float scalars[] = {m->metallic, m->roughness,   m->emission_strength, m->transmission,
-                           m->ior,      m->alpha_cutoff, m->specular,          m->normal_strength};
-  if (!finite(m->base_color, 4) || !finite(m->emission, 3) || !finite(scalars, sizeof(scalars) / sizeof(float)))
-    throw BadArgument("material values must be finite");
+  std::string bad = lucent::capi::not_finite(
+      "material", {{"base_color", m->base_color, 4}, {"emission", m->emission, 3}, {"metallic", &m->metallic},
+                   {"roughness", &m->roughness}, {"emission_strength", &m->emission_strength},
+                   {"transmission", &m->transmission}, {"ior", &m->ior}, {"alpha_cutoff", &m->alpha_cutoff},
+                   {"specular", &m->specular}, {"normal_strength", &m->normal_strength}});
+  if (!bad.empty()) throw BadArgument(bad);
   if (m->emission_strength < 0.0f || m->emission[0] < 0.0f || m->emission[1] < 0.0f || m->emission[2] < 0.0f)
     throw BadArgument("material emission must not be negative");
   if (m->base_color[0] < 0.0f || m->base_color[1] < 0.0f || m->base_color[2] < 0.0f)
@@ -136,10 +138,12 @@ lucent::capi::MaterialRecord pov_record(const LucentPovMaterial* m) {
   if (!m) throw BadArgument("material is null");
   if (m->struct_size < sizeof(LucentPovMaterial))
     throw BadArgument("material.struct_size is too small: call lucent_pov_material_init first");
-  const float scalars[] = {m->filter, m->transmit, m->ambient, m->diffuse, m->brilliance, m->phong,
-                           m->phong_size, m->specular, m->roughness, m->reflection, m->ior};
-  if (!finite(m->color, 3) || !finite(scalars, sizeof(scalars) / sizeof(float)))
-    throw BadArgument("material values must be finite");
+  std::string bad = lucent::capi::not_finite(
+      "material", {{"color", m->color, 3}, {"filter", &m->filter}, {"transmit", &m->transmit},
+                   {"ambient", &m->ambient}, {"diffuse", &m->diffuse}, {"brilliance", &m->brilliance},
+                   {"phong", &m->phong}, {"phong_size", &m->phong_size}, {"specular", &m->specular},
+                   {"roughness", &m->roughness}, {"reflection", &m->reflection}, {"ior", &m->ior}});
+  if (!bad.empty()) throw BadArgument(bad);
   if (!(m->ior > 0.0f)) throw BadArgument("material.ior must be > 0");
   if (!(m->roughness > 0.0f)) throw BadArgument("material.roughness must be > 0");
   lucent::capi::MaterialRecord r;

@@ -43,10 +43,11 @@ lucent::PhysicalLightDesc light_desc(const LucentLight* l) {
   using lucent::capi::BadArgument;
   if (!l) throw BadArgument("light is null");
   if (!lucent::capi::in(l->kind, 0, 4)) throw BadArgument("light.kind must be 0 to 4, not " + std::to_string(l->kind));
-  if (!finite(l->position, 3) || !finite(l->direction, 3) || !finite(l->intensity, 3) || !std::isfinite(l->radius) ||
-      !std::isfinite(l->angle) || !std::isfinite(l->inner_cone) || !std::isfinite(l->outer_cone) ||
-      !finite(l->axis_u, 3) || !finite(l->size, 2))
-    throw BadArgument("light values must be finite");
+  std::string bad = lucent::capi::not_finite(
+      "light", {{"position", l->position, 3}, {"direction", l->direction, 3}, {"intensity", l->intensity, 3},
+                {"radius", &l->radius}, {"angle", &l->angle}, {"inner_cone", &l->inner_cone},
+                {"outer_cone", &l->outer_cone}, {"axis_u", l->axis_u, 3}, {"size", l->size, 2}});
+  if (!bad.empty()) throw BadArgument(bad);
   if (l->intensity[0] < 0.0f || l->intensity[1] < 0.0f || l->intensity[2] < 0.0f)
     throw BadArgument("light.intensity must not be negative");
   lucent::PhysicalLightDesc p;

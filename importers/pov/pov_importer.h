@@ -44,7 +44,7 @@
 // and kind of statement; with PovOptions::strict they are errors instead.
 //
 // Limits, so that bad input cannot hang or crash the parser (PovOptions, with
-// these defaults): 32 nested include files, 200 nested macro calls,
+// these defaults): 32 nested include files, 100 nested macro calls,
 // 1,000,000 iterations per loop, 10,000,000 elements per array, 50,000,000
 // tokens read in all, about 4 GiB of scene data (arrays, objects, meshes);
 // and 400 nested expressions or blocks (fixed: it guards the C++ stack).
@@ -88,7 +88,7 @@ struct PovOptions {
   int image_width = 320, image_height = 240;
   // Limits (see the top of this file); each error names its option.
   int max_include_depth = 32;
-  int max_macro_depth = 200;
+  int max_macro_depth = 100;  // POV-Ray 3.7 stops at 98 (its 100 symbol tables)
   long max_loop_iterations = 1000000;
   long max_array_elements = 10000000;
   uint64_t max_tokens = 50000000;

@@ -166,21 +166,25 @@ TEST_F(LimitsCli, NanAndInfinityInSdlAreErrorsWithTheirPlace) {
 
 TEST_F(LimitsCli, OutputIsNeverAFileTheSceneRead) {
   test::write_bytes(dir_.file("inc.inc"), "#declare R = 1;\n");
-  scene("s.pov", "#include \"inc.inc\"\nsphere { 0, R pigment { image_map { png \"tex.png\" } } }\n");
-  write_image(dir_.file("tex.png"), test::random_8bit_image(4, 4, 1));
+  scene("s.pov", "#include \"inc.inc\"\nheight_field { png \"hf.png\" pigment { rgb R } translate -0.5 }\n");
+  write_image(dir_.file("hf.png"), test::random_8bit_image(4, 4, 1));
   const std::string inc = test::read_bytes(dir_.file("inc.inc"));
-  const std::string tex = test::read_bytes(dir_.file("tex.png"));
-  for (const char* target : {"inc.inc", "tex.png", "./tex.png", "s.pov"}) {
-    CliRun r = run(std::string("render s.pov --quiet --width 8 --height 6 -o ") + target);
+  const std::string hf = test::read_bytes(dir_.file("hf.png"));
+  for (const std::string& target : {std::string("hf.png"), std::string("./hf.png"), dir_.file("hf.png")}) {
+    CliRun r = run("render s.pov --quiet --width 8 --height 6 -o " + test::shell_quote(target));
     EXPECT_EQ(r.status, 1) << target;
     EXPECT_NE(r.err.find("refusing to write"), std::string::npos) << target << r.err;
   }
+  // The statistics file takes any name: the include is protected there too.
   CliRun r = run("render s.pov --quiet --width 8 --height 6 -o ok.png --stats-json inc.inc");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("refusing to write 'inc.inc'"), std::string::npos) << r.err;
   EXPECT_EQ(test::read_bytes(dir_.file("inc.inc")), inc);
-  EXPECT_EQ(test::read_bytes(dir_.file("tex.png")), tex);
+  EXPECT_EQ(test::read_bytes(dir_.file("hf.png")), hf);
+  EXPECT_FALSE(fs::exists(dir_.file("ok.png")));  // refused before rendering
   EXPECT_TRUE(no_temporaries());
+  r = run("render s.pov --quiet --width 8 --height 6 -o ok.png");
+  EXPECT_EQ(r.status, 0) << r.err;
   // A scene's own #fopen ... write may not overwrite what it read either.
   scene("w.pov", "#fopen F \"inc.inc\" read #fclose F\n#fopen G \"inc.inc\" write\n");
   r = run("render w.pov -o w.png --quiet");
@@ -203,7 +207,7 @@ TEST_F(LimitsCli, GltfBuffersAreInputsToo) {
     "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":6}],
     "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
                  {"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})");
-  CliRun r = run("render tri.gltf --quiet --width 8 --height 6 -o tri.bin");
+  CliRun r = run("render tri.gltf --quiet --width 8 --height 6 -o tri.png --stats-json tri.bin");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("refusing to write 'tri.bin'"), std::string::npos) << r.err;
   EXPECT_EQ(test::read_bytes(dir_.file("tri.bin")), bin);
