@@ -14,6 +14,8 @@
 #include <cstring>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "core/image/image_io.h"
 #include "tests/image/image_test_util.h"
 
@@ -90,14 +92,22 @@ TEST_F(LimitsCli, MemoryBudgetStopsABigSceneAndABiggerOneLetsItThrough) {
 }
 
 TEST_F(LimitsCli, EmbreeAllocationsAreChargedToTheBudget) {
-  // Between the two: the parsed data fits, the build (scene copy, Embree's
-  // buffers and BVH) does not; the refusal comes back as the budget's message.
+  // This scene charges about 29 MiB parsing, 51 MiB once the builder has
+  // copied the mesh for Embree, and about 77 MiB at its peak with Embree's BVH:
+  // with 60 MiB, Embree's own allocation is refused by the memory monitor and
+  // the build fails with the budget's message.
   scene("big.pov", grid_mesh(300));
-  CliRun r = run("render big.pov -o big.png --width 16 --height 12 --quiet --max-memory 14M");
+  CliRun r = run("render big.pov -o big.png --width 16 --height 12 --quiet --max-memory 60M");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("more than the memory budget of 14.0 MiB (--max-memory)"), std::string::npos)
+  EXPECT_NE(r.err.find("(Embree's BVH), more than the memory budget of 60.0 MiB (--max-memory)"),
+            std::string::npos)
       << r.err;
-  EXPECT_EQ(r.err.find("Segmentation"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_.file("big.png")));
+  r = run("render big.pov -o big.png --width 16 --height 12 --quiet --max-memory 100M --stats-json s.json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  nlohmann::json js = nlohmann::json::parse(test::read_bytes(dir_.file("s.json")));
+  EXPECT_GT(js["memory_charged_peak"].get<uint64_t>(), uint64_t(60) << 20);
+  EXPECT_LE(js["memory_charged_peak"].get<uint64_t>(), uint64_t(100) << 20);
 }
 
 TEST_F(LimitsCli, DeclaredCountsAreCheckedBeforeAllocating) {
@@ -133,6 +143,39 @@ TEST_F(LimitsCli, ImageSizeLimitsNameThemselves) {
   r = run("render --demo -o d.png --width 20000 --height 20000 --quiet --max-memory 1G");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("the 20000x20000 image"), std::string::npos) << r.err;
+}
+
+TEST_F(LimitsCli, TextureLimitsNameThemselves) {
+  write_image(dir_.file("wide.png"), Image(70000, 1, 1, 0.5f));
+  scene("wide.pov", "height_field { png \"wide.png\" }\n");
+  CliRun r = run("render wide.pov -o w.png --quiet");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("70000x1, more than the limit of 65536 pixels per side (kMaxTextureSide)"),
+            std::string::npos)
+      << r.err;
+  // A texture within the side limit but over the budget: refused before decoding.
+  write_image(dir_.file("big.png"), Image(2000, 2000, 3, 0.5f));
+  scene("big.pov", "height_field { png \"big.png\" }\n");
+  r = run("render big.pov -o b.png --quiet --max-memory 32M");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("(a 2000x2000 image), more than the memory budget of 32.0 MiB"), std::string::npos)
+      << r.err;
+  r = run("render big.pov -o b.png --quiet --width 8 --height 6 --max-memory 512M");
+  EXPECT_EQ(r.status, 0) << r.err;
+}
+
+TEST_F(LimitsCli, IncludeAndLoopLimitsNameThemselves) {
+  test::write_bytes(dir_.file("self.inc"), "#include \"self.inc\"\n");
+  scene("inc.pov", "#include \"self.inc\"\n");
+  CliRun r = run("render inc.pov -o i.png --quiet");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("PovOptions::max_include_depth"), std::string::npos) << r.err;
+  scene("loop.pov", "#while (1) #end\n");
+  r = run("render loop.pov -o l.png --quiet");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("loop ran more than 1000000 times (PovOptions::max_loop_iterations)"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST_F(LimitsCli, RecursiveMacrosStopAtTheMacroDepth) {
