@@ -489,8 +489,8 @@ int cmd_render(const Args& args) {
     return 0;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr,
-                 "lucent render: out of memory: an allocation failed with %s of the memory budget "
-                 "of %s charged (the machine has less free memory than the budget assumes; lower "
+                 "lucent render: out of memory: an allocation failed (%s charged to the memory "
+                 "budget of %s: the machine has less free memory than the budget assumes; lower "
                  "--max-memory or free memory)\n",
                  format_bytes(budget->used()).c_str(), format_bytes(budget->limit()).c_str());
     return 1;

@@ -123,6 +123,31 @@ TEST_F(LimitsCli, DeclaredCountsAreCheckedBeforeAllocating) {
   EXPECT_NE(r.err.find("kMaxMeshElements"), std::string::npos) << r.err;
 }
 
+TEST_F(LimitsCli, DefaultBudgetFollowsTheSmallestLimit) {
+  // Under `ulimit -v` (smaller than this machine's memory) the default budget
+  // is 3/4 of it.
+  std::string cmd = "cd " + test::shell_quote(dir_.path().string()) + " && ulimit -v 4000000 && " +
+                    test::shell_quote(kLucent) +
+                    " render --demo -o d.png --width 16 --height 12 --quiet --stats-json s.json 2> err.txt";
+  ASSERT_EQ(test::run_shell(cmd), 0) << test::read_bytes(dir_.file("err.txt"));
+  nlohmann::json js = nlohmann::json::parse(test::read_bytes(dir_.file("s.json")));
+  EXPECT_EQ(js["memory_budget"].get<uint64_t>(), uint64_t(4000000) * 1024 / 4 * 3);
+}
+
+TEST_F(LimitsCli, AFailedAllocationIsAClearError) {
+  // A budget larger than the address space allowed: the film's allocation
+  // fails (std::bad_alloc), and lucent says so instead of crashing.
+  std::string cmd = "cd " + test::shell_quote(dir_.path().string()) + " && ulimit -v 1500000 && " +
+                    test::shell_quote(kLucent) +
+                    " render --demo -o big.png --width 16000 --height 16000 --quiet --max-memory 100G"
+                    " 2> err.txt";
+  EXPECT_EQ(test::run_shell(cmd), 1);
+  std::string err = test::read_bytes(dir_.file("err.txt"));
+  EXPECT_NE(err.find("out of memory: an allocation failed"), std::string::npos) << err;
+  EXPECT_NE(err.find("memory budget of 100.0 GiB"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_.file("big.png")));
+}
+
 TEST_F(LimitsCli, BadMemorySizesAreUsageErrors) {
   for (const char* bad : {"lots", "0", "-1G", "4Q", "1e99"}) {
     CliRun r = run(std::string("render --demo -o d.png --max-memory ") + bad);
