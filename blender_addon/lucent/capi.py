@@ -278,6 +278,7 @@ FUNCTIONS = {
     "lucent_last_error": (ctypes.c_char_p, []),
     "lucent_device_create": (_S, [_i32, _P(_vp)]),
     "lucent_device_set_error_callback": (_S, [_vp, LucentErrorFn, _vp]),
+    "lucent_device_set_memory_limit": (_S, [_vp, ctypes.c_uint64]),
     "lucent_device_release": (None, [_vp]),
     "lucent_render_settings_init": (_S, [_P(LucentRenderSettings)]),
     "lucent_camera_init": (_S, [_P(LucentCamera)]),
