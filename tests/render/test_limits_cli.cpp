@@ -281,6 +281,13 @@ TEST_F(LimitsCli, GltfBuffersAreInputsToo) {
   EXPECT_EQ(test::read_bytes(dir_.file("tri.bin")), bin);
   r = run("render tri.gltf --quiet --width 8 --height 6 -o tri.png");
   EXPECT_EQ(r.status, 0) << r.err;
+  // glTF accessors are charged to the budget before they are read.
+  r = run("render tri.gltf --quiet --width 8 --height 6 -o tri2.png --max-memory 64");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("tri.gltf: meshes[0].primitives[0].attributes.POSITION: scene building needs "
+                       "about 72 bytes (accessor 0, 3 elements), more than the memory budget of 64 bytes"),
+            std::string::npos)
+      << r.err;
 }
 
 // Starts `lucent` in the scratch folder, waits `delay`, sends `sig`, and
