@@ -93,6 +93,18 @@ double Parser::parse_float() {
   return v.v[0];
 }
 
+Vec3 Parser::parse_normal_vector() {
+  Token at = peek();
+  Value v = numeric(parse_expression(), at.loc);
+  Vec3 n = v.terms == 1 ? Vec3(v.v[0]) : Vec3(v.v[0], v.v[1], v.terms > 2 ? v.v[2] : 0.0);
+  if (!is_finite(n)) {
+    // Sanitised: treated as a zero-length normal (which the mesh code replaces).
+    warn(at.loc, "a mesh normal is not finite (NaN or infinity); it is treated as a zero-length normal");
+    return Vec3(0.0);
+  }
+  return n;
+}
+
 Vec3 Parser::parse_vector() {
   Token at = peek();
   Value v = numeric(parse_expression(), at.loc);

@@ -351,7 +351,7 @@ void Parser::parse_mesh_body(PovObject& o) {
         tri.p[i] = parse_vector();
         if (tri.smooth) {
           accept_sym(",");
-          tri.n[i] = unit_or(parse_vector(), Vec3(0, 1, 0));
+          tri.n[i] = unit_or(parse_normal_vector(), Vec3(0, 1, 0));
         }
       }
       std::shared_ptr<MaterialDesc> mat;
@@ -417,7 +417,7 @@ void Parser::parse_mesh2_body(PovObject& o) {
     if (t.ident("vertex_vectors")) {
       read_list(t, [&] { verts.push_back(parse_vector()); });
     } else if (t.ident("normal_vectors")) {
-      read_list(t, [&] { norms.push_back(unit_or(parse_vector(), Vec3(0, 1, 0))); });
+      read_list(t, [&] { norms.push_back(unit_or(parse_normal_vector(), Vec3(0, 1, 0))); });
     } else if (t.ident("uv_vectors")) {
       read_list(t, [&] {
         Vec3 v = parse_vector();

@@ -72,6 +72,7 @@ class Parser {
   Value parse_expression();
   double parse_float();      // finite (NaN and infinity are errors)
   double parse_float_any();  // any value: #if, #elseif and #while conditions
+  Vec3 parse_normal_vector();  // a mesh normal: NaN or infinity warned and made zero (repaired)
   void require_finite(const Value& v, const SourceLoc& loc);
   Vec3 parse_vector();
   ColorFT parse_color();  // a colour: `rgb <..>`, `color red 1`, an identifier, a vector

@@ -30,7 +30,7 @@ long non_finite_pixels(const Film& film) {
 }
 
 // Zero-area triangles, a repeated index, coincident vertices; normals zero,
-// infinite (1/0) and NaN (sqrt(-1)) at some corners. Reflective, so that
+// infinite (1/0) and NaN (0 * (1/0); POV-Ray refuses sqrt(-1)) at some corners. Reflective, so that
 // rays are spawned from every hit along its normal.
 const char* kSdlMeshes = R"(
 camera { location <0, 1, -4> look_at <0, 0.5, 0> }
@@ -39,7 +39,7 @@ background { color rgb <0.1, 0.2, 0.3> }
 plane { y, -0.5 pigment { checker color rgb 1 color rgb 0.2 } }
 mesh2 {
   vertex_vectors { 7, <-1,0,0>, <1,0,0>, <0,1.5,0>, <0,1.5,0>, <2,0,0>, <-2,1,0>, <-1.5,2,0> }
-  normal_vectors { 7, <0,0,-1>, <0,0,0>, <0,0,-1>, <0,1/0,-1>, <0,-1/0,-1>, <sqrt(-1),0,-1>, <0,0,-1> }
+  normal_vectors { 7, <0,0,-1>, <0,0,0>, <0,0,-1>, <0,1/0,-1>, <0,-1/0,-1>, <0*(1/0),0,-1>, <0,0,-1> }
   face_indices { 6, <0,1,2>, <2,3,1>, <0,1,4>, <1,1,2>, <0,5,6>, <1,4,3> }
   pigment { color rgb 1 } finish { reflection 0.4 phong 0.5 }
 }
