@@ -7,6 +7,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -18,6 +19,7 @@
 
 #include "capi/include/lucent.h"
 #include "core/base/error.h"
+#include "core/base/memory_budget.h"
 #include "core/render/renderer.h"
 #include "core/scene/scene.h"
 #include "importers/pov/pov_diagnostics.h"
@@ -28,6 +30,7 @@ namespace lucent::capi {
 // as long as the last of them.
 struct DeviceState {
   int threads = 0;  // 0: all cores
+  std::atomic<uint64_t> memory_limit{0};  // bytes for scene building (set at creation)
   LucentErrorFn error_fn = nullptr;
   void* error_user = nullptr;
 };
@@ -60,7 +63,8 @@ struct InstanceRecord {
 // viewport that only moves the camera never rebuilds geometry.
 class Snapshot {
  public:
-  explicit Snapshot(std::shared_ptr<const SceneDesc> desc);
+  // `budget`: charged with what the scene holds; the build charges it further.
+  Snapshot(std::shared_ptr<const SceneDesc> desc, std::shared_ptr<MemoryBudget> budget);
   ~Snapshot();  // waits for a build under way
   const SceneDesc& desc() const { return *desc_; }
   const std::shared_ptr<const SceneDesc>& desc_ptr() const { return desc_; }
@@ -74,6 +78,7 @@ class Snapshot {
 
  private:
   std::shared_ptr<const SceneDesc> desc_;
+  std::shared_ptr<MemoryBudget> budget_;
   bool eye_dependent_ = false;
   std::mutex mutex_;
   std::condition_variable done_cv_;
@@ -107,6 +112,10 @@ struct LucentScene {
   std::shared_ptr<const lucent::SceneDesc> desc() const { return snapshot()->desc_ptr(); }
   // Called by every edit except the camera's.
   void edited() { snapshot_.reset(); }
+  // The bytes the tables hold (meshes, textures, materials' own images).
+  uint64_t data_bytes() const;
+  // A memory budget with the device's limit, already charged with data_bytes().
+  std::shared_ptr<lucent::MemoryBudget> budget() const;
 
   // Held by on_scene() around every call on the scene: edits, render
   // creation and export may come from different threads.
@@ -167,6 +176,29 @@ inline bool finite(const float* v, size_t n) {
 
 inline Vec3 vec3(const float* v) { return Vec3(v[0], v[1], v[2]); }
 
+// A struct's float field (or array of them) for not_finite().
+struct FloatField {
+  const char* name;
+  const float* v;
+  size_t n = 1;
+};
+
+// "" when every value is finite; else a message naming the first field (and
+// index) that is NaN or infinite: "light.position[1] is not finite (NaN)".
+inline std::string not_finite(const char* what, std::initializer_list<FloatField> fields) {
+  for (const FloatField& f : fields)
+    for (size_t i = 0; i < f.n; ++i)
+      if (!std::isfinite(f.v[i])) {
+        std::string m = what;
+        m += '.';
+        m += f.name;
+        if (f.n > 1) m += '[' + std::to_string(i) + ']';
+        m += std::isnan(f.v[i]) ? " is not finite (NaN)" : " is not finite (infinite)";
+        return m;
+      }
+  return "";
+}
+
 // Shared by the source files (each defined where its comment says).
 CameraDesc camera_desc(const LucentCamera& c);              // capi_camera.cpp
 LucentStatus check_camera(const LucentCamera* c);           // capi_camera.cpp
@@ -191,10 +223,14 @@ LucentStatus guarded(LucentStatus error_status, F&& f) {
     return f();
   } catch (const BadArgument& e) {
     return fail(kBad, e.what());
+  } catch (const lucent::MemoryLimitError& e) {
+    return fail(LUCENT_ERROR_OUT_OF_MEMORY, e.what());
   } catch (const lucent::Error& e) {
     return fail(error_status, e.loc().line > 0 ? lucent::format_pov_diagnostic(e) : std::string(e.what()));
   } catch (const std::bad_alloc&) {
-    return fail(LUCENT_ERROR_OUT_OF_MEMORY, "out of memory");
+    return fail(LUCENT_ERROR_OUT_OF_MEMORY,
+                "out of memory: an allocation failed (the machine has less free memory than the "
+                "memory budget allows; see lucent_device_set_memory_limit)");
   } catch (const std::exception& e) {
     return fail(LUCENT_ERROR_INTERNAL, e.what());
   } catch (...) {

@@ -65,10 +65,12 @@ lucent::capi::MaterialRecord pbr_record(const LucentScene& s, const LucentPbrMat
   if (!m) throw BadArgument("material is null");
   if (m->struct_size < sizeof(LucentPbrMaterial))
     throw BadArgument("material.struct_size is too small: call lucent_pbr_material_init first");
-  const float scalars[] = {m->metallic, m->roughness,   m->emission_strength, m->transmission,
-                           m->ior,      m->alpha_cutoff, m->specular,          m->normal_strength};
-  if (!finite(m->base_color, 4) || !finite(m->emission, 3) || !finite(scalars, sizeof(scalars) / sizeof(float)))
-    throw BadArgument("material values must be finite");
+  std::string bad = lucent::capi::not_finite(
+      "material", {{"base_color", m->base_color, 4}, {"emission", m->emission, 3}, {"metallic", &m->metallic},
+                   {"roughness", &m->roughness}, {"emission_strength", &m->emission_strength},
+                   {"transmission", &m->transmission}, {"ior", &m->ior}, {"alpha_cutoff", &m->alpha_cutoff},
+                   {"specular", &m->specular}, {"normal_strength", &m->normal_strength}});
+  if (!bad.empty()) throw BadArgument(bad);
   if (m->emission_strength < 0.0f || m->emission[0] < 0.0f || m->emission[1] < 0.0f || m->emission[2] < 0.0f)
     throw BadArgument("material emission must not be negative");
   if (m->base_color[0] < 0.0f || m->base_color[1] < 0.0f || m->base_color[2] < 0.0f)
@@ -136,10 +138,12 @@ lucent::capi::MaterialRecord pov_record(const LucentPovMaterial* m) {
   if (!m) throw BadArgument("material is null");
   if (m->struct_size < sizeof(LucentPovMaterial))
     throw BadArgument("material.struct_size is too small: call lucent_pov_material_init first");
-  const float scalars[] = {m->filter, m->transmit, m->ambient, m->diffuse, m->brilliance, m->phong,
-                           m->phong_size, m->specular, m->roughness, m->reflection, m->ior};
-  if (!finite(m->color, 3) || !finite(scalars, sizeof(scalars) / sizeof(float)))
-    throw BadArgument("material values must be finite");
+  std::string bad = lucent::capi::not_finite(
+      "material", {{"color", m->color, 3}, {"filter", &m->filter}, {"transmit", &m->transmit},
+                   {"ambient", &m->ambient}, {"diffuse", &m->diffuse}, {"brilliance", &m->brilliance},
+                   {"phong", &m->phong}, {"phong_size", &m->phong_size}, {"specular", &m->specular},
+                   {"roughness", &m->roughness}, {"reflection", &m->reflection}, {"ior", &m->ior}});
+  if (!bad.empty()) throw BadArgument(bad);
   if (!(m->ior > 0.0f)) throw BadArgument("material.ior must be > 0");
   if (!(m->roughness > 0.0f)) throw BadArgument("material.roughness must be > 0");
   lucent::capi::MaterialRecord r;
@@ -197,8 +201,11 @@ LucentStatus lucent_scene_add_texture_file(LucentScene* scene, const char* path,
     if (!path) return fail(kBad, "path is null");
     if (!out) return fail(kBad, "out_texture is null");
     ImagePtr im;
+    lucent::MemoryBudgetScope budget(scene->budget());  // the decoder charges it
     try {
       im = read_image_file(path, linear != 0);
+    } catch (const lucent::MemoryLimitError&) {
+      throw;  // LUCENT_ERROR_OUT_OF_MEMORY
     } catch (const std::runtime_error& e) {
       return fail(LUCENT_ERROR_IO, e.what());
     }
@@ -216,6 +223,8 @@ LucentStatus lucent_scene_add_texture_pixels(LucentScene* scene, const float* pi
     if (!lucent::capi::in(width, 1, 65536) || !lucent::capi::in(height, 1, 65536))
       return fail(kBad, "texture width and height must be 1 to 65536");
     if (!lucent::capi::in(channels, 1, 4)) return fail(kBad, "texture channels must be 1 to 4");
+    scene->budget()->check(uint64_t(width) * uint64_t(height) * uint64_t(channels) * sizeof(float),
+                           "a " + std::to_string(width) + "x" + std::to_string(height) + " texture");
     auto im = std::make_shared<ImageDesc>();
     im->name = "pixels";
     im->width = width;

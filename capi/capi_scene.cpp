@@ -43,10 +43,11 @@ lucent::PhysicalLightDesc light_desc(const LucentLight* l) {
   using lucent::capi::BadArgument;
   if (!l) throw BadArgument("light is null");
   if (!lucent::capi::in(l->kind, 0, 4)) throw BadArgument("light.kind must be 0 to 4, not " + std::to_string(l->kind));
-  if (!finite(l->position, 3) || !finite(l->direction, 3) || !finite(l->intensity, 3) || !std::isfinite(l->radius) ||
-      !std::isfinite(l->angle) || !std::isfinite(l->inner_cone) || !std::isfinite(l->outer_cone) ||
-      !finite(l->axis_u, 3) || !finite(l->size, 2))
-    throw BadArgument("light values must be finite");
+  std::string bad = lucent::capi::not_finite(
+      "light", {{"position", l->position, 3}, {"direction", l->direction, 3}, {"intensity", l->intensity, 3},
+                {"radius", &l->radius}, {"angle", &l->angle}, {"inner_cone", &l->inner_cone},
+                {"outer_cone", &l->outer_cone}, {"axis_u", l->axis_u, 3}, {"size", l->size, 2}});
+  if (!bad.empty()) throw BadArgument(bad);
   if (l->intensity[0] < 0.0f || l->intensity[1] < 0.0f || l->intensity[2] < 0.0f)
     throw BadArgument("light.intensity must not be negative");
   lucent::PhysicalLightDesc p;
@@ -111,6 +112,7 @@ LucentStatus lucent_scene_set_camera(LucentScene* scene, const LucentCamera* cam
 LucentStatus lucent_scene_add_mesh(LucentScene* scene, const LucentMeshData* data, int32_t* out_mesh) {
   return on_scene(scene, [&] {
     if (scene->meshes.size() >= size_t(INT32_MAX)) return fail(kBad, "too many meshes");
+    lucent::MemoryBudgetScope budget(scene->budget());  // mesh_desc checks the new mesh against it
     auto m = std::make_shared<const lucent::MeshDesc>(lucent::capi::mesh_desc(data, int(scene->materials.size())));
     scene->meshes.push_back(std::move(m));
     scene->edited();
@@ -122,6 +124,7 @@ LucentStatus lucent_scene_add_mesh(LucentScene* scene, const LucentMeshData* dat
 LucentStatus lucent_scene_update_mesh(LucentScene* scene, int32_t mesh, const LucentMeshData* data) {
   return on_scene(scene, [&] {
     if (!live_mesh(*scene, mesh)) return fail(kBad, no_such("mesh", mesh, scene->meshes.size()));
+    lucent::MemoryBudgetScope budget(scene->budget());
     auto m = std::make_shared<const lucent::MeshDesc>(lucent::capi::mesh_desc(data, int(scene->materials.size())));
     scene->meshes[size_t(mesh)] = std::move(m);
     scene->edited();

@@ -77,6 +77,10 @@ class Parser {
   int parse_int();
   // `v`, read at `loc`, as an int, with the same checks.
   int int_of(double v, const SourceLoc& loc) const;
+  double parse_float();      // finite (NaN and infinity are errors)
+  double parse_float_any();  // any value: #if, #elseif and #while conditions
+  Vec3 parse_normal_vector();  // a mesh normal: NaN or infinity warned and made zero (repaired)
+  void require_finite(const Value& v, const SourceLoc& loc);
   Vec3 parse_vector();
   ColorFT parse_color();  // a colour: `rgb <..>`, `color red 1`, an identifier, a vector
   Value parse_rvalue();   // anything #declare accepts
@@ -164,6 +168,10 @@ class Parser {
   // file_exists(): `name` is a regular file #include would find and may read.
   bool readable_file(const std::string& name) const;
   void pop_source();
+  // Remembers a file the scene read (scene, include, #fopen read), for the
+  // command line's output check and so that #fopen write never overwrites it.
+  void note_read_file(const std::string& path);
+  bool was_read(const std::string& path) const;
   // Counts `bytes` of scene data against PovOptions::max_scene_bytes.
   void account(uint64_t bytes, const SourceLoc& loc);
   // "\n  in macro Foo called from a.pov:12:3" lines, innermost first, for the
@@ -273,6 +281,7 @@ class Parser {
   bool chain_added_ = false;
   int nesting_ = 0;
   uint64_t tokens_read_ = 0;
+  std::vector<std::string> read_files_;
   uint64_t scene_bytes_ = 0;  // scene data held (arrays, objects, meshes), roughly
   Token last_;  // the last token read (for end-of-input errors)
 
