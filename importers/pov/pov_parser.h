@@ -71,13 +71,12 @@ class Parser {
 
   // ---- expressions (pov_expressions.cpp, pov_functions.cpp) ----
   Value parse_expression();
-  double parse_float();
+  double parse_float();      // finite (NaN and infinity are errors)
   // parse_float() as an int: NaN, Inf and values outside int's range are
   // errors at the value (a C++ conversion of those would be undefined).
   int parse_int();
   // `v`, read at `loc`, as an int, with the same checks.
   int int_of(double v, const SourceLoc& loc) const;
-  double parse_float();      // finite (NaN and infinity are errors)
   double parse_float_any();  // any value: #if, #elseif and #while conditions
   Vec3 parse_normal_vector();  // a mesh normal: NaN or infinity warned and made zero (repaired)
   void require_finite(const Value& v, const SourceLoc& loc);
