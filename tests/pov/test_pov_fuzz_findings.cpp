@@ -40,8 +40,13 @@ TEST(PovFuzzFindings, Mesh2FaceIndexOutsideIntRange) {
 }
 
 TEST(PovFuzzFindings, CountsAndIndicesThatAreNotInts) {
+  // A NaN never reaches the count: sqrt(-1) is refused where it is computed
+  // (as POV-Ray does); a count too large for a mesh is refused at the count.
   expect_error("#declare N = sqrt(-1);\nmesh2 { vertex_vectors { N } }\n",
-               "vertex_vectors: bad count");
+               "f.pov:1:19: sqrt of negative number");
+  expect_error("mesh2 { vertex_vectors { 1e300 } }\n",
+               "f.pov:1:26: vertex_vectors: count");
+  expect_error("mesh2 { vertex_vectors { 1e300 } }\n", "(kMaxMeshElements)");
   expect_error("#declare C = chr(1e300);\n", "f.pov:1:18: expected an integer, not 1e+300");
   expect_error("#declare S = substr(\"abc\", 1e20, 1);\n", "expected an integer, not 1e+20");
   expect_error("#declare S = str(1, -2147483648, 0);\n", "expected an integer, not -2.14748e+09");
