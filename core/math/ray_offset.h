@@ -11,6 +11,7 @@
 //   by 1e-4, free of acne without shifting geometry visibly.
 #pragma once
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -25,10 +26,15 @@ constexpr float kOffsetFloatScale = 1.0f / 65536.0f;
 constexpr float kOffsetIntScale = 256.0f;
 
 inline float offset_component(float p, float n) {
-  int32_t of_i = static_cast<int32_t>(kOffsetIntScale * n);
-  int32_t bits = std::bit_cast<int32_t>(p);
-  float p_i = std::bit_cast<float>(bits + ((p < 0.0f) ? -of_i : of_i));
-  return std::fabs(p) < kOffsetOrigin ? p + kOffsetFloatScale * n : p_i;
+  if (std::fabs(p) < kOffsetOrigin) return p + kOffsetFloatScale * n;
+  // The ULP step in unsigned arithmetic, which wraps where int32_t would
+  // overflow (undefined; a NaN or huge p found by fuzz_capi, regression
+  // tests/fuzz/regressions/fuzz_capi/ray-offset-int-overflow); for every
+  // finite p the bits are the same as before.
+  float unit = std::isfinite(n) ? std::clamp(n, -1.0f, 1.0f) : 0.0f;  // n is a unit normal's term
+  int32_t of_i = static_cast<int32_t>(kOffsetIntScale * unit);
+  uint32_t step = static_cast<uint32_t>((p < 0.0f) ? -of_i : of_i);
+  return std::bit_cast<float>(std::bit_cast<uint32_t>(p) + step);
 }
 
 inline double max_abs_component(const Vec3& v) {

@@ -104,7 +104,16 @@ void Parser::directive_fileio(const Token& t) {
   if (h.kind != TokenKind::Ident) fail(h.loc, "expected a file handle in #" + d);
   auto it = files_.find(h.text);
   if (it == files_.end()) fail(h.loc, "'" + h.text + "' is not an open file");
-  PovFile& f = *it->second;
+  // Held for the whole directive: its arguments are read through next(), which
+  // runs directives, and a nested #read at the end of the file or an #fclose
+  // removes the handle from files_ (a use after free before; found by fuzz_sdl,
+  // tests/fuzz/regressions/fuzz_sdl/nested-read-closes-the-file).
+  std::shared_ptr<PovFile> held = it->second;
+  PovFile& f = *held;
+  auto still_open = [&] {
+    auto now = files_.find(h.text);
+    return now != files_.end() && now->second == held;
+  };
   if (d == "write") {
     if (!f.writing) fail(h.loc, "'" + h.text + "' was opened for reading");
     for (;;) {
@@ -157,7 +166,7 @@ void Parser::directive_fileio(const Token& t) {
     if (n.kind != TokenKind::Ident) fail(n.loc, "expected an identifier to #read into");
     skip_commas();
     if (at_end()) {
-      files_.erase(h.text);  // the end of the file: the handle is undefined now
+      if (still_open()) files_.erase(h.text);  // the end of the file: the handle is undefined now
       skip_braced_paren();
       return;
     }
@@ -187,7 +196,7 @@ void Parser::directive_fileio(const Token& t) {
     declare(n.text, v, false, n.loc);
     skip_commas();
   }
-  if (files_.count(h.text) && at_end()) files_.erase(h.text);
+  if (still_open() && at_end()) files_.erase(h.text);
 }
 
 void Parser::skip_braced_paren() {
