@@ -18,33 +18,25 @@
 
 #include "core/image/image_io.h"
 #include "tests/image/image_test_util.h"
+#include "tests/render/cli_test_util.h"
 
 namespace lucent {
 namespace {
 
 namespace fs = test::fs;
-const std::string kLucent = LUCENT_BINARY_DIR "/bin/lucent";
+const std::string& kLucent = test::kLucentBinary;
+using test::CliRun;
 const char* kHeader =
     "#version 3.7;\n"
     "camera { location <0, 0, -5> look_at 0 }\n"
     "light_source { <5, 5, -5> rgb 1 }\n";
-
-struct CliRun {
-  int status;
-  std::string out, err;
-};
 
 class LimitsCli : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kLucent)) GTEST_SKIP() << kLucent << " is not built";
   }
-  CliRun run(const std::string& args) const {
-    std::string cmd = "cd " + test::shell_quote(dir_.path().string()) + " && " +
-                      test::shell_quote(kLucent) + " " + args + " > out.txt 2> err.txt";
-    return {test::run_shell(cmd), test::read_bytes(dir_.file("out.txt")),
-            test::read_bytes(dir_.file("err.txt"))};
-  }
+  CliRun run(const std::string& args) const { return test::run_lucent(dir_, args); }
   void scene(const std::string& name, const std::string& body) const {
     test::write_bytes(dir_.file(name), kHeader + body);
   }

@@ -7,29 +7,21 @@
 
 #include "core/image/image_io.h"
 #include "tests/image/image_test_util.h"
+#include "tests/render/cli_test_util.h"
 
 namespace lucent {
 namespace {
 
 namespace fs = test::fs;
-const std::string kLucent = LUCENT_BINARY_DIR "/bin/lucent";
-
-struct CliRun {
-  int status;
-  std::string out, err;
-};
+const std::string& kLucent = test::kLucentBinary;
+using test::CliRun;
 
 class RenderCli : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kLucent)) GTEST_SKIP() << kLucent << " is not built";
   }
-  CliRun run(const std::string& args) const {
-    std::string cmd = "cd " + test::shell_quote(dir_.path().string()) + " && " +
-                      test::shell_quote(kLucent) + " " + args + " > out.txt 2> err.txt";
-    return {test::run_shell(cmd), test::read_bytes(dir_.file("out.txt")),
-            test::read_bytes(dir_.file("err.txt"))};
-  }
+  CliRun run(const std::string& args) const { return test::run_lucent(dir_, args); }
   static int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
 
   test::ScratchDir dir_{"rendercli"};
