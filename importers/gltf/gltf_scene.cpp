@@ -15,7 +15,7 @@ namespace lucent::gltf {
 namespace {
 
 // Deepest node hierarchy walked (the walk recurses once per level).
-constexpr size_t kMaxNodeDepth = 1000;
+constexpr size_t kMaxNodeDepth = 256;  // 1000 overflowed the stack under ASan (make test-asan)
 
 struct CameraUse {
   int camera;

@@ -3,6 +3,7 @@
 // transforms that textures follow, flags). Unsupported shapes are parsed,
 // warned about once and left out.
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "core/base/error.h"
@@ -13,6 +14,14 @@
 namespace lucent::pov {
 
 namespace {
+
+// A count for a message: %g, since it may be far beyond any integer type
+// (uint64_t(1e300) is undefined; found by make test-asan).
+std::string format_count(double n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", n);
+  return buf;
+}
 
 const std::set<std::string>& unsupported_shapes() {
   static const std::set<std::string> k = {
@@ -395,7 +404,7 @@ void Parser::parse_mesh2_body(PovObject& o) {
     double n = parse_float();
     if (!(n >= 0.0)) fail(count_at.loc, kw.text + ": the count must be a number >= 0");
     if (n > double(kMaxMeshElements))
-      fail(count_at.loc, kw.text + ": count " + std::to_string(uint64_t(n)) + " is more than the limit of " +
+      fail(count_at.loc, kw.text + ": count " + format_count(n) + " is more than the limit of " +
                              std::to_string(kMaxMeshElements) + " elements per mesh (kMaxMeshElements)");
     // Before reading: the list and the mesh made of it (about 48 bytes an entry).
     check_memory(uint64_t(n), 48, kw.text + " of " + std::to_string(uint64_t(n)) + " entries", count_at.loc);

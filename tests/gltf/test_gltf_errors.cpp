@@ -187,7 +187,7 @@ TEST(GltfErrors, NodeHierarchyTooDeep) {
                  nodes.push_back({{"mesh", 0}});
                  d["nodes"] = nodes;
                }),
-               "nodes[1000]: the node hierarchy is more than 1000 levels deep");
+               "nodes[256]: the node hierarchy is more than 256 levels deep");
 }
 
 TEST(GltfErrors, DracoIsNotSupported) {
