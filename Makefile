@@ -39,8 +39,11 @@ test: build
 ASAN_BUILD ?= build-asan
 ASAN_LABELS ?= math geometry image sampling bsdf render pov gltf capi stability hostile fuzz
 # Tests that are wrong under ASan for a reason of ASan's own, by name (a ctest
-# regex), each with the reason: (none so far)
-ASAN_EXCLUDE ?=
+# regex), each with the reason:
+# - LimitsCli.DefaultBudgetFollowsTheSmallestLimit, LimitsCli.AFailedAllocationIsAClearError:
+#   they run lucent under `ulimit -v`, and ASan cannot start there (it reserves
+#   terabytes of shadow address space: "ReserveShadowMemoryRange failed").
+ASAN_EXCLUDE ?= ^LimitsCli\.(DefaultBudgetFollowsTheSmallestLimit|AFailedAllocationIsAClearError)$$
 ASAN_SUPP := $(CURDIR)/tests/sanitizers
 ASAN_ENV := ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=1:check_initialization_order=1:strict_init_order=1 \
   LSAN_OPTIONS=suppressions=$(ASAN_SUPP)/lsan.supp:print_suppressions=0 \
