@@ -80,7 +80,7 @@ bool Parser::try_light_item(LightDesc& l, const Token& t, std::optional<PovObjec
     Token id = next();
     const Value* v = id.kind == TokenKind::Ident ? lookup(id.text) : nullptr;
     PovObject o;
-    if (v && v->kind == Value::Kind::Object) o = *v->object;
+    if (v && v->kind == Value::Kind::Object) o = copy_declared_object(*v->object, id.loc);
     else if (is_object_start(id)) o = parse_object(id);
     else fail(id.loc, "expected an object in looks_like { }, found '" + id.text + "'");
     apply_transform(o, Transform::translate(l.position));

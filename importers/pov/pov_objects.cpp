@@ -45,11 +45,31 @@ Vec3 unit_or(const Vec3& v, const Vec3& fallback) {
   return l > 0.0 ? v / l : fallback;
 }
 
+// What copying `o` allocates, as parse_object counts a node: each node with
+// its material, lights and per-triangle material pointers (a mesh's arrays
+// are shared, not copied). Stops adding once past `cap`, so that measuring a
+// tree too big to copy costs no more than the copy the budget refuses.
+uint64_t object_tree_bytes(const PovObject& o, uint64_t cap) {
+  uint64_t bytes = sizeof(PovObject) + sizeof(MaterialDesc) + o.lights.size() * sizeof(LightDesc) +
+                   o.triangle_materials.size() * sizeof(std::shared_ptr<MaterialDesc>);
+  for (const std::vector<PovObject>* list : {&o.children, &o.clip, &o.bound})
+    for (const PovObject& c : *list) {
+      if (bytes > cap) return bytes;
+      bytes += object_tree_bytes(c, cap - bytes);
+    }
+  return bytes;
+}
+
 }  // namespace
 
 bool Parser::is_object_start(const Token& t) const {
   if (t.kind != TokenKind::Ident) return false;
   return supported_shapes().count(t.text) || unsupported_shapes().count(t.text);
+}
+
+PovObject Parser::copy_declared_object(const PovObject& declared, const SourceLoc& loc) {
+  account(object_tree_bytes(declared, opts_.max_scene_bytes), loc);
+  return declared;
 }
 
 MaterialDesc& Parser::material_of(PovObject& o) {
@@ -218,7 +238,7 @@ PovObject Parser::parse_object(const Token& kw) {
       v = &held;
     }
     if (v && v->kind == Value::Kind::Object) {
-      o = *v->object;
+      o = copy_declared_object(*v->object, id.loc);
     } else if (v && v->kind == Value::Kind::Light) {
       // POV-Ray places a declared light with object { } too.
       o.desc.shape = CsgDesc{};

@@ -257,6 +257,10 @@ class Parser {
   void parse_height_field_body(PovObject& o);
   void parse_clip_or_bound(PovObject& o, const Token& keyword);
   void apply_transform(PovObject& o, const Transform& t);
+  // A copy of a declared object (object { Name }, looks_like { Name }), its
+  // whole tree counted against the budget first: a union that holds itself
+  // twice doubles with every #declare.
+  PovObject copy_declared_object(const PovObject& declared, const SourceLoc& loc);
   // Moves the lights an object carries (and its children's) into the scene.
   void collect_lights(PovObject& o);
   MaterialDesc& material_of(PovObject& o);

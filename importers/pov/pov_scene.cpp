@@ -165,7 +165,7 @@ LightDesc Parser::parse_light(const SourceLoc& loc, const LightDesc* base,
   bool declared = false;
   if (auto v = take_declared(Value::Kind::Light)) {
     l = *v->light;
-    if (v->object) ll = *v->object;
+    if (v->object) ll = copy_declared_object(*v->object, loc);
     declared = true;
   } else {
     l.position = parse_vector();
