@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 
@@ -33,20 +35,55 @@ std::string needed_for(const std::string& ext) {
                      : "for " + ext + " files";
 }
 
-// Takes the plugin's pixels over into a DecodedImage and releases them.
+// The size check a plugin decoder runs on the header before allocating
+// (LucentOiioCheck): the side limit and the memory budget. The error is kept
+// whole (a MemoryLimitError stays one) and rethrown once the plugin returns.
+struct HeaderCheck {
+  std::exception_ptr refused;
+};
+
+void check_image_size(int32_t width, int32_t height, int32_t channels, int32_t type) {
+  if (width > kMaxTextureSide || height > kMaxTextureSide)
+    throw Error("the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                ", more than the limit of " + std::to_string(kMaxTextureSide) +
+                " pixels per side (kMaxTextureSide)");
+  charge_memory(uint64_t(std::max(width, 0)) * uint64_t(std::max(height, 0)) *
+                    uint64_t(std::max(channels, 0)),
+                type == LUCENT_OIIO_FLOAT ? 8 : 2 + 4,
+                "a " + std::to_string(width) + "x" + std::to_string(height) + " image");
+}
+
+int check_header(void* ctx, int32_t width, int32_t height, int32_t channels, int32_t type, char* err,
+                 size_t err_size) {
+  try {
+    check_image_size(width, height, channels, type);
+    return 1;
+  } catch (...) {
+    static_cast<HeaderCheck*>(ctx)->refused = std::current_exception();
+    if (err && err_size) std::snprintf(err, err_size, "refused by its size check");
+    return 0;
+  }
+}
+
+// Rethrows what check_header refused, its message after `prefix`.
+void rethrow_refusal(const HeaderCheck& check, const std::string& prefix) {
+  try {
+    std::rethrow_exception(check.refused);
+  } catch (const MemoryLimitError& e) {
+    throw MemoryLimitError(prefix + e.what());
+  } catch (const Error& e) {
+    throw Error(prefix + e.what());
+  }
+}
+
+// Takes the plugin's pixels over into a DecodedImage and releases them (their
+// size was checked and charged by check_header).
 DecodedImage adopt(const LucentOiioApi& api, LucentOiioPixels& px) {
   struct Release {
     const LucentOiioApi& api;
     LucentOiioPixels& px;
     ~Release() { api.free_pixels(&px); }
   } release{api, px};
-  if (px.width > kMaxTextureSide || px.height > kMaxTextureSide)
-    throw Error("the image is " + std::to_string(px.width) + "x" + std::to_string(px.height) +
-                ", more than the limit of " + std::to_string(kMaxTextureSide) +
-                " pixels per side (kMaxTextureSide)");
-  charge_memory(uint64_t(px.width) * uint64_t(px.height) * uint64_t(std::max(px.channels, 0)),
-                px.type == LUCENT_OIIO_FLOAT ? 8 : 2 + 4,
-                "a " + std::to_string(px.width) + "x" + std::to_string(px.height) + " image");
   DecodedImage img;
   img.width = px.width;
   img.height = px.height;
@@ -154,8 +191,12 @@ DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha)
   }
   LucentOiioPixels px{};
   char err[1024] = "";
-  if (!api->decode_file(path.c_str(), unassociated_alpha ? 1 : 0, &px, err, sizeof(err)))
+  HeaderCheck check;
+  if (!api->decode_file(path.c_str(), unassociated_alpha ? 1 : 0, check_header, &check, &px, err,
+                        sizeof(err))) {
+    if (check.refused) rethrow_refusal(check, "cannot read " + path + ": ");
     throw Error("cannot read " + path + ": " + (err[0] ? err : "unknown format"));
+  }
   return adopt(*api, px);
 }
 
@@ -170,9 +211,12 @@ DecodedImage decode_image_memory(const unsigned char* data, size_t size, const s
   std::string name = "memory" + reader;
   LucentOiioPixels px{};
   char err[1024] = "";
-  if (!api.decode_memory(data, size, name.c_str(), unassociated_alpha ? 1 : 0, &px, err,
-                         sizeof(err)))
+  HeaderCheck check;
+  if (!api.decode_memory(data, size, name.c_str(), unassociated_alpha ? 1 : 0, check_header,
+                         &check, &px, err, sizeof(err))) {
+    if (check.refused) rethrow_refusal(check, "");
     throw Error(err[0] ? err : "unknown format");
+  }
   return adopt(api, px);
 }
 

@@ -152,7 +152,7 @@ void write_with_plugin(const std::string& path, const FormatInfo& format,
     if (!api.encode_file(temp.path().c_str(), &enc, err, sizeof(err)))
       temp.fail(err[0] ? err : "encoding failed");
     LucentOiioPixels check{};
-    if (!api.decode_file(temp.path().c_str(), 1, &check, err, sizeof(err)))
+    if (!api.decode_file(temp.path().c_str(), 1, nullptr, nullptr, &check, err, sizeof(err)))
       temp.fail(std::string("the written file does not read back (") + err + ")");
     api.free_pixels(&check);
   }

@@ -14,7 +14,7 @@
 extern "C" {
 #endif
 
-#define LUCENT_OIIO_ABI_VERSION 1u
+#define LUCENT_OIIO_ABI_VERSION 2u
 #define LUCENT_OIIO_ENTRY_SYMBOL "lucent_oiio_api"
 
 /* Pixel types. */
@@ -41,15 +41,24 @@ typedef struct LucentOiioEncode {
   const void* data;
 } LucentOiioEncode;
 
+/* Called by a decoder once the file's header is read and before any pixel memory is
+ * allocated, with the size and the pixel type it would return: 1 lets it go on; 0 refuses
+ * the image, and the decoder then fails with the reason the check wrote into `err`. The
+ * core checks its size limits and charges the memory budget here, so a forged header
+ * (200000x200000) never reaches malloc. May be NULL: no check. */
+typedef int (*LucentOiioCheck)(void* ctx, int32_t width, int32_t height, int32_t channels,
+                               int32_t type, char* err, size_t err_size);
+
 typedef struct LucentOiioApi {
   uint32_t abi_version; /* LUCENT_OIIO_ABI_VERSION */
   uint32_t struct_size; /* sizeof(LucentOiioApi) */
   /* unassociated_alpha 1: values as stored; 0: OpenImageIO's default (colour premultiplied). */
-  int (*decode_file)(const char* path, int unassociated_alpha, LucentOiioPixels* out, char* err,
-                     size_t err_size);
+  int (*decode_file)(const char* path, int unassociated_alpha, LucentOiioCheck check,
+                     void* check_ctx, LucentOiioPixels* out, char* err, size_t err_size);
   /* `name` only picks the reader by its extension ("memory.jpg"); the bytes are read from memory. */
   int (*decode_memory)(const void* bytes, size_t size, const char* name, int unassociated_alpha,
-                       LucentOiioPixels* out, char* err, size_t err_size);
+                       LucentOiioCheck check, void* check_ctx, LucentOiioPixels* out, char* err,
+                       size_t err_size);
   void (*free_pixels)(LucentOiioPixels* pixels);
   /* 1 when the writer for `path`'s extension has `feature` ("alpha", "ioproxy"), 0 when not,
    * -1 when there is no such writer. */

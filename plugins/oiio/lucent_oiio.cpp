@@ -52,8 +52,10 @@ size_t type_size(int32_t t) {
   return t == LUCENT_OIIO_UINT8 ? 1 : t == LUCENT_OIIO_UINT16 || t == LUCENT_OIIO_HALF ? 2 : 4;
 }
 
-// Reads the first subimage of an opened input into `out` (native integers or floats).
-bool read_all(OIIO::ImageInput& in, LucentOiioPixels* out, std::string& reason) {
+// Reads the first subimage of an opened input into `out` (native integers or
+// floats), once `check` (when given) has accepted its size.
+bool read_all(OIIO::ImageInput& in, LucentOiioCheck check, void* check_ctx, LucentOiioPixels* out,
+              std::string& reason) {
   const OIIO::ImageSpec& spec = in.spec();
   if (spec.deep) {
     reason = "deep images are not supported";
@@ -66,6 +68,13 @@ bool read_all(OIIO::ImageInput& in, LucentOiioPixels* out, std::string& reason) 
   int32_t type = spec.format == OIIO::TypeDesc::UINT8    ? LUCENT_OIIO_UINT8
                  : spec.format == OIIO::TypeDesc::UINT16 ? LUCENT_OIIO_UINT16
                                                          : LUCENT_OIIO_FLOAT;
+  if (check) {
+    char why[1024] = "";
+    if (!check(check_ctx, spec.width, spec.height, spec.nchannels, type, why, sizeof(why))) {
+      reason = why[0] ? why : "the image was refused";
+      return false;
+    }
+  }
   size_t count = size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels);
   void* data = std::malloc(count * type_size(type));
   if (!data) {
@@ -93,8 +102,8 @@ OIIO::ImageSpec config_for(int unassociated_alpha) {
   return config;
 }
 
-int decode_file(const char* path, int unassociated_alpha, LucentOiioPixels* out, char* err,
-                size_t err_size) {
+int decode_file(const char* path, int unassociated_alpha, LucentOiioCheck check, void* check_ctx,
+                LucentOiioPixels* out, char* err, size_t err_size) {
   return guarded(err, err_size, [&]() -> int {
     OIIO::ImageSpec config = config_for(unassociated_alpha);
     auto in = OIIO::ImageInput::open(path, &config);
@@ -104,7 +113,7 @@ int decode_file(const char* path, int unassociated_alpha, LucentOiioPixels* out,
       return 0;
     }
     std::string reason;
-    bool ok = read_all(*in, out, reason);
+    bool ok = read_all(*in, check, check_ctx, out, reason);
     in->close();
     if (!ok) set_error(err, err_size, reason);
     return ok ? 1 : 0;
@@ -112,7 +121,8 @@ int decode_file(const char* path, int unassociated_alpha, LucentOiioPixels* out,
 }
 
 int decode_memory(const void* bytes, size_t size, const char* name, int unassociated_alpha,
-                  LucentOiioPixels* out, char* err, size_t err_size) {
+                  LucentOiioCheck check, void* check_ctx, LucentOiioPixels* out, char* err,
+                  size_t err_size) {
   return guarded(err, err_size, [&]() -> int {
     OIIO::Filesystem::IOMemReader proxy(const_cast<void*>(bytes), size);
     OIIO::Filesystem::IOProxy* proxy_ptr = &proxy;
@@ -126,7 +136,7 @@ int decode_memory(const void* bytes, size_t size, const char* name, int unassoci
       return 0;
     }
     std::string reason;
-    bool ok = read_all(*in, out, reason);
+    bool ok = read_all(*in, check, check_ctx, out, reason);
     in->close();
     in.reset();  // before the proxy goes away
     if (!ok) set_error(err, err_size, reason);

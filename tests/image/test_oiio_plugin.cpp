@@ -1,14 +1,18 @@
 // OpenImageIO as a lazily loaded plugin (core/image/oiio_plugin.h): no Lucent
 // executable or liblucent links libOpenImageIO (read from the ELF dynamic
 // sections), EXR/HDR/TIFF/JPEG still read and write through the plugin, from
-// files and from memory, and a missing plugin gives an error that names the
+// files and from memory, a header too big is refused before the plugin
+// allocates, and a missing plugin gives an error that names the
 // file, the plugin and the format (LUCENT_PLUGIN_DIR pointed at an empty folder).
 #include <elf.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <fstream>
 
 #include "core/base/error.h"
+#include "core/base/memory_budget.h"
 #include "core/image/decoded_image.h"
 #include "core/image/image_io.h"
 #include "tests/image/image_test_util.h"
@@ -19,41 +23,60 @@ namespace {
 using test::ScratchDir;
 using test::shell_quote;
 
-// The DT_NEEDED entries of a 64-bit ELF file (empty when it is not one).
+// `size` bytes of `in` from `offset` (fewer at the end of the file).
+std::string read_at(std::ifstream& in, uint64_t offset, uint64_t size) {
+  std::string out(size, '\0');
+  in.clear();
+  in.seekg(std::streamoff(offset));
+  in.read(out.data(), std::streamsize(size));
+  out.resize(size_t(std::max<std::streamsize>(in.gcount(), 0)));
+  return out;
+}
+
+// The DT_NEEDED entries of a 64-bit ELF file (empty when it is not one). Only
+// the header, the section table, the dynamic section and its string table are
+// read: the sanitizer build's executables are hundreds of MiB.
 std::vector<std::string> needed_libraries(const std::string& path) {
-  std::string f = test::read_bytes(path);
   std::vector<std::string> out;
-  if (f.size() < sizeof(Elf64_Ehdr) || f.compare(0, 4, ELFMAG) != 0 || f[EI_CLASS] != ELFCLASS64)
+  std::ifstream in(path, std::ios::binary);
+  std::string head = read_at(in, 0, sizeof(Elf64_Ehdr));
+  if (head.size() < sizeof(Elf64_Ehdr) || head.compare(0, 4, ELFMAG) != 0 ||
+      head[EI_CLASS] != ELFCLASS64)
     return out;
   Elf64_Ehdr eh;
-  std::memcpy(&eh, f.data(), sizeof(eh));
+  std::memcpy(&eh, head.data(), sizeof(eh));
+  if (eh.e_shentsize < sizeof(Elf64_Shdr)) return out;
+  std::string table = read_at(in, eh.e_shoff, uint64_t(eh.e_shnum) * eh.e_shentsize);
   auto section = [&](size_t i) {
     Elf64_Shdr sh{};
-    size_t at = eh.e_shoff + i * eh.e_shentsize;
-    if (at + sizeof(sh) <= f.size()) std::memcpy(&sh, f.data() + at, sizeof(sh));
+    size_t at = i * eh.e_shentsize;
+    if (at + sizeof(sh) <= table.size()) std::memcpy(&sh, table.data() + at, sizeof(sh));
     return sh;
   };
   for (size_t i = 0; i < eh.e_shnum; ++i) {
     Elf64_Shdr dyn = section(i);
     if (dyn.sh_type != SHT_DYNAMIC) continue;
+    std::string entries = read_at(in, dyn.sh_offset, dyn.sh_size);
     Elf64_Shdr str = section(dyn.sh_link);
-    for (size_t at = dyn.sh_offset; at + sizeof(Elf64_Dyn) <= dyn.sh_offset + dyn.sh_size;
-         at += sizeof(Elf64_Dyn)) {
+    std::string names = read_at(in, str.sh_offset, str.sh_size);
+    for (size_t at = 0; at + sizeof(Elf64_Dyn) <= entries.size(); at += sizeof(Elf64_Dyn)) {
       Elf64_Dyn d;
-      std::memcpy(&d, f.data() + at, sizeof(d));
+      std::memcpy(&d, entries.data() + at, sizeof(d));
       if (d.d_tag == DT_NULL) break;
-      if (d.d_tag == DT_NEEDED && str.sh_offset + d.d_un.d_val < f.size())
-        out.emplace_back(f.c_str() + str.sh_offset + d.d_un.d_val);
+      if (d.d_tag == DT_NEEDED && d.d_un.d_val < names.size())
+        out.emplace_back(names.c_str() + d.d_un.d_val);
     }
   }
   return out;
 }
 
-bool needs_oiio(const std::string& path) {
-  for (const std::string& lib : needed_libraries(path))
+bool needs_oiio(const std::vector<std::string>& needed) {
+  for (const std::string& lib : needed)
     if (lib.rfind("libOpenImageIO", 0) == 0) return true;
   return false;
 }
+
+bool needs_oiio(const std::string& path) { return needs_oiio(needed_libraries(path)); }
 
 const test::fs::path kBuild = LUCENT_BINARY_DIR;
 
@@ -67,8 +90,10 @@ TEST(OiioPlugin, NoExecutableOrLiblucentLinksOpenImageIO) {
   EXPECT_FALSE(needs_oiio("/proc/self/exe")) << "this test executable links libOpenImageIO";
   size_t checked = 0;
   for (const auto& entry : test::fs::directory_iterator(kBuild / "bin")) {
-    if (!entry.is_regular_file() || needed_libraries(entry.path().string()).empty()) continue;
-    EXPECT_FALSE(needs_oiio(entry.path().string())) << entry.path() << " links libOpenImageIO";
+    if (!entry.is_regular_file()) continue;
+    std::vector<std::string> needed = needed_libraries(entry.path().string());
+    if (needed.empty()) continue;
+    EXPECT_FALSE(needs_oiio(needed)) << entry.path() << " links libOpenImageIO";
     ++checked;
   }
   EXPECT_GE(checked, 2u);  // at least lucent and this test
@@ -130,6 +155,51 @@ TEST(OiioPlugin, OtherFormatsReadAndWriteThroughThePlugin) {
     EXPECT_EQ(mem.floats, file.floats) << name;
     EXPECT_GT(mem.value_count(), 0u) << name;
   }
+}
+
+// The plugin hands the header's size to the core before it allocates: a
+// forged 200000x200000 HDR is refused by the side limit, and a 4000x4000 one
+// by a 1 MiB budget, from a file and from memory alike. Were the check after
+// the decode, the first would be a 480 GB malloc (ASan reports it as an
+// error) and the second a read error of the truncated pixel data.
+TEST(OiioPlugin, AHeaderTooBigIsRefusedBeforeItsPixelsAreAllocated) {
+  ScratchDir dir("plugin_header_check");
+  auto hdr = [&](const char* name, int side) {
+    std::string bytes = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y " + std::to_string(side) + " +X " +
+                        std::to_string(side) + "\n" + std::string(64, '\x02');
+    std::string path = dir.file(name);
+    test::write_bytes(path, bytes);
+    return std::make_pair(path, bytes);
+  };
+  auto [huge, huge_bytes] = hdr("huge.hdr", 200000);
+  try {
+    decode_image_file(huge);
+    FAIL() << "a 200000x200000 header was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("huge.hdr: the image is 200000x200000, more than the limit of "
+                                         "65536 pixels per side (kMaxTextureSide)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(decode_image_memory(reinterpret_cast<const unsigned char*>(huge_bytes.data()),
+                                   huge_bytes.size(), ".hdr"),
+               Error);
+
+  auto [big, big_bytes] = hdr("big.hdr", 4000);
+  MemoryBudgetScope scope(std::make_shared<MemoryBudget>(uint64_t(1) << 20, "--max-memory"));
+  try {
+    decode_image_file(big);
+    FAIL() << "a 4000x4000 float image fitted a 1 MiB budget";
+  } catch (const MemoryLimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.hdr: scene building needs about"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("(a 4000x4000 image), more than the memory budget of 1.0 MiB"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(decode_image_memory(reinterpret_cast<const unsigned char*>(big_bytes.data()),
+                                   big_bytes.size(), ".hdr"),
+               MemoryLimitError);
 }
 
 // The CLI in a process of its own (the plugin is looked for once per process).

@@ -116,7 +116,7 @@ DecodedImage oiio_decode(const std::string& path) {
   const LucentOiioApi& api = oiio_plugin("by this test");
   LucentOiioPixels px{};
   char err[512] = "";
-  if (!api.decode_file(path.c_str(), 1, &px, err, sizeof(err)))
+  if (!api.decode_file(path.c_str(), 1, nullptr, nullptr, &px, err, sizeof(err)))
     throw std::runtime_error("OpenImageIO cannot read " + path + ": " + err);
   DecodedImage d;
   d.width = px.width;
