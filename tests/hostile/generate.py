@@ -95,14 +95,18 @@ CPU_LIMIT = {
     "sdl/recursive_macro/fork.pov": (30, "2^60 macro calls are stopped by the 50,000,000-token limit "
                                          "(PovOptions::max_tokens), about 10-14 s of CPU here"),
 }
-# Inputs that need the scene-memory budget (helper "limits"): they stop with a
-# clear error only after more than 1 GiB. The runner reports them as KNOWN and
-# fails them only for a crash.
-KNOWN = {
-    "sdl/huge_counts/loop_spheres.pov": "10^6 spheres take about 1.5 KiB each: 1.5 GiB",
-    "sdl/infinite_loop/while_spheres.pov": "the loop limit stops it after 10^6 spheres, 1.5 GiB",
-    "sdl/huge_counts/union_of_copies.pov": "each union copies its children: 2^41 spheres, GiBs before "
-                                           "PovOptions::max_scene_bytes (4 GiB) would stop it",
+# Inputs that run to a limit for more than 2 s of CPU in the release build
+# (measured on the 2-core CI machine; 30-90 s each under ASan, twice: the CLI
+# and the in-process test). A sanitizer build leaves them out: they test the
+# limits, which the release build checks with every bound, and the code they
+# run (loops, macro calls, object lists) is run by the quick inputs too.
+SLOW = {
+    "sdl/recursive_macro/fork.pov": "2^60 macro calls, up to the token limit: 14 s",
+    "sdl/huge_counts/loop_spheres.pov": "10^6 spheres, up to the memory budget: 5 s",
+    "sdl/infinite_loop/while_spheres.pov": "spheres without end, up to the memory budget: 5 s",
+    "sdl/infinite_loop/switch_loop.pov": "10^6 iterations, up to the loop limit: 4 s",
+    "sdl/huge_counts/blob_components.pov": "a #for of 10^7 blob components, up to the loop limit: 3.6 s",
+    "sdl/infinite_loop/while_counter_never_moves.pov": "10^6 iterations, up to the loop limit: 2.8 s",
 }
 
 
@@ -117,8 +121,8 @@ def annotate():
             e["names"] = NAMES[p]
         if p in CPU_LIMIT:
             e["cpu_limit"], e["cpu_why"] = CPU_LIMIT[p]
-        if p in KNOWN:
-            e["known"] = KNOWN[p]
+        if p in SLOW:
+            e["slow"] = SLOW[p]
 
 
 def main():

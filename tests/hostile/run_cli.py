@@ -4,11 +4,14 @@
 # rendered at 16x12 under a CPU-time bound (10 s, or the entry's "cpu_limit";
 # CPU time, so that a loaded machine does not fail it; watched while it runs),
 # a wall-time kill (240 s, for a child that hangs without using CPU) and a
-# peak-RSS bound (1 GiB, from wait4's rusage), and must end
+# peak-RSS bound (1 GiB, from wait4's rusage), with a memory budget below it
+# (--max-memory 768M, so the budget must stop what would take GiBs), and must end
 # with exit status 1 and a clear message: no signal, no success (unless the
 # manifest says `"expect": "render"`), stderr naming the file (and, for SDL,
 # `:LINE:COL:`), with text after the location, and none of the words of a
-# crash or a sanitizer report. `--check-manifest` also checks that every file
+# crash or a sanitizer report. Under a sanitizer build the inputs marked
+# "slow" (they run to a limit for seconds) are left out, as counted in the
+# summary line, and the CPU bounds are 3x. `--check-manifest` also checks that every file
 # under the format folders is listed and every listed file exists.
 import argparse
 import concurrent.futures
@@ -24,6 +27,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+# Below the 1 GiB RSS bound, as test_hostile_capi.cpp's kMemoryBudget.
+MEMORY_BUDGET = "768M"
 FORMATS = ["sdl", "gltf", "glb", "textures", "ini"]
 CRASH_WORDS = ["terminate called", "Segmentation", "AddressSanitizer", "LeakSanitizer",
                "runtime error", "Aborted", "core dumped", "std::bad_alloc", "what():",
@@ -54,6 +59,8 @@ def check_manifest(files):
             problems.append("%s: no description" % e["path"])
         if e.get("expect", "error") not in ("error", "render"):
             problems.append("%s: expect must be error or render" % e["path"])
+        if "slow" in e and not e["slow"]:
+            problems.append("%s: slow needs its reason" % e["path"])
         if "cpu_limit" in e and not e.get("cpu_why"):
             problems.append("%s: cpu_limit without a cpu_why" % e["path"])
         if e.get("expect") == "render" and not e.get("why"):
@@ -77,11 +84,6 @@ def usage_now(pid):
     return rss, cpu
 
 
-def crashed(problems):
-    return any("signal" in p and "SIGKILL" not in p for p in problems) or \
-        any("stderr has" in p for p in problems)
-
-
 def under_sanitizer(binary):
     if os.environ.get("LUCENT_SANITIZER"):
         return True
@@ -99,7 +101,7 @@ def command_for(entry, lucent, out):
         # POV-Ray's form: the size first, so that the INI file's own settings win.
         return [lucent, "+W16", "+H12", path, "+O" + out, "--quiet"]
     return [lucent, "render", path, "-o", out, "--width", "16", "--height", "12", "--quiet",
-            "--threads", "1"] + entry.get("args", [])
+            "--threads", "1", "--max-memory", MEMORY_BUDGET] + entry.get("args", [])
 
 
 def cpu_scale(sanitized):
@@ -241,10 +243,13 @@ def main():
         return 1
     lucent = os.path.abspath(args.lucent)
     sanitized = under_sanitizer(lucent)
+    left_out = [e for e in todo if sanitized and e.get("slow")]
+    todo = [e for e in todo if e not in left_out]
+    for e in left_out:
+        print("left out under the sanitizer (slow): %s [%s]" % (e["path"], e["slow"]))
     limit_as = 0 if sanitized else 8 << 30
     scale = cpu_scale(sanitized)
     max_rss = args.max_rss_mib * 1024
-    known = 0
     slowest = (0.0, "")
     biggest = (0, "")
     with tempfile.TemporaryDirectory(prefix="lucent-hostile-") as tmp:
@@ -257,19 +262,16 @@ def main():
                 slowest = max(slowest, (elapsed, entry["path"]))
                 biggest = max(biggest, (rss, entry["path"]))
                 first = next((l for l in stderr.splitlines() if l.strip()), "")
-                if problems and entry.get("known") and not crashed(problems):
-                    known += 1
-                    print("KNOWN %s (%.2f s CPU, %d MiB): %s [%s]" % (
-                        entry["path"], elapsed, rss // 1024, "; ".join(problems), entry["known"]))
-                elif problems:
+                if problems:
                     failures += 1
                     print("FAIL %s (%.2f s CPU, %d MiB): %s\n     stderr: %s" % (
                         entry["path"], elapsed, rss // 1024, "; ".join(problems), first[:300]))
                 elif args.verbose:
                     print("ok   %s (%.2f s CPU, %d MiB): %s" % (entry["path"], elapsed, rss // 1024,
                                                             first[:200]))
-    print("%d inputs, %d failed, %d known (need the memory budget); slowest %.2f s CPU (%s), largest peak RSS %d MiB (%s)%s" % (
-        len(todo), failures, known, slowest[0], slowest[1], biggest[0] // 1024, biggest[1],
+    print("%d inputs, %d failed%s; slowest %.2f s CPU (%s), largest peak RSS %d MiB (%s)%s" % (
+        len(todo), failures,
+        ", %d slow ones left out (sanitizer)" % len(left_out) if left_out else "", slowest[0], slowest[1], biggest[0] // 1024, biggest[1],
         "" if limit_as else "; RLIMIT_AS not set (sanitizer build)"))
     return 1 if failures else 0
 

@@ -4,9 +4,13 @@
 // must fail (at the load, or at a one-sample 16x12 render of what loaded) with
 // a non-empty lucent_last_error() naming the file (or succeed, for the few
 // marked "expect": "render"), within a bound on the thread's CPU time, and the
-// process must survive the whole category. Inputs marked "known" (they need
-// the scene-memory budget and take GiBs first) are left to run_cli.py. One
-// test per format folder, so ctest can run them side by side.
+// process must survive the whole category. The device's memory budget is
+// kMemoryBudget (768 MiB), as run_cli.py gives the command line: the inputs
+// that would take GiBs (10^6 spheres, a union doubled 41 times) must be
+// stopped by it with a clear error. One test per format folder, so ctest can
+// run them side by side. Under AddressSanitizer the inputs marked "slow" (they
+// run to a limit for seconds: 30-90 s each under ASan) are left out, as
+// run_cli.py leaves them out; the release build runs every one.
 #include <gtest/gtest.h>
 
 #include <time.h>
@@ -22,6 +26,7 @@
 namespace {
 
 const std::string kCorpus = std::string(LUCENT_SOURCE_DIR) + "/tests/hostile/";
+const uint64_t kMemoryBudget = uint64_t(768) << 20;  // run_cli.py's --max-memory
 
 struct Input {
   std::string path, category, names;
@@ -29,20 +34,26 @@ struct Input {
   double cpu_limit = 10.0;
 };
 
-// The inputs of one format folder; `known` counts those left to run_cli.py.
-std::vector<Input> inputs_with_prefix(const std::string& prefix, size_t& known) {
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+// The inputs of one format folder; `left_out` counts the slow ones a
+// sanitizer build skips.
+std::vector<Input> inputs_with_prefix(const std::string& prefix, size_t& left_out) {
   std::ifstream f(kCorpus + "MANIFEST.json");
   nlohmann::json doc = nlohmann::json::parse(f);
   std::vector<Input> out;
-  known = 0;
   for (const auto& e : doc.at("files")) {
     if (e.value("support", false) || !e.value("capi", true)) continue;
     Input in;
     in.path = e.at("path").get<std::string>();
     in.category = e.at("category").get<std::string>();
     if (in.category.rfind(prefix, 0) != 0) continue;
-    if (e.contains("known")) {  // needs the memory budget and takes GiBs first
-      ++known;
+    if (kSanitized && e.contains("slow")) {
+      ++left_out;
       continue;
     }
     in.names = e.value("names", std::string());
@@ -53,10 +64,11 @@ std::vector<Input> inputs_with_prefix(const std::string& prefix, size_t& known) 
   return out;
 }
 
-// LUCENT_HOSTILE_CPU_SCALE multiplies the CPU bounds (for sanitizer builds).
+// LUCENT_HOSTILE_CPU_SCALE multiplies the CPU bounds; by default 3 under
+// AddressSanitizer (2-3x slower), as run_cli.py does, else 1.
 double cpu_scale() {
   const char* s = std::getenv("LUCENT_HOSTILE_CPU_SCALE");
-  return s && std::atof(s) > 0 ? std::atof(s) : 1.0;
+  return s && std::atof(s) > 0 ? std::atof(s) : kSanitized ? 3.0 : 1.0;
 }
 
 // CPU seconds of the calling thread (the load runs on it): a loaded machine
@@ -96,11 +108,12 @@ LucentStatus load_and_render(LucentDevice* dev, const std::string& full, std::st
 class HostileCapi : public testing::TestWithParam<std::string> {};
 
 TEST_P(HostileCapi, EveryInputFailsCleanly) {
-  size_t known = 0;
-  std::vector<Input> inputs = inputs_with_prefix(GetParam(), known);
+  size_t left_out = 0;
+  std::vector<Input> inputs = inputs_with_prefix(GetParam(), left_out);
   ASSERT_GE(inputs.size(), 10u) << "too few inputs under " << GetParam();
   LucentDevice* dev = nullptr;
   ASSERT_EQ(lucent_device_create(1, &dev), LUCENT_OK) << lucent_last_error();
+  ASSERT_EQ(lucent_device_set_memory_limit(dev, kMemoryBudget), LUCENT_OK) << lucent_last_error();
   double slowest = 0;
   std::string slowest_path;
   for (const Input& in : inputs) {
@@ -127,8 +140,8 @@ TEST_P(HostileCapi, EveryInputFailsCleanly) {
   }
   lucent_device_release(dev);
   std::printf(
-      "%zu inputs under %s (%zu known memory hogs left to run_cli.py); slowest %.2f s CPU (%s)\n",
-      inputs.size(), GetParam().c_str(), known, slowest, slowest_path.c_str());
+      "%zu inputs under %s (%zu slow ones left out under the sanitizer); slowest %.2f s CPU (%s)\n",
+      inputs.size(), GetParam().c_str(), left_out, slowest, slowest_path.c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, HostileCapi, testing::Values("sdl/", "gltf/", "glb/", "textures/"),
