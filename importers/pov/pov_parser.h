@@ -40,7 +40,10 @@ class Parser {
   // ---- token stream (pov_tokens.cpp) ----
   Token next();  // the next token after directives and macro calls
   Token peek();
-  Token peek_raw();  // the next token without running directives (operator lookahead)
+  // The next token without running directives (operator lookahead). The
+  // reference is valid until the parser reads or ungets a token: copy it to
+  // keep it. No copy here: the expression grammar asks at every level.
+  const Token& peek_raw();
   void unget(const Token& t) { pushback_.push_back(t); }
   bool accept_sym(const char* s);
   bool accept_ident(const char* s);
@@ -287,6 +290,7 @@ class Parser {
   std::vector<std::string> read_files_;
   uint64_t scene_bytes_ = 0;  // scene data held (arrays, objects, meshes), roughly
   Token last_;  // the last token read (for end-of-input errors)
+  Token end_token_;  // what peek_raw() returns at the end of the input
 
   SceneDesc scene_;
   std::vector<PovObject> objects_;

@@ -280,7 +280,7 @@ Token Parser::next() {
   }
 }
 
-Token Parser::peek_raw() {
+const Token& Parser::peek_raw() {
   if (!pushback_.empty()) return pushback_.back();
   // Looks through finished sources without leaving them: a macro's scope
   // must live until the statement that ends its body is complete, and an
@@ -289,9 +289,9 @@ Token Parser::peek_raw() {
     const Source& s = sources_[i];
     if (s.pos < s.end) return (*s.tokens)[s.pos];
   }
-  Token end;
-  end.loc = last_.loc;
-  return end;
+  end_token_ = Token();
+  end_token_.loc = last_.loc;
+  return end_token_;
 }
 
 Token Parser::peek() {
