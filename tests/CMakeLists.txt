@@ -2,14 +2,6 @@
 # linked against that folder's layer, and registered with CTest.
 include(GoogleTest)
 
-# The sanitizer build: the test sources (GoogleTest's macros) skip UBSan's
-# `null` check, which made them 30% slower to compile (test_pov_scene.cpp:
-# 9.9 s, 6.9 s without it). A null dereference still faults and ASan reports
-# it with its stack; the libraries and apps keep every check.
-if(LUCENT_SANITIZE MATCHES "undefined")
-  add_compile_options(-fno-sanitize=null)
-endif()
-
 function(lucent_test_folder folder)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
   foreach(src ${tests})
