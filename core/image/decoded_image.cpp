@@ -42,21 +42,11 @@ struct HeaderCheck {
   std::exception_ptr refused;
 };
 
-void check_image_size(int32_t width, int32_t height, int32_t channels, int32_t type) {
-  if (width > kMaxTextureSide || height > kMaxTextureSide)
-    throw Error("the image is " + std::to_string(width) + "x" + std::to_string(height) +
-                ", more than the limit of " + std::to_string(kMaxTextureSide) +
-                " pixels per side (kMaxTextureSide)");
-  charge_memory(uint64_t(std::max(width, 0)) * uint64_t(std::max(height, 0)) *
-                    uint64_t(std::max(channels, 0)),
-                type == LUCENT_OIIO_FLOAT ? 8 : 2 + 4,
-                "a " + std::to_string(width) + "x" + std::to_string(height) + " image");
-}
-
 int check_header(void* ctx, int32_t width, int32_t height, int32_t channels, int32_t type, char* err,
                  size_t err_size) {
   try {
-    check_image_size(width, height, channels, type);
+    check_decoded_size(uint64_t(std::max(width, 0)), uint64_t(std::max(height, 0)),
+                       uint64_t(std::max(channels, 0)), type == LUCENT_OIIO_FLOAT ? 8 : 2 + 4);
     return 1;
   } catch (...) {
     static_cast<HeaderCheck*>(ctx)->refused = std::current_exception();
@@ -166,6 +156,16 @@ std::vector<float> normalized_pixels(const DecodedImage& img, int channels) {
     for (int c = 0; c < keep; ++c)
       out[i * size_t(keep) + size_t(c)] = img.normalized(i * size_t(img.channels) + size_t(c));
   return out;
+}
+
+void check_decoded_size(uint64_t width, uint64_t height, uint64_t channels,
+                        uint64_t bytes_per_value) {
+  if (width > uint64_t(kMaxTextureSide) || height > uint64_t(kMaxTextureSide))
+    throw Error("the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                ", more than the limit of " + std::to_string(kMaxTextureSide) +
+                " pixels per side (kMaxTextureSide)");
+  charge_memory(width * height * channels, bytes_per_value,
+                "a " + std::to_string(width) + "x" + std::to_string(height) + " image");
 }
 
 DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha) {

@@ -48,4 +48,10 @@ DecodedImage decode_image_memory(const unsigned char* data, size_t size, const s
 // True when `data` starts with the 8-byte PNG signature.
 bool has_png_signature(const unsigned char* data, size_t size);
 
+// What every decoder runs on a header before allocating its pixels: throws
+// when a side is over kMaxTextureSide, and charges the memory budget for
+// width x height x channels values of `bytes_per_value` each.
+void check_decoded_size(uint64_t width, uint64_t height, uint64_t channels,
+                        uint64_t bytes_per_value);
+
 }  // namespace lucent

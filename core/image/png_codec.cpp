@@ -13,8 +13,6 @@
 #include <string>
 
 #include "core/base/error.h"
-#include "core/base/limits.h"
-#include "core/base/memory_budget.h"
 
 namespace lucent {
 
@@ -151,14 +149,9 @@ DecodedImage png_decode(const unsigned char* data, size_t size) {
     throw Error("truncated file (the header promises " + std::to_string(h.width) + "x" +
                 std::to_string(h.height) + " pixels)");
 
-  if (h.width > png_uint_32(kMaxTextureSide) || h.height > png_uint_32(kMaxTextureSide))
-    throw Error("the image is " + std::to_string(h.width) + "x" + std::to_string(h.height) +
-                ", more than the limit of " + std::to_string(kMaxTextureSide) +
-                " pixels per side (kMaxTextureSide)");
   // Before allocating: the decoded values (16-bit), the 8-bit rows and the
   // float copy a texture makes of them.
-  charge_memory(uint64_t(h.width) * h.height * uint64_t(h.channels), 2 + 1 + 4,
-                "a " + std::to_string(h.width) + "x" + std::to_string(h.height) + " image");
+  check_decoded_size(h.width, h.height, uint64_t(h.channels), 2 + 1 + 4);
 
   DecodedImage img;
   img.width = int(h.width);
