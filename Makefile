@@ -1,4 +1,4 @@
-# Lucent: the README commands (make demo, make test, make report) and their helpers.
+# Lucent: the README's commands (make demo, make test) and the other targets it lists.
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
@@ -28,7 +28,7 @@ demo: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The sanitizer build (README "Sanitizers and leaks"): g++ with ASan and UBSan
+# The sanitizer build (docs/ROBUSTNESS.md "Sanitizers and leaks"): g++ with ASan and UBSan
 # (cmake/sanitizers.cmake) in $(ASAN_BUILD), then every test of the labels in
 # ASAN_LABELS under them: the unit, importer and C ABI suites. Left out: the
 # POV-Ray and Cycles reference suites (pov_suite, cycles_suite, reference) and
@@ -84,7 +84,7 @@ stability-report: build
 	  --out $(BUILD)/reference/stability --tests tests/stability; rp=$$?; \
 	test $$st = 0 && test $$rp = 0
 
-# Fuzzing (tests/fuzz, README "Fuzzing"): a clang build of only the three
+# Fuzzing (tests/fuzz, docs/ROBUSTNESS.md "Fuzzing"): a clang build of only the three
 # libFuzzer targets in $(FUZZ_BUILD); `make fuzz` runs each for FUZZ_SECONDS,
 # `make fuzz-ci` for FUZZ_CI_SECONDS and fails on any finding. Findings go to
 # $(FUZZ_BUILD)/fuzz/findings/<target>/.
