@@ -22,10 +22,9 @@ using lucent::capi::in;
 using lucent::capi::kBad;
 using lucent::Vec3;
 
-// Checks `c`; returns LUCENT_OK or an error with a message naming the field.
+// Checks `c` (read as this library's LucentCamera); returns LUCENT_OK or an
+// error with a message naming the field.
 LucentStatus check(const LucentCamera& c) {
-  if (c.struct_size < sizeof(LucentCamera))
-    return fail(kBad, "camera.struct_size is too small: call lucent_camera_init first");
   if (!in(c.kind, 0, 1)) return fail(kBad, "camera.kind must be 0 (perspective) or 1 (orthographic)");
   if (!in(c.sensor_fit, 0, 2)) return fail(kBad, "camera.sensor_fit must be 0, 1 or 2");
   std::string bad = lucent::capi::not_finite(
@@ -101,34 +100,42 @@ CameraDesc camera_desc(const LucentCamera& c) {
   return d;
 }
 
-LucentStatus check_camera(const LucentCamera* c) {
-  if (!c) return fail(kBad, "camera is null");
-  return check(*c);
+LucentStatus check_camera(const LucentCamera* c, LucentCamera* copy) {
+  LucentCamera local;
+  if (std::string bad = copy_in(c, local, "camera"); !bad.empty()) return fail(kBad, bad);
+  if (LucentStatus st = check(local); st != LUCENT_OK) return st;
+  if (copy) *copy = local;
+  return LUCENT_OK;
+}
+
+void fill_defaults(LucentCamera& c) {
+  c = LucentCamera{};
+  c.struct_size = sizeof(LucentCamera);
+  c.kind = LUCENT_CAMERA_PERSPECTIVE;
+  c.forward[2] = -1.0f;
+  c.up[1] = 1.0f;
+  c.aspect = 4.0f / 3.0f;
+  c.yfov = 0.0f;
+  c.focal_length = 50.0f;
+  c.sensor_width = 36.0f;
+  c.sensor_height = 24.0f;
+  c.sensor_fit = LUCENT_SENSOR_FIT_AUTO;
+  c.ortho_scale = 6.0f;  // Blender's default
+  c.clip_start = 0.0f;
+  c.clip_end = INFINITY;
+  c.aperture_radius = 0.0f;
+  c.focus_distance = 10.0f;
 }
 
 }  // namespace lucent::capi
 
 extern "C" {
 
-LucentStatus lucent_camera_init(LucentCamera* c) {
-  if (!c) return fail(kBad, "camera is null");
-  *c = LucentCamera{};
-  c->struct_size = sizeof(LucentCamera);
-  c->kind = LUCENT_CAMERA_PERSPECTIVE;
-  c->forward[2] = -1.0f;
-  c->up[1] = 1.0f;
-  c->aspect = 4.0f / 3.0f;
-  c->yfov = 0.0f;
-  c->focal_length = 50.0f;
-  c->sensor_width = 36.0f;
-  c->sensor_height = 24.0f;
-  c->sensor_fit = LUCENT_SENSOR_FIT_AUTO;
-  c->ortho_scale = 6.0f;  // Blender's default
-  c->clip_start = 0.0f;
-  c->clip_end = INFINITY;
-  c->aperture_radius = 0.0f;
-  c->focus_distance = 10.0f;
-  return LUCENT_OK;
+LucentStatus lucent_camera_defaults(LucentCamera* c, uint32_t size) {
+  return lucent::capi::defaults_into(c, size, "camera");
 }
+
+// The 0.2 entry point (callers built against 0.2 fill a 0.2 camera).
+LucentStatus lucent_camera_init(LucentCamera* c) { return lucent_camera_defaults(c, LUCENT_CAMERA_SIZE_0_2); }
 
 }  // extern "C"

@@ -15,6 +15,7 @@ struct LucentExport {
   lucent::SceneExport data;
   std::vector<float> positions_f, normals_f;  // every object's arrays, packed
   std::vector<size_t> offsets;                // per object: first float in positions_f
+  lucent::capi::Live<lucent::capi::LiveKind::Export> live;
 };
 
 namespace {
@@ -143,8 +144,10 @@ LucentStatus lucent_export_camera(const LucentExport* exp, LucentCamera* out) {
   if (!out) return fail(LUCENT_ERROR_INVALID_ARGUMENT, "out_camera is null");
   const lucent::CameraDesc& c = exp->data.camera;
   double right = glm::length(c.right), up = glm::length(c.up), dir = glm::length(c.direction);
-  *out = LucentCamera{};
-  out->struct_size = sizeof(LucentCamera);
+  // Filled here, then the 0.2 struct is written (the caller's may be no bigger).
+  LucentCamera cam{};
+  LucentCamera* const caller = out;
+  out = &cam;
   bool ortho = c.kind == lucent::CameraDesc::Kind::Orthographic;
   out->kind = ortho ? LUCENT_CAMERA_ORTHOGRAPHIC : LUCENT_CAMERA_PERSPECTIVE;
   copy3(out->position, c.location);
@@ -164,6 +167,7 @@ LucentStatus lucent_export_camera(const LucentExport* exp, LucentCamera* out) {
   out->clip_end = std::isfinite(c.clip_end) ? float(c.clip_end) : 1e30f;
   out->aperture_radius = float(c.aperture_radius);
   out->focus_distance = float(c.focus_distance);
+  lucent::capi::write_struct(cam, caller, LUCENT_CAMERA_SIZE_0_2);
   return LUCENT_OK;
 }
 

@@ -3,11 +3,15 @@
 // guards that turn exceptions into status codes.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
+#include <cstddef>
+#include <cstring>
 #include <exception>
 #include <initializer_list>
+#include <iterator>
 #include <memory>
 #include <mutex>
 #include <new>
@@ -17,6 +21,8 @@
 #include <thread>
 #include <vector>
 
+// The library exports the 0.2 init functions (lucent.h declares them inline for callers).
+#define LUCENT_BUILDING_LIBRARY 1
 #include "capi/include/lucent.h"
 #include "core/base/error.h"
 #include "core/base/memory_budget.h"
@@ -26,6 +32,20 @@
 
 namespace lucent::capi {
 
+// Live-object counts for lucent_live_counts: a Live<K> member counts its
+// owner from construction to destruction, so every way an object is made or
+// freed (failed creations included) is counted.
+enum class LiveKind { Device, Scene, Render, Export, Snapshot, Count };
+inline std::atomic<uint64_t> g_live[size_t(LiveKind::Count)];
+
+template <LiveKind K>
+struct Live {
+  Live() { g_live[size_t(K)].fetch_add(1, std::memory_order_relaxed); }
+  Live(const Live&) : Live() {}
+  Live& operator=(const Live&) { return *this; }
+  ~Live() { g_live[size_t(K)].fetch_sub(1, std::memory_order_relaxed); }
+};
+
 // What a device handle stands for; scenes and renders share it, so it lives
 // as long as the last of them.
 struct DeviceState {
@@ -33,6 +53,7 @@ struct DeviceState {
   std::atomic<uint64_t> memory_limit{0};  // bytes for scene building (set at creation)
   LucentErrorFn error_fn = nullptr;
   void* error_user = nullptr;
+  Live<LiveKind::Device> live;
 };
 
 }  // namespace lucent::capi
@@ -87,6 +108,7 @@ class Snapshot {
   std::exception_ptr error_;
   std::shared_ptr<const Scene> built_;
   Vec3 built_eye_{0.0};
+  Live<LiveKind::Snapshot> live_;
 };
 
 }  // namespace lucent::capi
@@ -123,6 +145,7 @@ struct LucentScene {
 
  private:
   mutable std::shared_ptr<lucent::capi::Snapshot> snapshot_;
+  lucent::capi::Live<lucent::capi::LiveKind::Scene> live_;
 };
 
 struct LucentRender {
@@ -144,6 +167,7 @@ struct LucentRender {
   lucent::AovBuffers aovs;
   std::atomic<const char*> integrator{""};  // a string literal
   double build_seconds = 0.0;                // the last run's scene build (0: reused)
+  lucent::capi::Live<lucent::capi::LiveKind::Render> live;
 };
 
 namespace lucent::capi {
@@ -199,9 +223,150 @@ inline std::string not_finite(const char* what, std::initializer_list<FloatField
   return "";
 }
 
+// Growing structs (lucent.h, "Growing structs"): the sizes each version of
+// a struct had, oldest first (the last is the library's sizeof), its name for
+// messages, and its defaults (defined with the struct's verbs).
+template <class T>
+struct AbiStruct;
+template <>
+struct AbiStruct<LucentRenderSettings> {
+  static constexpr const char* name = "LucentRenderSettings";
+  static constexpr uint32_t sizes[] = {LUCENT_RENDER_SETTINGS_SIZE_0_2, LUCENT_RENDER_SETTINGS_SIZE_0_3};
+  static constexpr const char* versions[] = {"0.2", "0.3"};
+};
+template <>
+struct AbiStruct<LucentCamera> {
+  static constexpr const char* name = "LucentCamera";
+  static constexpr uint32_t sizes[] = {LUCENT_CAMERA_SIZE_0_2};
+  static constexpr const char* versions[] = {"0.2"};
+};
+template <>
+struct AbiStruct<LucentPbrMaterial> {
+  static constexpr const char* name = "LucentPbrMaterial";
+  static constexpr uint32_t sizes[] = {LUCENT_PBR_MATERIAL_SIZE_0_2};
+  static constexpr const char* versions[] = {"0.2"};
+};
+template <>
+struct AbiStruct<LucentPovMaterial> {
+  static constexpr const char* name = "LucentPovMaterial";
+  static constexpr uint32_t sizes[] = {LUCENT_POV_MATERIAL_SIZE_0_2};
+  static constexpr const char* versions[] = {"0.2"};
+};
+template <>
+struct AbiStruct<LucentMeshData> {
+  static constexpr const char* name = "LucentMeshData";
+  static constexpr uint32_t sizes[] = {LUCENT_MESH_DATA_SIZE_0_2};
+  static constexpr const char* versions[] = {"0.2"};
+};
+template <>
+struct AbiStruct<LucentLiveCounts> {
+  static constexpr const char* name = "LucentLiveCounts";
+  static constexpr uint32_t sizes[] = {LUCENT_LIVE_COUNTS_SIZE_0_3};
+  static constexpr const char* versions[] = {"0.3"};
+};
+static_assert(sizeof(LucentRenderSettings) == LUCENT_RENDER_SETTINGS_SIZE_0_3 &&
+              offsetof(LucentRenderSettings, radiosity_samples) == LUCENT_RENDER_SETTINGS_SIZE_0_2);
+static_assert(sizeof(LucentCamera) == LUCENT_CAMERA_SIZE_0_2);
+static_assert(sizeof(LucentPbrMaterial) == LUCENT_PBR_MATERIAL_SIZE_0_2);
+static_assert(sizeof(LucentPovMaterial) == LUCENT_POV_MATERIAL_SIZE_0_2);
+static_assert(sizeof(LucentMeshData) == LUCENT_MESH_DATA_SIZE_0_2);
+static_assert(sizeof(LucentLiveCounts) == LUCENT_LIVE_COUNTS_SIZE_0_3);
+
+// The library's defaults of each struct (all of its fields; struct_size set to sizeof).
+void fill_defaults(LucentRenderSettings& s);  // lucent_capi.cpp
+void fill_defaults(LucentCamera& c);          // capi_camera.cpp
+void fill_defaults(LucentPbrMaterial& m);     // lucent_capi.cpp
+void fill_defaults(LucentPovMaterial& m);     // lucent_capi.cpp
+inline void fill_defaults(LucentMeshData& d) {
+  d = LucentMeshData{};
+  d.struct_size = sizeof(LucentMeshData);
+}
+
+// "" when `size` may be a caller's struct_size for T, else why not.
+template <class T>
+std::string bad_struct_size(uint32_t size, const char* what) {
+  using A = AbiStruct<T>;
+  const std::string head = std::string(what) + ".struct_size is " + std::to_string(size) + ": ";
+  if (size < A::sizes[0])
+    return head + "smaller than " + A::name + " ever was (" + std::to_string(A::sizes[0]) + " bytes in " +
+           A::versions[0] + "); set it with the init call, or to sizeof(" + A::name + ")";
+  if (size > LUCENT_MAX_STRUCT_SIZE)
+    return head + "more than LUCENT_MAX_STRUCT_SIZE (" + std::to_string(LUCENT_MAX_STRUCT_SIZE) +
+           "): not a struct size";
+  if (size >= sizeof(T)) return "";
+  std::string known;
+  for (size_t i = 0; i < std::size(A::sizes); ++i) {
+    if (size == A::sizes[i]) return "";
+    known += (i ? ", " : "") + std::to_string(A::sizes[i]) + " (" + A::versions[i] + ")";
+  }
+  return head + "not a size " + A::name + " had (" + known + ")";
+}
+
+// A caller's growing struct read as this library's T: the first
+// min(struct_size, sizeof(T)) bytes over T's defaults; a struct_size past
+// sizeof(T) is accepted only when every byte past it is zero. "" or the error.
+template <class T>
+std::string copy_in(const T* in, T& out, const char* what) {
+  if (!in) return std::string(what) + " is null";
+  uint32_t size = 0;
+  std::memcpy(&size, in, sizeof size);
+  if (std::string bad = bad_struct_size<T>(size, what); !bad.empty()) return bad;
+  fill_defaults(out);
+  std::memcpy(&out, in, std::min<size_t>(size, sizeof(T)));
+  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(in);
+  for (size_t i = sizeof(T); i < size; ++i)
+    if (bytes[i] != 0)
+      return std::string(what) + " is a newer " + AbiStruct<T>::name + " (struct_size " + std::to_string(size) +
+             ") with byte " + std::to_string(i) + " not zero: it sets a field this library (version " +
+             std::to_string(LUCENT_VERSION / 10000) + "." + std::to_string(LUCENT_VERSION / 100 % 100) +
+             ", " + std::to_string(sizeof(T)) + " bytes) does not have; leave it 0 or use a newer liblucent";
+  out.struct_size = uint32_t(sizeof(T));
+  return "";
+}
+
+// Writes `value` into a caller's struct of `size` bytes (checked by
+// bad_struct_size): the first min(size, sizeof(T)) bytes, zeros past them,
+// and struct_size = size.
+template <class T>
+void write_struct(const T& value, void* out, uint32_t size) {
+  std::memcpy(out, &value, std::min<size_t>(size, sizeof(T)));
+  if (size > sizeof(T)) std::memset(static_cast<unsigned char*>(out) + sizeof(T), 0, size - sizeof(T));
+  std::memcpy(out, &size, sizeof size);
+}
+
+// lucent_*_defaults: T's defaults into the caller's struct of `size` bytes.
+// Like the 0.2 init functions, a success leaves lucent_last_error alone (a
+// host may fill settings between a failed call and reading its message);
+// only building an error message can throw (bad_alloc), caught here.
+template <class T>
+LucentStatus defaults_into(T* out, uint32_t size, const char* what) noexcept {
+  try {
+    if (!out) return fail(kBad, std::string(what) + " is null");
+    if (std::string bad = bad_struct_size<T>(size, what); !bad.empty()) return fail(kBad, bad);
+  } catch (...) {
+    return LUCENT_ERROR_OUT_OF_MEMORY;
+  }
+  T d;
+  fill_defaults(d);
+  write_struct(d, out, size);
+  return LUCENT_OK;
+}
+
+// Writes `value` into a caller's struct whose struct_size the caller set.
+template <class T>
+std::string copy_out(const T& value, T* out, const char* what) {
+  if (!out) return std::string(what) + " is null";
+  uint32_t size = 0;
+  std::memcpy(&size, out, sizeof size);
+  if (std::string bad = bad_struct_size<T>(size, what); !bad.empty()) return bad;
+  write_struct(value, out, size);
+  return "";
+}
+
 // Shared by the source files (each defined where its comment says).
 CameraDesc camera_desc(const LucentCamera& c);              // capi_camera.cpp
-LucentStatus check_camera(const LucentCamera* c);           // capi_camera.cpp
+// Checks a caller's camera; `copy` (if given) receives it as this library's LucentCamera.
+LucentStatus check_camera(const LucentCamera* c, LucentCamera* copy = nullptr);  // capi_camera.cpp
 MeshDesc mesh_desc(const LucentMeshData* m, int material_count);  // capi_mesh.cpp
 // Moves a loaded file's meshes, materials, images and lights into the tables.
 void adopt(LucentScene& scene, SceneDesc&& desc);           // capi_snapshot.cpp

@@ -61,10 +61,10 @@ const ImageDesc* texture(const LucentScene& s, int32_t id, const char* field) {
 }
 
 // LucentPbrMaterial -> a material record (checked).
-lucent::capi::MaterialRecord pbr_record(const LucentScene& s, const LucentPbrMaterial* m) {
-  if (!m) throw BadArgument("material is null");
-  if (m->struct_size < sizeof(LucentPbrMaterial))
-    throw BadArgument("material.struct_size is too small: call lucent_pbr_material_init first");
+lucent::capi::MaterialRecord pbr_record(const LucentScene& s, const LucentPbrMaterial* given) {
+  LucentPbrMaterial copy;  // the caller's struct, as this library's
+  if (std::string bad = lucent::capi::copy_in(given, copy, "material"); !bad.empty()) throw BadArgument(bad);
+  const LucentPbrMaterial* m = &copy;
   std::string bad = lucent::capi::not_finite(
       "material", {{"base_color", m->base_color, 4}, {"emission", m->emission, 3}, {"metallic", &m->metallic},
                    {"roughness", &m->roughness}, {"emission_strength", &m->emission_strength},
@@ -134,10 +134,10 @@ lucent::capi::MaterialRecord pbr_record(const LucentScene& s, const LucentPbrMat
   return r;
 }
 
-lucent::capi::MaterialRecord pov_record(const LucentPovMaterial* m) {
-  if (!m) throw BadArgument("material is null");
-  if (m->struct_size < sizeof(LucentPovMaterial))
-    throw BadArgument("material.struct_size is too small: call lucent_pov_material_init first");
+lucent::capi::MaterialRecord pov_record(const LucentPovMaterial* given) {
+  LucentPovMaterial copy;  // the caller's struct, as this library's
+  if (std::string bad = lucent::capi::copy_in(given, copy, "material"); !bad.empty()) throw BadArgument(bad);
+  const LucentPovMaterial* m = &copy;
   std::string bad = lucent::capi::not_finite(
       "material", {{"color", m->color, 3}, {"filter", &m->filter}, {"transmit", &m->transmit},
                    {"ambient", &m->ambient}, {"diffuse", &m->diffuse}, {"brilliance", &m->brilliance},

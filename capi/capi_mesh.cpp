@@ -47,9 +47,10 @@ void parallel(size_t n, F&& f) {
 
 }  // namespace
 
-MeshDesc mesh_desc(const LucentMeshData* m, int material_count) {
-  if (!m) bad("mesh data is null");
-  if (m->struct_size < sizeof(LucentMeshData)) bad("mesh data's struct_size is too small (set it to sizeof(LucentMeshData))");
+MeshDesc mesh_desc(const LucentMeshData* given, int material_count) {
+  LucentMeshData copy;  // the caller's struct, as this library's
+  if (std::string why = copy_in(given, copy, "mesh data"); !why.empty()) bad(why);
+  const LucentMeshData* m = &copy;
   if (!m->positions) bad("positions is null");
   if (!m->indices) bad("indices is null");
   const size_t nv = m->vertex_count, nt = m->triangle_count;

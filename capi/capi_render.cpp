@@ -18,9 +18,8 @@ using lucent::capi::kBad;
 using lucent::capi::on_render;
 using lucent::capi::report;
 
+// Checks settings read as this library's LucentRenderSettings.
 LucentStatus check(const LucentRenderSettings& s) {
-  if (s.struct_size < sizeof(LucentRenderSettings))
-    return fail(kBad, "settings.struct_size is too small: call lucent_render_settings_init first");
   if (!in(s.width, 1, 65536) || !in(s.height, 1, 65536)) return fail(kBad, "width and height must be 1 to 65536");
   if (!in(s.samples, 1, 1 << 24)) return fail(kBad, "samples must be 1 to 16777216");
   if (!in(s.integrator, 0, 2)) return fail(kBad, "integrator must be 0, 1 or 2");
@@ -30,6 +29,8 @@ LucentStatus check(const LucentRenderSettings& s) {
     return fail(kBad, "clamp_indirect must be finite and not negative");
   if (!in(s.threads, 0, 1024)) return fail(kBad, "threads must be 0 to 1024");
   if (s.passes >= (1u << 4)) return fail(kBad, "passes has unknown bits (known: 1 << 0 .. 1 << 3)");
+  if (!in(s.radiosity_samples, 0, 65536) || !in(s.radiosity_deeper_samples, 0, 65536))
+    return fail(kBad, "radiosity_samples and radiosity_deeper_samples must be 0 (the default) to 65536");
   return LUCENT_OK;
 }
 
@@ -63,27 +64,30 @@ LucentStatus lucent_render_create(const LucentScene* scene, const LucentRenderSe
   if (!out) return report(scene ? scene->device.get() : nullptr, fail(kBad, "out_render is null"));
   *out = nullptr;
   return lucent::capi::on_scene(scene, [&] {
-    if (!settings) return fail(kBad, "settings is null");
-    if (LucentStatus st = check(*settings); st != LUCENT_OK) return st;
+    LucentRenderSettings given;  // the caller's struct, as this library's
+    if (std::string bad = lucent::capi::copy_in(settings, given, "settings"); !bad.empty()) return fail(kBad, bad);
+    if (LucentStatus st = check(given); st != LUCENT_OK) return st;
     auto r = std::make_unique<LucentRender>();
     r->device = scene->device;
     r->snapshot = scene->snapshot();
     r->camera = scene->base.camera;
     lucent::RenderSettings& s = r->settings;
-    s.width = settings->width;
-    s.height = settings->height;
-    s.spp = settings->samples;
-    s.integrator = static_cast<lucent::IntegratorKind>(settings->integrator);
-    s.path.max_bounces = settings->max_bounces;
-    s.path.max_diffuse = settings->max_diffuse;
-    s.path.max_glossy = settings->max_glossy;
-    s.path.max_transmission = settings->max_transmission;
-    s.path.max_transparent = settings->max_transparent;
-    s.path.clamp_indirect = settings->clamp_indirect;
-    s.threads = settings->threads > 0 ? settings->threads : scene->device ? scene->device->threads : 0;
-    s.seed = settings->seed;
-    s.progressive = settings->progressive != 0;
-    r->passes = settings->passes | 1u;
+    s.width = given.width;
+    s.height = given.height;
+    s.spp = given.samples;
+    s.integrator = static_cast<lucent::IntegratorKind>(given.integrator);
+    s.path.max_bounces = given.max_bounces;
+    s.path.max_diffuse = given.max_diffuse;
+    s.path.max_glossy = given.max_glossy;
+    s.path.max_transmission = given.max_transmission;
+    s.path.max_transparent = given.max_transparent;
+    s.path.clamp_indirect = given.clamp_indirect;
+    s.threads = given.threads > 0 ? given.threads : scene->device ? scene->device->threads : 0;
+    s.seed = given.seed;
+    s.progressive = given.progressive != 0;
+    s.radiosity_samples = given.radiosity_samples;
+    s.radiosity_deeper_samples = given.radiosity_deeper_samples;
+    r->passes = given.passes | 1u;
     r->pixels.assign(size_t(s.width) * size_t(s.height) * 4, 0.0f);
     *out = r.release();
     return LUCENT_OK;
@@ -137,7 +141,8 @@ LucentStatus lucent_render_run(LucentRender* r, LucentProgressFn progress, void*
     if (!built) return fail(LUCENT_ERROR_CANCELLED, "the render was cancelled (while its scene was being built)");
     r->build_seconds =
         built_now ? std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count() : 0.0;
-    lucent::Film film = lucent::render_built(r->snapshot->desc(), *built, r->camera, s, &stats);
+    s.camera = r->camera;
+    lucent::Film film = lucent::render_built(*built, s, &stats);
     film_to_rgba(film, staging);
     {
       std::lock_guard<std::mutex> lock(r->pixels_mutex);

@@ -94,7 +94,7 @@ LucentStatus lucent_scene_create(LucentDevice* device, LucentScene** out) {
     if (device) s->device = device->state;
     s->base.source = "C ABI";
     LucentCamera c;
-    lucent_camera_init(&c);
+    lucent::capi::fill_defaults(c);
     s->base.camera = lucent::capi::camera_desc(c);
     *out = s.release();
     return LUCENT_OK;
@@ -103,8 +103,9 @@ LucentStatus lucent_scene_create(LucentDevice* device, LucentScene** out) {
 
 LucentStatus lucent_scene_set_camera(LucentScene* scene, const LucentCamera* camera) {
   return on_scene(scene, [&] {
-    if (LucentStatus st = lucent::capi::check_camera(camera); st != LUCENT_OK) return st;
-    scene->base.camera = lucent::capi::camera_desc(*camera);  // no edited(): the geometry stays
+    LucentCamera c;
+    if (LucentStatus st = lucent::capi::check_camera(camera, &c); st != LUCENT_OK) return st;
+    scene->base.camera = lucent::capi::camera_desc(c);  // no edited(): the geometry stays
     return LUCENT_OK;
   });
 }

@@ -20,6 +20,60 @@ using lucent::capi::in;
 using lucent::capi::kBad;
 using lucent::capi::report;
 
+namespace lucent::capi {
+
+void fill_defaults(LucentRenderSettings& s) {
+  lucent::RenderSettings d;
+  s = LucentRenderSettings{};
+  s.struct_size = sizeof(LucentRenderSettings);
+  s.width = d.width;
+  s.height = d.height;
+  s.samples = d.spp;
+  s.integrator = LUCENT_INTEGRATOR_AUTO;
+  s.max_bounces = d.path.max_bounces;
+  s.max_diffuse = d.path.max_diffuse;
+  s.max_glossy = d.path.max_glossy;
+  s.max_transmission = d.path.max_transmission;
+  s.max_transparent = d.path.max_transparent;
+  s.clamp_indirect = d.path.clamp_indirect;
+  s.radiosity_samples = 0;         // the integrator's own (0.3)
+  s.radiosity_deeper_samples = 0;  // (0.3)
+}
+
+void fill_defaults(LucentPbrMaterial& m) {
+  m = LucentPbrMaterial{};
+  m.struct_size = sizeof(LucentPbrMaterial);
+  for (float& c : m.base_color) c = 1.0f;
+  m.metallic = 0.0f;
+  m.roughness = 0.5f;
+  m.emission_strength = 1.0f;
+  m.ior = 1.5f;
+  m.double_sided = 1;
+  m.alpha_mode = LUCENT_ALPHA_OPAQUE;
+  m.alpha_cutoff = 0.5f;
+  m.specular = 1.0f;
+  m.base_color_texture = m.metallic_texture = m.roughness_texture = -1;
+  m.normal_texture = m.emission_texture = m.alpha_texture = -1;
+  m.normal_strength = 1.0f;
+}
+
+void fill_defaults(LucentPovMaterial& m) {
+  m = LucentPovMaterial{};
+  m.struct_size = sizeof(LucentPovMaterial);
+  for (float& c : m.color) c = 1.0f;
+  const lucent::FinishDesc f;  // POV-Ray's defaults, as the SDL importer has them
+  m.ambient = float(f.ambient.r);
+  m.diffuse = float(f.diffuse);
+  m.brilliance = float(f.brilliance);
+  m.phong = float(f.phong);
+  m.phong_size = float(f.phong_size);
+  m.specular = float(f.specular);
+  m.roughness = float(f.roughness);
+  m.ior = float(lucent::InteriorDesc{}.ior);
+}
+
+}  // namespace lucent::capi
+
 extern "C" {
 
 uint32_t lucent_version(void) { return LUCENT_VERSION; }
@@ -55,58 +109,48 @@ LucentStatus lucent_device_set_memory_limit(LucentDevice* device, uint64_t bytes
 
 void lucent_device_release(LucentDevice* device) { delete device; }
 
+LucentStatus lucent_render_settings_defaults(LucentRenderSettings* s, uint32_t size) {
+  return lucent::capi::defaults_into(s, size, "settings");
+}
+
+LucentStatus lucent_pbr_material_defaults(LucentPbrMaterial* m, uint32_t size) {
+  return lucent::capi::defaults_into(m, size, "material");
+}
+
+LucentStatus lucent_pov_material_defaults(LucentPovMaterial* m, uint32_t size) {
+  return lucent::capi::defaults_into(m, size, "material");
+}
+
+// The 0.2 entry points (callers built against 0.2 fill 0.2 structs).
 LucentStatus lucent_render_settings_init(LucentRenderSettings* s) {
-  if (!s) return fail(kBad, "settings is null");
-  lucent::RenderSettings d;
-  *s = LucentRenderSettings{};
-  s->struct_size = sizeof(LucentRenderSettings);
-  s->width = d.width;
-  s->height = d.height;
-  s->samples = d.spp;
-  s->integrator = LUCENT_INTEGRATOR_AUTO;
-  s->max_bounces = d.path.max_bounces;
-  s->max_diffuse = d.path.max_diffuse;
-  s->max_glossy = d.path.max_glossy;
-  s->max_transmission = d.path.max_transmission;
-  s->max_transparent = d.path.max_transparent;
-  s->clamp_indirect = d.path.clamp_indirect;
-  return LUCENT_OK;
+  return lucent_render_settings_defaults(s, LUCENT_RENDER_SETTINGS_SIZE_0_2);
 }
 
 LucentStatus lucent_pbr_material_init(LucentPbrMaterial* m) {
-  if (!m) return fail(kBad, "material is null");
-  *m = LucentPbrMaterial{};
-  m->struct_size = sizeof(LucentPbrMaterial);
-  for (float& c : m->base_color) c = 1.0f;
-  m->metallic = 0.0f;
-  m->roughness = 0.5f;
-  m->emission_strength = 1.0f;
-  m->ior = 1.5f;
-  m->double_sided = 1;
-  m->alpha_mode = LUCENT_ALPHA_OPAQUE;
-  m->alpha_cutoff = 0.5f;
-  m->specular = 1.0f;
-  m->base_color_texture = m->metallic_texture = m->roughness_texture = -1;
-  m->normal_texture = m->emission_texture = m->alpha_texture = -1;
-  m->normal_strength = 1.0f;
-  return LUCENT_OK;
+  return lucent_pbr_material_defaults(m, LUCENT_PBR_MATERIAL_SIZE_0_2);
 }
 
 LucentStatus lucent_pov_material_init(LucentPovMaterial* m) {
-  if (!m) return fail(kBad, "material is null");
-  *m = LucentPovMaterial{};
-  m->struct_size = sizeof(LucentPovMaterial);
-  for (float& c : m->color) c = 1.0f;
-  const lucent::FinishDesc f;  // POV-Ray's defaults, as the SDL importer has them
-  m->ambient = float(f.ambient.r);
-  m->diffuse = float(f.diffuse);
-  m->brilliance = float(f.brilliance);
-  m->phong = float(f.phong);
-  m->phong_size = float(f.phong_size);
-  m->specular = float(f.specular);
-  m->roughness = float(f.roughness);
-  m->ior = float(lucent::InteriorDesc{}.ior);
-  return LUCENT_OK;
+  return lucent_pov_material_defaults(m, LUCENT_POV_MATERIAL_SIZE_0_2);
+}
+
+LucentStatus lucent_live_counts(LucentLiveCounts* counts) {
+  // As the defaults functions: a success leaves lucent_last_error alone.
+  using lucent::capi::LiveKind;
+  auto n = [](LiveKind k) { return lucent::capi::g_live[size_t(k)].load(std::memory_order_relaxed); };
+  LucentLiveCounts c{};
+  c.struct_size = sizeof c;
+  c.devices = n(LiveKind::Device);
+  c.scenes = n(LiveKind::Scene);
+  c.renders = n(LiveKind::Render);
+  c.exports = n(LiveKind::Export);
+  c.snapshots = n(LiveKind::Snapshot);
+  try {
+    std::string bad = lucent::capi::copy_out(c, counts, "counts");
+    return bad.empty() ? LUCENT_OK : fail(kBad, bad);
+  } catch (...) {  // only the error message allocates
+    return LUCENT_ERROR_OUT_OF_MEMORY;
+  }
 }
 
 LucentStatus lucent_scene_load_file(LucentDevice* device, const char* path, int32_t image_width,

@@ -133,6 +133,18 @@ add_test(NAME capi.exports_only_lucent_symbols
          COMMAND sh -c "nm -D --defined-only \"$1\" | awk '{print $3}' | grep -v '^lucent_' | grep -v '^LUCENT_0$' | grep . && exit 1 || exit 0"
                  sh $<TARGET_FILE:lucent_capi>)
 set_tests_properties(capi.exports_only_lucent_symbols PROPERTIES LABELS capi)
+# The addon's ctypes structures (blender_addon/lucent/capi.py) against the
+# header: every struct's fields, offsets and sizes as the C compiler lays them
+# out (abi_layout.c, C99), the enums, the version and the functions.
+add_executable(capi_abi_layout capi/abi_layout.c)
+set_target_properties(capi_abi_layout PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(capi_abi_layout PRIVATE -Wall -Wextra -pedantic-errors)
+target_include_directories(capi_abi_layout PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME capi.ctypes_layout
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/capi/check_ctypes_layout.py
+                 --layout $<TARGET_FILE:capi_abi_layout> --header ${PROJECT_SOURCE_DIR}/capi/include/lucent.h
+                 --addon ${PROJECT_SOURCE_DIR}/blender_addon)
+set_tests_properties(capi.ctypes_layout PROPERTIES LABELS capi TIMEOUT 60)
 
 # The leak test (README "Sanitizers and leaks"): 1,000 scenes and 100 renders in
 # one process, its own executable so that its resident set and a valgrind run

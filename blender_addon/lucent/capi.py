@@ -1,4 +1,4 @@
-"""ctypes binding of liblucent's C ABI (capi/include/lucent.h, version 0.2).
+"""ctypes binding of liblucent's C ABI (capi/include/lucent.h, version 0.3).
 
 Every struct, enum constant and function of lucent.h is declared here with
 its argtypes and restype, so nothing else in the addon (or its tests) needs
@@ -12,13 +12,20 @@ to know ctypes details. Pure Python: it runs inside Blender or in any Python.
 library is missing, broken, or its version does not fit this binding (the
 major must be equal, the minor at least the binding's). `check(status)`
 raises LucentError(status, lucent_last_error()) for a failed call.
+
+Growing structs (lucent.h): every struct with struct_size is filled by the
+library's lucent_*_defaults(ptr, ctypes.sizeof(struct)), so struct_size is
+this binding's own size and a newer library reads only that much (the
+fields this binding lacks take their defaults). tests/capi/
+check_ctypes_layout.py checks every Structure here against the header's
+offsets and sizes.
 """
 
 import ctypes
 import os
 
 VERSION_MAJOR = 0
-VERSION_MINOR = 2
+VERSION_MINOR = 3
 VERSION_PATCH = 0
 VERSION = VERSION_MAJOR * 10000 + VERSION_MINOR * 100 + VERSION_PATCH
 LIBRARY_NAME = "liblucent.so.%d" % VERSION_MAJOR
@@ -106,7 +113,7 @@ NO_PASS_FN = LucentPassFn()
 
 
 class LucentRenderSettings(ctypes.Structure):
-    """Render settings; fill with lucent_render_settings_init."""
+    """Render settings; fill with Library.render_settings() (lucent_render_settings_defaults)."""
     _fields_ = [
         ("struct_size", ctypes.c_uint32),
         ("width", ctypes.c_int32),
@@ -123,11 +130,14 @@ class LucentRenderSettings(ctypes.Structure):
         ("seed", ctypes.c_uint32),
         ("progressive", ctypes.c_int32),
         ("passes", ctypes.c_uint32),
+        # 0.3
+        ("radiosity_samples", ctypes.c_int32),
+        ("radiosity_deeper_samples", ctypes.c_int32),
     ]
 
 
 class LucentCamera(ctypes.Structure):
-    """A camera; fill with lucent_camera_init."""
+    """A camera; fill with Library.camera() (lucent_camera_defaults)."""
     _fields_ = [
         ("struct_size", ctypes.c_uint32),
         ("kind", ctypes.c_int32),
@@ -151,7 +161,7 @@ class LucentCamera(ctypes.Structure):
 
 
 class LucentPbrMaterial(ctypes.Structure):
-    """A glTF metallic-roughness material; fill with lucent_pbr_material_init."""
+    """A glTF metallic-roughness material; fill with Library.pbr_material()."""
     _fields_ = [
         ("struct_size", ctypes.c_uint32),
         ("base_color", ctypes.c_float * 4),
@@ -176,7 +186,7 @@ class LucentPbrMaterial(ctypes.Structure):
 
 
 class LucentPovMaterial(ctypes.Structure):
-    """A POV-Ray finish material; fill with lucent_pov_material_init."""
+    """A POV-Ray finish material; fill with Library.pov_material()."""
     _fields_ = [
         ("struct_size", ctypes.c_uint32),
         ("color", Float3),
@@ -252,6 +262,19 @@ class LucentExportObject(ctypes.Structure):
     ]
 
 
+class LucentLiveCounts(ctypes.Structure):
+    """The library's live objects (lucent_live_counts); struct_size set by live_counts()."""
+    _fields_ = [
+        ("struct_size", ctypes.c_uint32),
+        ("reserved", ctypes.c_uint32),
+        ("devices", ctypes.c_uint64),
+        ("scenes", ctypes.c_uint64),
+        ("renders", ctypes.c_uint64),
+        ("exports", ctypes.c_uint64),
+        ("snapshots", ctypes.c_uint64),
+    ]
+
+
 class LucentLoadError(RuntimeError):
     """The library could not be loaded or its version does not fit."""
 
@@ -280,10 +303,11 @@ FUNCTIONS = {
     "lucent_device_set_error_callback": (_S, [_vp, LucentErrorFn, _vp]),
     "lucent_device_set_memory_limit": (_S, [_vp, ctypes.c_uint64]),
     "lucent_device_release": (None, [_vp]),
-    "lucent_render_settings_init": (_S, [_P(LucentRenderSettings)]),
-    "lucent_camera_init": (_S, [_P(LucentCamera)]),
-    "lucent_pbr_material_init": (_S, [_P(LucentPbrMaterial)]),
-    "lucent_pov_material_init": (_S, [_P(LucentPovMaterial)]),
+    "lucent_render_settings_defaults": (_S, [_P(LucentRenderSettings), _u32]),
+    "lucent_camera_defaults": (_S, [_P(LucentCamera), _u32]),
+    "lucent_pbr_material_defaults": (_S, [_P(LucentPbrMaterial), _u32]),
+    "lucent_pov_material_defaults": (_S, [_P(LucentPovMaterial), _u32]),
+    "lucent_live_counts": (_S, [_P(LucentLiveCounts)]),
     "lucent_scene_load_file": (_S, [_vp, ctypes.c_char_p, _i32, _i32, _P(_vp)]),
     "lucent_scene_create": (_S, [_vp, _P(_vp)]),
     "lucent_scene_set_camera": (_S, [_vp, _P(LucentCamera)]),
@@ -395,26 +419,31 @@ class Library:
             raise LucentError(status, self.last_error())
         return status
 
-    # Small conveniences used throughout the addon.
-    def render_settings(self):
-        s = LucentRenderSettings()
-        self.check(self.lucent_render_settings_init(ctypes.byref(s)))
+    # Small conveniences used throughout the addon. The structs are filled
+    # with this binding's sizeof (lucent.h, "Growing structs").
+    def _defaults(self, fn, struct):
+        s = struct()
+        self.check(fn(ctypes.byref(s), ctypes.sizeof(s)))
         return s
 
+    def render_settings(self):
+        return self._defaults(self.lucent_render_settings_defaults, LucentRenderSettings)
+
     def camera(self):
-        c = LucentCamera()
-        self.check(self.lucent_camera_init(ctypes.byref(c)))
-        return c
+        return self._defaults(self.lucent_camera_defaults, LucentCamera)
 
     def pbr_material(self):
-        m = LucentPbrMaterial()
-        self.check(self.lucent_pbr_material_init(ctypes.byref(m)))
-        return m
+        return self._defaults(self.lucent_pbr_material_defaults, LucentPbrMaterial)
 
     def pov_material(self):
-        m = LucentPovMaterial()
-        self.check(self.lucent_pov_material_init(ctypes.byref(m)))
-        return m
+        return self._defaults(self.lucent_pov_material_defaults, LucentPovMaterial)
+
+    def live_counts(self):
+        """The library's live objects: {'devices', 'scenes', 'renders', 'exports', 'snapshots'}."""
+        c = LucentLiveCounts()
+        c.struct_size = ctypes.sizeof(c)
+        self.check(self.lucent_live_counts(ctypes.byref(c)))
+        return {name: int(getattr(c, name)) for name, _ in LucentLiveCounts._fields_[2:]}
 
 
 _module_check_lib = None

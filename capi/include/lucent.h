@@ -1,6 +1,8 @@
 /* lucent.h: Lucent's C ABI (pure C99). Hosts such as the Blender addon load
  * liblucent.so.N (N = LUCENT_VERSION_MAJOR) and call only these functions.
  * Every call returns a status; no C++ exception ever crosses this boundary.
+ * The ABI grows by minor versions without breaking older callers: see "Growing
+ * structs" below.
  * Threading is stated per call below. In short: a scene may be used by
  * several renders at once (a render takes a snapshot when it is created;
  * later edits of the scene do not reach it); edits of one scene come from one
@@ -27,10 +29,39 @@ extern "C" {
 
 /* The ABI version this header describes; the soname carries the major. */
 #define LUCENT_VERSION_MAJOR 0
-#define LUCENT_VERSION_MINOR 2
+#define LUCENT_VERSION_MINOR 3
 #define LUCENT_VERSION_PATCH 0
 /* The version as one number: major * 10000 + minor * 100 + patch. */
 #define LUCENT_VERSION (LUCENT_VERSION_MAJOR * 10000 + LUCENT_VERSION_MINOR * 100 + LUCENT_VERSION_PATCH)
+
+/* Growing structs. A struct whose first field is `struct_size` can gain fields at its end in a
+ * later minor version; a new field's 0 means the behaviour from before it existed. The CALLER owns
+ * struct_size: the inline init functions (lucent_render_settings_init, lucent_camera_init,
+ * lucent_pbr_material_init, lucent_pov_material_init) fill the caller's struct with the library's
+ * defaults and set struct_size to the caller's own sizeof; LucentMeshData is zeroed and given
+ * sizeof by the caller; LucentLiveCounts by lucent_live_counts_init. A call that reads such a
+ * struct reads only the first min(struct_size, the library's sizeof) bytes:
+ * - an older caller (struct_size of an earlier version) works: the fields past its size take their
+ *   defaults (those of the init functions);
+ * - a newer caller (struct_size larger than the library's) works when every byte past the
+ *   library's size is 0 (it asks for nothing the library lacks); a non-zero byte there fails the
+ *   call with LUCENT_ERROR_INVALID_ARGUMENT, naming the struct, the byte and both sizes;
+ * - struct_size below the struct's first version (0.2 for the structs of 0.2; see
+ *   LUCENT_*_SIZE_* below), between two versions' sizes, or above LUCENT_MAX_STRUCT_SIZE fails
+ *   with LUCENT_ERROR_INVALID_ARGUMENT.
+ * A call that fills such a struct (the *_defaults functions, lucent_live_counts) writes the first
+ * min(struct_size, sizeof) bytes and zeroes the rest up to struct_size. LucentLight and
+ * LucentExportObject have no struct_size: their layout is fixed within major 0 (they grow only
+ * through new functions), and lucent_export_camera writes the 0.2 LucentCamera. */
+#define LUCENT_MAX_STRUCT_SIZE 4096u
+/* The size of each growing struct in each version that changed it. */
+#define LUCENT_RENDER_SETTINGS_SIZE_0_2 64u
+#define LUCENT_RENDER_SETTINGS_SIZE_0_3 72u
+#define LUCENT_CAMERA_SIZE_0_2 96u
+#define LUCENT_PBR_MATERIAL_SIZE_0_2 96u
+#define LUCENT_POV_MATERIAL_SIZE_0_2 64u
+#define LUCENT_MESH_DATA_SIZE_0_2 128u
+#define LUCENT_LIVE_COUNTS_SIZE_0_3 48u
 
 /* Status codes every call returns. */
 typedef enum LucentStatus {
@@ -70,7 +101,7 @@ typedef void (*LucentErrorFn)(void* user, LucentStatus status, const char* messa
 
 /* Render settings; fill with lucent_render_settings_init, then change fields. */
 typedef struct LucentRenderSettings {
-  uint32_t struct_size;        /* sizeof(LucentRenderSettings), set by init (ABI growth) */
+  uint32_t struct_size;        /* the caller's sizeof(LucentRenderSettings), set by init (ABI growth) */
   int32_t width, height;       /* image size in pixels (1..65536) */
   int32_t samples;             /* path tracer samples per pixel (1..16777216) */
   int32_t integrator;          /* a LucentIntegrator */
@@ -81,6 +112,9 @@ typedef struct LucentRenderSettings {
   uint32_t seed;               /* sample seed: a render repeats for a seed */
   int32_t progressive;         /* non-zero: passes of 1, 1, 2, 4, ... samples */
   uint32_t passes;             /* bit mask of (1 << LucentPass) beyond COMBINED (default 0) */
+  /* 0.3 */
+  int32_t radiosity_samples;   /* POV-Ray radiosity: gather rays per first-level point (0: 256; 1..65536) */
+  int32_t radiosity_deeper_samples; /* ... per deeper point (0: 1; 1..65536) */
 } LucentRenderSettings;
 
 /* Called now and then during lucent_render_run, from one of its worker threads
@@ -109,7 +143,7 @@ typedef enum LucentSensorFit {
 /* A camera; fill with lucent_camera_init (a perspective camera at the origin looking down -Z
  * with a 50 mm lens on a 36 mm sensor, Blender's default), then change fields. */
 typedef struct LucentCamera {
-  uint32_t struct_size;      /* sizeof(LucentCamera), set by init */
+  uint32_t struct_size;      /* the caller's sizeof(LucentCamera), set by init */
   int32_t kind;              /* a LucentCameraKind */
   float position[3];         /* world position */
   float forward[3];          /* viewing direction (need not be unit) */
@@ -138,7 +172,7 @@ typedef enum LucentAlphaMode {
  * lucent_scene_add_texture_*, or -1 for none; a texture replaces (Blender) rather than
  * multiplies the constant, except base colour, which it multiplies. */
 typedef struct LucentPbrMaterial {
-  uint32_t struct_size;  /* sizeof(LucentPbrMaterial), set by init */
+  uint32_t struct_size;  /* the caller's sizeof(LucentPbrMaterial), set by init */
   float base_color[4];   /* rgba */
   float metallic, roughness;
   float emission[3];     /* emitted radiance colour */
@@ -159,7 +193,7 @@ typedef struct LucentPbrMaterial {
 
 /* A POV-Ray finish material (Whitted); colours linear. Fill with lucent_pov_material_init. */
 typedef struct LucentPovMaterial {
-  uint32_t struct_size;       /* sizeof(LucentPovMaterial), set by init */
+  uint32_t struct_size;       /* the caller's sizeof(LucentPovMaterial), set by init */
   float color[3];             /* pigment rgb */
   float filter, transmit;     /* pigment filter and transmit */
   float ambient, diffuse, brilliance;
@@ -202,7 +236,7 @@ typedef enum LucentDomain {
 } LucentDomain;
 
 typedef struct LucentMeshData {
-  uint32_t struct_size;          /* sizeof(LucentMeshData) */
+  uint32_t struct_size;          /* the caller's sizeof(LucentMeshData) (zero the struct, then set it) */
   const float* positions;        /* vertex_count * 3 */
   size_t vertex_count;
   const uint32_t* indices;       /* triangle_count * 3, into positions */
@@ -220,7 +254,8 @@ typedef struct LucentMeshData {
   int32_t colors_domain;
 } LucentMeshData;
 
-/* One tessellated object of a LucentExport; its arrays belong to the export. */
+/* One tessellated object of a LucentExport; its arrays belong to the export. Its layout is
+ * fixed within major 0 (material is the 0.2 LucentPbrMaterial). */
 typedef struct LucentExportObject {
   const char* name;              /* the scene's name for it ("" if none) */
   const float* positions;        /* vertex_count * 3, world space (Y up) */
@@ -231,6 +266,19 @@ typedef struct LucentExportObject {
   LucentPbrMaterial material;    /* the nearest physically based material (textures -1) */
   int32_t exact;                 /* 0: the shape or material was approximated (see the warnings) */
 } LucentExportObject;
+
+/* How many of the library's objects are alive in this process (leak checks for hosts and
+ * tests). Set struct_size (lucent_live_counts_init), then call lucent_live_counts. */
+typedef struct LucentLiveCounts {
+  uint32_t struct_size;  /* the caller's sizeof(LucentLiveCounts) */
+  uint32_t reserved;     /* 0 */
+  uint64_t devices;      /* device states: a released device lives on while its scenes, renders or exports hold it */
+  uint64_t scenes;       /* scenes not released */
+  uint64_t renders;      /* renders not released */
+  uint64_t exports;      /* exports not released */
+  uint64_t snapshots;    /* scene snapshots (the SceneDesc and built BVH renders share): each is held by its
+                          * scene until the next edit and by every render made from it */
+} LucentLiveCounts;
 
 /* The library's version (LUCENT_VERSION of the build); hosts check it first. Any thread. */
 LUCENT_API uint32_t lucent_version(void);
@@ -252,14 +300,49 @@ LUCENT_API LucentStatus lucent_device_set_memory_limit(LucentDevice* device, uin
 /* Releases a device (null is allowed); its scenes and renders keep it alive. */
 LUCENT_API void lucent_device_release(LucentDevice* device);
 
-/* Fills `settings` with the defaults (320x240, 64 samples, auto). Any thread. */
+/* Fill the first `struct_size` bytes of a struct with the defaults (and zero any bytes past the
+ * library's sizeof), setting its struct_size; struct_size as "Growing structs" says. Any thread.
+ * Call them through the init functions below, which pass the caller's sizeof. */
+/* Render settings: 320x240, 64 samples, auto, Cycles' bounce limits. */
+LUCENT_API LucentStatus lucent_render_settings_defaults(LucentRenderSettings* settings, uint32_t struct_size);
+/* The camera of LucentCamera's comment. */
+LUCENT_API LucentStatus lucent_camera_defaults(LucentCamera* camera, uint32_t struct_size);
+/* A white dielectric, roughness 0.5, no textures. */
+LUCENT_API LucentStatus lucent_pbr_material_defaults(LucentPbrMaterial* material, uint32_t struct_size);
+/* POV-Ray's default finish (white, ambient 0.1, diffuse 0.6). */
+LUCENT_API LucentStatus lucent_pov_material_defaults(LucentPovMaterial* material, uint32_t struct_size);
+
+#ifndef LUCENT_BUILDING_LIBRARY
+/* Fill a struct with the defaults, struct_size = the caller's sizeof (inline: compiled into the
+ * caller, so the size is the one of the header the caller was built with). */
+static inline LucentStatus lucent_render_settings_init(LucentRenderSettings* settings) {
+  return lucent_render_settings_defaults(settings, (uint32_t)sizeof(*settings));
+}
+static inline LucentStatus lucent_camera_init(LucentCamera* camera) {
+  return lucent_camera_defaults(camera, (uint32_t)sizeof(*camera));
+}
+static inline LucentStatus lucent_pbr_material_init(LucentPbrMaterial* material) {
+  return lucent_pbr_material_defaults(material, (uint32_t)sizeof(*material));
+}
+static inline LucentStatus lucent_pov_material_init(LucentPovMaterial* material) {
+  return lucent_pov_material_defaults(material, (uint32_t)sizeof(*material));
+}
+/* Sets counts->struct_size to the caller's sizeof (lucent_live_counts writes the rest). */
+static inline void lucent_live_counts_init(LucentLiveCounts* counts) {
+  counts->struct_size = (uint32_t)sizeof(*counts);
+}
+#else
+/* The library still exports the 0.2 functions of these names for callers built against 0.2
+ * (where they were not inline): each fills the 0.2 struct (LUCENT_*_SIZE_0_2 bytes). */
 LUCENT_API LucentStatus lucent_render_settings_init(LucentRenderSettings* settings);
-/* Fills `camera` with the defaults (see LucentCamera). Any thread. */
 LUCENT_API LucentStatus lucent_camera_init(LucentCamera* camera);
-/* Fills `material` with the defaults (white dielectric, roughness 0.5, no textures). Any thread. */
 LUCENT_API LucentStatus lucent_pbr_material_init(LucentPbrMaterial* material);
-/* Fills `material` with POV-Ray's default finish (white, ambient 0.1, diffuse 0.6). Any thread. */
 LUCENT_API LucentStatus lucent_pov_material_init(LucentPovMaterial* material);
+#endif
+
+/* Fills `counts` (struct_size set) with the objects alive now. Any thread; the counts of objects
+ * other threads create or release meanwhile may be either side of the change. */
+LUCENT_API LucentStatus lucent_live_counts(LucentLiveCounts* counts);
 
 /* Loads a .pov or .gltf/.glb scene; image_width/height size the default camera; device may be
  * null. Any thread. */
@@ -347,7 +430,8 @@ LUCENT_API LucentStatus lucent_export_object(const LucentExport* exp, int32_t in
 LUCENT_API LucentStatus lucent_export_warning_count(const LucentExport* exp, int32_t* out_count);
 /* Warning `index` (it lives as long as the export). */
 LUCENT_API const char* lucent_export_warning(const LucentExport* exp, int32_t index);
-/* The scene's camera, as a LucentCamera for the export's aspect. */
+/* The scene's camera, as a LucentCamera for the export's aspect: the 0.2 struct
+ * (LUCENT_CAMERA_SIZE_0_2 bytes written, struct_size set to that). */
 LUCENT_API LucentStatus lucent_export_camera(const LucentExport* exp, LucentCamera* out_camera);
 /* The number of lights in an export (POV-Ray lights converted to physical ones). */
 LUCENT_API LucentStatus lucent_export_light_count(const LucentExport* exp, int32_t* out_count);

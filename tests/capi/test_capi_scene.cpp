@@ -260,6 +260,9 @@ TEST(CApiScene, BadArgumentsForEveryVerb) {
   EXPECT_EQ(lucent_camera_init(nullptr), kBad);
   EXPECT_EQ(lucent_pbr_material_init(nullptr), kBad);
   EXPECT_EQ(lucent_pov_material_init(nullptr), kBad);
+  EXPECT_EQ(lucent_camera_defaults(nullptr, sizeof(LucentCamera)), kBad);
+  EXPECT_EQ(lucent_pbr_material_defaults(nullptr, sizeof(LucentPbrMaterial)), kBad);
+  EXPECT_EQ(lucent_pov_material_defaults(nullptr, sizeof(LucentPovMaterial)), kBad);
   lucent_device_release(nullptr);
 
   LucentScene* s = make_scene();
