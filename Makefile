@@ -60,7 +60,7 @@ test-asan: deps
 	  -L '$(asan_label_re)' $(if $(strip $(ASAN_EXCLUDE)),-E '$(ASAN_EXCLUDE)')
 
 report: build
-	@python3 reference/make_report.py --lucent $(BUILD)/bin/lucent \
+	@python3 reference/make_report.py --lucent $(BUILD)/bin/lucent-ref \
 	  --out $(BUILD)/reference/report $(REPORT_ARGS)
 
 # The POV-Ray reference suite (reference/pov): POV-Ray and Lucent side by side;

@@ -3,7 +3,10 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <tbb/global_control.h>
+
 #include <atomic>
+#include <optional>
 #include <cctype>
 #include <csignal>
 #include <chrono>
@@ -26,10 +29,9 @@
 #include "core/render/auto_settings.h"
 #include "core/render/integrator_choice.h"
 #include "core/scene/scene.h"
+#include "apps/scene_catalog.h"
 #include "importers/pov/pov_diagnostics.h"
-#include "importers/gltf/gltf_importer.h"
-#include "importers/pov/pov_importer.h"
-#include "reference/builtin_scenes.h"
+#include "importers/scene_loader.h"
 
 namespace lucent::cli {
 
@@ -380,7 +382,7 @@ int cmd_render(const Args& args) {
     return 0;
   }
   if (list_only) {
-    for (const BuiltinScene& s : builtin_scenes()) std::printf("%-24s %s\n", s.name.c_str(), s.description.c_str());
+    for (const CatalogScene& s : catalog_scenes()) std::printf("%-24s %s\n", s.name.c_str(), s.description.c_str());
     return 0;
   }
   if (o.output.empty()) {
@@ -403,28 +405,34 @@ int cmd_render(const Args& args) {
   MemoryBudgetScope budget_scope(budget);
   InputFileLog inputs;
   StopSignals stop_signals;
+  // The program sets the process's TBB worker limit (the library never does):
+  // --threads N may ask for more workers than cores.
+  std::optional<tbb::global_control> allow_threads;
+  if (o.settings.threads > 0)
+    allow_threads.emplace(tbb::global_control::max_allowed_parallelism, size_t(o.settings.threads));
   try {
     check_image_writable(o.output);  // before the render, not after it
     SceneDesc desc;
     if (!o.builtin.empty()) {
-      const BuiltinScene* s = find_builtin_scene(o.builtin);
+      const CatalogScene* s = find_catalog_scene(o.builtin);
       if (!s) throw Error("unknown built-in scene '" + o.builtin + "' (see --list-builtins)");
       desc = s->build();
     } else {
       std::ifstream in(o.scene);
       if (!in) throw Error("cannot open scene '" + o.scene + "'");
       if (same_file(o.scene, o.output)) throw Error("refusing to write the output over the scene file");
-      std::string ext = std::filesystem::path(o.scene).extension().string();
-      for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-      if (is_gltf_path(o.scene)) desc = load_gltf_scene(o.scene, o.gltf);
-      else if (ext != ".pov")
-        throw Error("cannot load '" + o.scene + "': no importer for this file type "
-                    "(POV-Ray .pov and glTF .gltf/.glb scenes); use --demo or --builtin NAME");
-      else try {
-        desc = load_pov_scene(o.scene, o.pov);
-      } catch (const Error& e) {
-        std::fputs(format_pov_diagnostic(e).c_str(), stderr);
-        return 1;
+      if (scene_format(o.scene) == SceneFormat::Unknown)
+        throw Error("cannot load '" + o.scene + "': no importer for this file type (" + loadable_formats() +
+                    "); use --demo or --builtin NAME");
+      if (scene_format(o.scene) == SceneFormat::PovRay) {
+        try {
+          desc = load_scene(o.scene, {o.pov, o.gltf});
+        } catch (const Error& e) {
+          std::fputs(format_pov_diagnostic(e).c_str(), stderr);
+          return 1;
+        }
+      } else {
+        desc = load_scene(o.scene, {o.pov, o.gltf});
       }
     }
     // Never write over the input: the scene, nor any file it read (includes,
@@ -442,7 +450,7 @@ int cmd_render(const Args& args) {
     if (o.auto_settings) o.decisions = choose_auto_settings(desc, *built, o.settings, o.given);
     else if (o.explain) o.decisions = describe_settings(desc, o.settings);
     if (o.explain) {
-      IntegratorChoice choice = choose_integrator(desc, o.settings.integrator);
+      IntegratorChoice choice = choose_integrator(*built, o.settings.integrator);
       if (o.auto_settings) std::printf("auto: Lucent chose the settings not given, as follows\n");
       std::printf("integrator: %s\n", choice.summary.c_str());
       for (const std::string& f : choice.features) std::printf("  - %s\n", f.c_str());
@@ -464,7 +472,7 @@ int cmd_render(const Args& args) {
       };
     o.settings.cancel = &g_cancel;
     RenderStats stats;
-    Film film = render_built(desc, *built, built->camera(), o.settings, &stats);
+    Film film = render_built(*built, o.settings, &stats);
     stats.build_seconds = build_seconds;
     if (g_cancel.load()) {
       std::fprintf(stderr, "lucent render: interrupted (%s): %s\n",

@@ -13,4 +13,7 @@ int cmd_render(const Args& args);
 int cmd_diff(const Args& args);
 int cmd_bench(const Args& args);  // execs reference/bench/bench.py
 
+// The whole command line: `lucent <command> ...` (argv as main gets it).
+int run_cli(int argc, char** argv);
+
 }  // namespace lucent::cli

@@ -11,6 +11,6 @@ set_target_properties(lucent_capi PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 target_include_directories(lucent_capi PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lucent_capi PRIVATE lucent_render lucent_pov lucent_gltf
+target_link_libraries(lucent_capi PRIVATE lucent_render lucent_export lucent_importers
                       -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/lucent.map -Wl,--no-undefined)
 set_property(TARGET lucent_capi APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lucent.map)

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "capi/capi_internal.h"
-#include "core/scene/scene_export.h"
+#include "core/export/scene_export.h"
 
 struct LucentExport {
   std::shared_ptr<lucent::capi::DeviceState> device;  // the scene's (for the error callback)

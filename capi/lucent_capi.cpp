@@ -11,8 +11,7 @@
 #include <filesystem>
 #include <string>
 
-#include "importers/gltf/gltf_importer.h"
-#include "importers/pov/pov_importer.h"
+#include "importers/scene_loader.h"
 
 using lucent::capi::fail;
 using lucent::capi::guarded;
@@ -168,23 +167,14 @@ LucentStatus lucent_scene_load_file(LucentDevice* device, const char* path, int3
     if (!std::filesystem::is_regular_file(path, ec))
       return fail(LUCENT_ERROR_IO, std::string("cannot open scene '") + path + "'");
     auto desc = std::make_shared<lucent::SceneDesc>();
-    if (lucent::is_gltf_path(path)) {
-      lucent::GltfOptions o;
-      o.image_width = image_width;
-      o.image_height = image_height;
-      std::vector<std::string> warnings;
-      o.warnings = &warnings;
-      *desc = lucent::load_gltf_scene(path, o);
-    } else {
-      std::string ext = std::filesystem::path(path).extension().string();
-      for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-      if (ext != ".pov")
-        return fail(kBad, std::string("'") + path + "': not a .pov, .gltf or .glb scene");
-      lucent::PovOptions o;
-      o.image_width = image_width;
-      o.image_height = image_height;
-      *desc = lucent::load_pov_scene(path, o);
-    }
+    if (lucent::scene_format(path) == lucent::SceneFormat::Unknown)
+      return fail(kBad, std::string("'") + path + "': not a .pov, .gltf or .glb scene");
+    lucent::LoadOptions o;
+    o.pov.image_width = o.gltf.image_width = image_width;
+    o.pov.image_height = o.gltf.image_height = image_height;
+    std::vector<std::string> warnings;
+    o.gltf.warnings = &warnings;
+    *desc = lucent::load_scene(path, o);
     auto scene = std::make_unique<LucentScene>();
     if (device) scene->device = device->state;
     lucent::capi::adopt(*scene, std::move(*desc));

@@ -2,7 +2,7 @@
 // lives in reference/scenes/<name>.cpp beside its <name>.pov twin.
 #include "reference/builtin_scenes.h"
 
-#include "core/scene/demo_scene.h"
+#include "apps/demo_scene.h"
 #include "reference/scenes/reference_scenes.h"
 
 namespace lucent {

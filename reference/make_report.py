@@ -34,7 +34,7 @@ progress to stderr.
 
 Usage: reference/make_report.py [--width 320 --height 240] [--repeats 5]
            [--threads 2] [--out build/reference/report]
-           [--lucent build/bin/lucent] [--povray povray] [--scenes NAME ...]
+           [--lucent build/bin/lucent-ref] [--povray povray] [--scenes NAME ...]
        reference/make_report.py --html-only [--out DIR]
 """
 
@@ -112,7 +112,8 @@ def parse_args():
     p.add_argument("--out", default=None,
                    help="report folder (default build/reference/report in the repository)")
     p.add_argument("--lucent", default=None,
-                   help="the lucent binary (default build/bin/lucent in the repository)")
+                   help="the lucent-ref binary: the command line with the reference scenes "
+                        "built in (default build/bin/lucent-ref in the repository)")
     p.add_argument("--povray", default=os.environ.get("POVRAY", "povray"),
                    help="the POV-Ray binary (default $POVRAY or povray on PATH)")
     p.add_argument("--scenes", nargs="+", metavar="NAME",
@@ -129,7 +130,7 @@ def parse_args():
     if a.threads < 1:
         p.error("--threads must be at least 1")
     a.out = os.path.abspath(a.out or os.path.join(REPO_ROOT, "build", "reference", "report"))
-    a.lucent = os.path.abspath(a.lucent or os.path.join(REPO_ROOT, "build", "bin", "lucent"))
+    a.lucent = os.path.abspath(a.lucent or os.path.join(REPO_ROOT, "build", "bin", "lucent-ref"))
     return a
 
 

@@ -1,23 +1,25 @@
-# Tests: every tests/<folder>/test_*.cpp is its own GoogleTest executable,
-# linked against that folder's layer, and registered with CTest.
+# Tests: each tests/<folder> is one GoogleTest executable, test_<folder>, made
+# of all its test_*.cpp files (named after what they test), linked against the
+# layer it tests, and registered with CTest one test per TEST with the label
+# <folder>. One executable per folder instead of one per file cuts the links
+# (about 90 executables before, 14 now) and still runs every test in its own
+# process under ctest.
 include(GoogleTest)
 
 function(lucent_test_folder folder)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
-  foreach(src ${tests})
-    get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
-    target_compile_definitions(${name} PRIVATE
-      LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    # The stability tests write the figures that stability.report reads.
-    set(extra)
-    if(folder STREQUAL "stability")
-      set(extra FIXTURES_SETUP stability_figures)
-    endif()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder} ${extra})
-  endforeach()
+  set(name test_${folder})
+  add_executable(${name} ${tests})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # The stability tests write the figures that stability.report reads.
+  set(extra)
+  if(folder STREQUAL "stability")
+    set(extra FIXTURES_SETUP stability_figures)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder} ${extra})
 endfunction()
 
 lucent_test_folder(math lucent_math)
@@ -25,10 +27,14 @@ lucent_test_folder(geometry lucent_geometry)
 lucent_test_folder(image lucent_image)
 lucent_test_folder(sampling lucent_sampling)
 lucent_test_folder(bsdf lucent_bsdf)
-lucent_test_folder(render lucent_render)
-lucent_test_folder(pov lucent_pov lucent_reference_scenes)
-lucent_test_folder(gltf lucent_gltf nlohmann_json::nlohmann_json)
+lucent_test_folder(render lucent_render lucent_pov lucent_demo_scene)
+lucent_test_folder(pov lucent_pov lucent_render lucent_reference_scenes)
+lucent_test_folder(gltf lucent_gltf lucent_render nlohmann_json::nlohmann_json)
 lucent_test_folder(stability lucent_pov lucent_gltf lucent_render nlohmann_json::nlohmann_json)
+# The command line (apps/): its option, switch and INI parsing as a library,
+# and the built `lucent` run as a user runs it.
+lucent_test_folder(cli lucent_cli lucent_image)
+add_dependencies(test_cli lucent lucent-ref)
 # The stability report (reference/stability/make_report.py) after every
 # stability test: the page must be written and list every case and test file.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
@@ -172,7 +178,7 @@ endif()
 # library.
 add_executable(test_capi_export capi/test_capi_export.cpp ${PROJECT_SOURCE_DIR}/capi/capi_export.cpp
                ${PROJECT_SOURCE_DIR}/capi/capi_snapshot.cpp)
-target_link_libraries(test_capi_export PRIVATE lucent_pov lucent_gltf lucent_render GTest::gtest GTest::gtest_main)
+target_link_libraries(test_capi_export PRIVATE lucent_importers lucent_export lucent_render GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_capi_export PRIVATE LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            LUCENT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(test_capi_export DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi)
@@ -186,7 +192,7 @@ add_test(NAME blender.pov_import
 set_tests_properties(blender.pov_import PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 300)
 # The camera conversion's arithmetic, tested on its own (capi_camera.cpp).
 add_executable(test_capi_camera_math capi/camera_math.cpp ${PROJECT_SOURCE_DIR}/capi/capi_camera.cpp)
-target_link_libraries(test_capi_camera_math PRIVATE lucent_render GTest::gtest GTest::gtest_main)
+target_link_libraries(test_capi_camera_math PRIVATE lucent_render lucent_pov GTest::gtest GTest::gtest_main)
 target_include_directories(test_capi_camera_math PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(test_capi_camera_math DISCOVERY_TIMEOUT 60 PROPERTIES LABELS capi)
 
@@ -201,3 +207,8 @@ add_subdirectory(bench)
 
 # The fuzz targets as replay programs: every kept finding and seed runs once (label fuzz).
 add_subdirectory(fuzz)
+
+# The include arrows follow the layer order (tests/layers/check_include_arrows.py).
+add_test(NAME layers.include_arrows
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_include_arrows.py)
+set_tests_properties(layers.include_arrows PROPERTIES LABELS layers TIMEOUT 60)

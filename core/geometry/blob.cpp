@@ -6,6 +6,11 @@
 #include <cmath>
 
 #include "core/math/polynomial.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
+#include <algorithm>
+#include "core/base/error.h"
+#include "core/mesh/polygonize.h"
 
 namespace lucent {
 
@@ -191,5 +196,39 @@ Vec3 Blob::normal(const Vec3& p, const LocalCrossing& /*c*/) const {
 Bounds Blob::bounds() const {
   return bounds_;
 }
+
+namespace {
+
+std::vector<BlobComponent> components_of(const BlobDesc& d) {
+  std::vector<BlobComponent> parts;
+  for (const BlobComponentDesc& c : d.components) parts.push_back({c.cylinder, c.a, c.b, c.radius, c.strength});
+  return parts;
+}
+
+}  // namespace
+
+void check(const BlobDesc& d) {
+  for (const BlobComponentDesc& c : d.components)
+    if (!is_finite(c.a) || !is_finite(c.b) || !std::isfinite(c.radius) || !std::isfinite(c.strength))
+      throw Error("blob component is not finite");
+}
+
+std::unique_ptr<Shape> make_shape(const BlobDesc& d) {
+  check(d);
+  return std::make_unique<Blob>(components_of(d), d.threshold);
+}
+
+bool tessellate(const BlobDesc& d, const TessellateOptions& o, TriMesh& m, std::string& note) {
+  Blob blob(components_of(d), d.threshold);
+  Bounds b = blob.bounds();
+  if (!b.finite() || b.empty()) return note = "blob with no components skipped", false;
+  Vec3 pad = 0.02 * (b.hi - b.lo) + Vec3(1e-9);
+  polygonize([&](const Vec3& p) { return d.threshold - blob.field(p); }, Bounds{b.lo - pad, b.hi + pad},
+             std::min(256, 48 * o.detail), m);
+  note = "blob polygonized (marching tetrahedra)";
+  return true;
+}
+
+int crossing_bound(const BlobDesc&) { return kUnknownCrossings; }
 
 }  // namespace lucent

@@ -53,4 +53,12 @@ class Blob : public Shape {
   Bounds bounds_;
 };
 
+// The blob module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const BlobDesc& d);
+std::unique_ptr<Shape> make_shape(const BlobDesc& d);
+bool tessellate(const BlobDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const BlobDesc& d);
+
 }  // namespace lucent

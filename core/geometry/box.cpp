@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "core/base/error.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
@@ -87,5 +89,27 @@ Vec2 Box::uv(const Vec3& p, const LocalCrossing& c) const {
       return {0.0, 0.0};
   }
 }
+
+void check(const BoxDesc&) {}
+
+std::unique_ptr<Shape> make_shape(const BoxDesc& d) { return std::make_unique<Box>(d.corner1, d.corner2); }
+
+bool tessellate(const BoxDesc& b, const TessellateOptions& o, TriMesh& m, std::string& /*note*/) {
+  int n = o.fine ? 16 * std::max(1, o.detail) : 1;  // splits of each face
+  Vec3 lo = glm::min(b.corner1, b.corner2), hi = glm::max(b.corner1, b.corner2);
+  Vec3 size = hi - lo;
+  for (int axis = 0; axis < 3; ++axis) {
+    int u = (axis + 1) % 3, v = (axis + 2) % 3;  // e_u x e_v = e_axis
+    Vec3 du(0.0), dv(0.0), off(0.0);
+    du[u] = size[u];
+    dv[v] = size[v];
+    off[axis] = size[axis];
+    add_grid_face(m, lo + off, du, dv, n);  // facing +axis
+    add_grid_face(m, lo, dv, du, n);        // facing -axis
+  }
+  return true;
+}
+
+int crossing_bound(const BoxDesc&) { return 2; }
 
 }  // namespace lucent

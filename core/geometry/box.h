@@ -40,4 +40,12 @@ class Box final : public Shape {
   Vec3 hi_;
 };
 
+// The box module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const BoxDesc& d);
+std::unique_ptr<Shape> make_shape(const BoxDesc& d);
+bool tessellate(const BoxDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const BoxDesc& d);
+
 }  // namespace lucent

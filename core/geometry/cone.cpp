@@ -8,6 +8,8 @@
 
 #include "core/base/error.h"
 #include "core/geometry/sphere.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
@@ -125,5 +127,24 @@ Bounds Cone::bounds() const {
   b.extend(Bounds{cap_ - cap_radius_ * f, cap_ + cap_radius_ * f});
   return b;
 }
+
+void check(const ConeDesc& d) {
+  if (d.base == d.cap) throw Error("cone base and cap points coincide");
+  if (d.base_radius < 0.0 || d.cap_radius < 0.0 || (d.base_radius == 0.0 && d.cap_radius == 0.0))
+    throw Error("cone radii must be non-negative and not both zero");
+}
+
+std::unique_ptr<Shape> make_shape(const ConeDesc& d) {
+  check(d);
+  return std::make_unique<Cone>(d.base, d.base_radius, d.cap, d.cap_radius, d.open);
+}
+
+bool tessellate(const ConeDesc& d, const TessellateOptions& o, TriMesh& m, std::string& /*note*/) {
+  check(d);
+  add_cone_frustum(d.base, d.base_radius, d.cap, d.cap_radius, d.open, circle_segments(o.detail), fine_splits(o), m);
+  return true;
+}
+
+int crossing_bound(const ConeDesc&) { return 4; }
 
 }  // namespace lucent

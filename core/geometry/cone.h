@@ -53,4 +53,12 @@ class Cone final : public Shape {
   bool open_;
 };
 
+// The cone module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const ConeDesc& d);
+std::unique_ptr<Shape> make_shape(const ConeDesc& d);
+bool tessellate(const ConeDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const ConeDesc& d);
+
 }  // namespace lucent

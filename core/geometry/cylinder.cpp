@@ -8,6 +8,8 @@
 
 #include "core/base/error.h"
 #include "core/geometry/sphere.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
@@ -115,5 +117,23 @@ Bounds Cylinder::bounds() const {
   }
   return {glm::min(base_, cap_) - extent, glm::max(base_, cap_) + extent};
 }
+
+void check(const CylinderDesc& d) {
+  require_positive(d.radius, "cylinder radius");
+  if (d.base == d.cap) throw Error("cylinder base and cap points coincide");
+}
+
+std::unique_ptr<Shape> make_shape(const CylinderDesc& d) {
+  check(d);
+  return std::make_unique<Cylinder>(d.base, d.cap, d.radius, d.open);
+}
+
+bool tessellate(const CylinderDesc& d, const TessellateOptions& o, TriMesh& m, std::string& /*note*/) {
+  check(d);
+  add_cone_frustum(d.base, d.radius, d.cap, d.radius, d.open, circle_segments(o.detail), fine_splits(o), m);
+  return true;
+}
+
+int crossing_bound(const CylinderDesc&) { return 4; }
 
 }  // namespace lucent

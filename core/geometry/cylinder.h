@@ -42,4 +42,12 @@ class Cylinder final : public Shape {
   bool open_;
 };
 
+// The cylinder module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const CylinderDesc& d);
+std::unique_ptr<Shape> make_shape(const CylinderDesc& d);
+bool tessellate(const CylinderDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const CylinderDesc& d);
+
 }  // namespace lucent

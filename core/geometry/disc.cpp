@@ -6,14 +6,16 @@
 #include <cmath>
 
 #include "core/base/error.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
 Disc::Disc(const Vec3& center, const Vec3& normal, double radius, double hole_radius)
     : center_(center), radius_(radius), hole_radius_(hole_radius) {
   if (!is_finite(center)) throw Error("disc center must be finite");
+  require_disc_normal(normal);
   double len = glm::length(normal);
-  if (!(len > 0.0) || !std::isfinite(len)) throw Error("disc normal must be non-zero");
   normal_ = normal / len;
   if (!(radius >= 0.0) || !std::isfinite(radius)) throw Error("disc radius must be >= 0");
   if (!(hole_radius >= 0.0) || !std::isfinite(hole_radius)) {
@@ -51,5 +53,25 @@ Bounds Disc::bounds() const {
   }
   return {center_ - extent, center_ + extent};
 }
+
+void check(const DiscDesc& d) {
+  require_positive(d.radius, "disc radius");
+  require_disc_normal(d.normal);
+}
+
+std::unique_ptr<Shape> make_shape(const DiscDesc& d) {
+  check(d);
+  return std::make_unique<Disc>(d.center, d.normal, d.radius, d.hole_radius);
+}
+
+bool tessellate(const DiscDesc& d, const TessellateOptions& o, TriMesh& m, std::string& /*note*/) {
+  check(d);
+  TriMesh part;
+  revolve(part, refine({{d.radius, 0.0}, {std::max(0.0, d.hole_radius), 0.0}}, fine_splits(o)), circle_segments(o.detail));
+  append_moved(m, std::move(part), frame_to(d.center, d.normal));
+  return true;
+}
+
+int crossing_bound(const DiscDesc&) { return 1; }
 
 }  // namespace lucent

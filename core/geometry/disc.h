@@ -39,4 +39,12 @@ class Disc final : public Shape {
   double hole_radius_;
 };
 
+// The disc module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const DiscDesc& d);
+std::unique_ptr<Shape> make_shape(const DiscDesc& d);
+bool tessellate(const DiscDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const DiscDesc& d);
+
 }  // namespace lucent

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "core/base/error.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
@@ -20,8 +22,7 @@ constexpr double kEdge = 1e-4;       // POV-Ray's triangle margin, in cells
 HeightField::HeightField(int width, int depth, const std::vector<double>& heights, bool smooth,
                          double water_level)
     : w_(width), h_(depth), smooth_(smooth) {
-  if (w_ < 2 || h_ < 2 || heights.size() != size_t(w_) * size_t(h_))
-    throw Error("height_field needs at least 2 x 2 heights");
+  require_height_field_size(w_, h_, heights.size());
   map_.resize(heights.size());
   double lo = kInfinity, hi = -kInfinity;
   for (int z = 0; z < h_; ++z) {
@@ -202,5 +203,38 @@ Vec3 HeightField::normal(const Vec3& q, const LocalCrossing& c) const {
 Bounds HeightField::bounds() const {
   return {Vec3(0.0, ylo_ / kYScale, 0.0), Vec3(1.0, yhi_ / kYScale, 1.0)};
 }
+
+void check(const HeightFieldDesc& d) {
+  require_height_field_size(d.width, d.depth, d.heights.size());
+}
+
+std::unique_ptr<Shape> make_shape(const HeightFieldDesc& d) {
+  return std::make_unique<HeightField>(d.width, d.depth, d.heights, d.smooth, d.water_level);
+}
+
+bool tessellate(const HeightFieldDesc& hf, const TessellateOptions& /*o*/, TriMesh& m, std::string& /*note*/) {
+  check(hf);
+  int w = hf.width, d = hf.depth;
+  size_t first_v = m.positions.size(), first_i = m.indices.size();
+  auto h_at = [&](int x, int z) { return hf.heights[size_t(d - 1 - z) * size_t(w) + size_t(x)]; };
+  for (int z = 0; z < d; ++z)
+    for (int x = 0; x < w; ++x)
+      m.positions.push_back(Vec3(double(x) / (w - 1), h_at(x, z) / 65536.0, double(z) / (d - 1)));
+  double water = hf.water_level;
+  auto id = [&](int x, int z) { return uint32_t(first_v + size_t(z) * size_t(w) + size_t(x)); };
+  auto dry = [&](uint32_t a, uint32_t b, uint32_t c) {
+    return water <= 0.0 || m.positions[a].y >= water || m.positions[b].y >= water || m.positions[c].y >= water;
+  };
+  for (int z = 0; z + 1 < d; ++z)
+    for (int x = 0; x + 1 < w; ++x) {
+      uint32_t a = id(x, z), b = id(x + 1, z), c = id(x, z + 1), e = id(x + 1, z + 1);
+      if (dry(a, b, c)) add_triangle(m, a, c, b);
+      if (dry(b, e, c)) add_triangle(m, b, c, e);
+    }
+  compute_normals(m, first_v, first_i);
+  return true;
+}
+
+int crossing_bound(const HeightFieldDesc&) { return kUnknownCrossings; }
 
 }  // namespace lucent

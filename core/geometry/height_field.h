@@ -44,4 +44,12 @@ class HeightField : public Shape {
   bool smooth_;
 };
 
+// The height_field module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const HeightFieldDesc& d);
+std::unique_ptr<Shape> make_shape(const HeightFieldDesc& d);
+bool tessellate(const HeightFieldDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const HeightFieldDesc& d);
+
 }  // namespace lucent

@@ -8,6 +8,8 @@
 
 #include "core/base/error.h"
 #include "core/math/polynomial.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
@@ -165,7 +167,7 @@ Bounds Lathe::bounds() const {
 // ---- Sor ------------------------------------------------------------------
 
 Sor::Sor(const std::vector<Vec2>& pts, bool open) : open_(open) {
-  if (pts.size() < 4) throw Error("sor needs at least four points");
+  require_sor_points(pts.size());
   r2_ = 0.0;
   h1_ = kInfinity;
   h2_ = -kInfinity;
@@ -291,5 +293,66 @@ Vec3 Sor::normal(const Vec3& p, const LocalCrossing& c) const {
 Bounds Sor::bounds() const {
   return {Vec3(-r2_, h1_, -r2_), Vec3(r2_, h2_, r2_)};
 }
+
+void check(const LatheDesc&) {}
+
+std::unique_ptr<Shape> make_shape(const LatheDesc& d) { return std::make_unique<Lathe>(d.spline, d.points); }
+
+bool tessellate(const LatheDesc& l, const TessellateOptions& o, TriMesh& m, std::string& /*note*/) {
+  int detail = o.detail, segs = circle_segments(o.detail);
+  int steps = l.spline == SplineKind::Linear ? 1 : 8 * detail;
+  TriMesh part;
+  for (const auto& run : sample_runs(lathe_segments(l.spline, l.points), steps)) {
+    Profile prof;
+    for (const Vec2& q : run) prof.push_back(Vec2(std::abs(q.x), q.y));
+    if (l.spline == SplineKind::Linear) {  // sharp corners: one band per segment
+      for (size_t k = 0; k + 1 < prof.size(); ++k) revolve(part, {prof[k], prof[k + 1]}, segs);
+    } else {
+      revolve(part, prof, segs);
+    }
+  }
+  orient_outward(part);
+  m.append(std::move(part));
+  return true;
+}
+
+int crossing_bound(const LatheDesc&) { return kUnknownCrossings; }
+
+void check(const SorDesc& d) { require_sor_points(d.points.size()); }
+
+std::unique_ptr<Shape> make_shape(const SorDesc& d) { return std::make_unique<Sor>(d.points, d.open); }
+
+bool tessellate(const SorDesc& s, const TessellateOptions& o, TriMesh& m, std::string& /*note*/) {
+  check(s);
+  int detail = o.detail, segs = circle_segments(o.detail);
+  const auto& p = s.points;
+  Profile prof;
+  int steps = 8 * detail;
+  for (size_t i = 0; i + 3 < p.size(); ++i) {
+    // r^2 as the cubic Hermite through (y1, r1^2), (y2, r2^2) with POV-Ray's slopes.
+    double y1 = p[i + 1].y, y2 = p[i + 2].y, h = y2 - y1;
+    if (std::abs(p[i + 2].y - p[i].y) < kEpsilon || std::abs(p[i + 3].y - p[i + 1].y) < kEpsilon || !(h > 0.0))
+      throw Error("incorrect point in surface of revolution (heights must increase)");
+    double k0 = p[i + 1].x * p[i + 1].x, k1 = p[i + 2].x * p[i + 2].x;
+    double s0 = 2.0 * p[i + 1].x * (p[i + 2].x - p[i].x) / (p[i + 2].y - p[i].y);
+    double s1 = 2.0 * p[i + 2].x * (p[i + 3].x - p[i + 1].x) / (p[i + 3].y - p[i + 1].y);
+    for (int k = (i == 0 ? 0 : 1); k <= steps; ++k) {
+      double t = double(k) / double(steps), t2 = t * t, t3 = t2 * t;
+      double r2 = (2 * t3 - 3 * t2 + 1) * k0 + (t3 - 2 * t2 + t) * h * s0 + (-2 * t3 + 3 * t2) * k1 +
+                  (t3 - t2) * h * s1;
+      prof.push_back(Vec2(std::sqrt(std::max(0.0, r2)), y1 + t * h));
+    }
+  }
+  TriMesh part;
+  revolve(part, prof, segs);
+  if (!s.open) {
+    if (prof.front().x > 0.0) revolve(part, {{0.0, prof.front().y}, prof.front()}, segs);
+    if (prof.back().x > 0.0) revolve(part, {prof.back(), {0.0, prof.back().y}}, segs);
+  }
+  m.append(std::move(part));
+  return true;
+}
+
+int crossing_bound(const SorDesc&) { return kUnknownCrossings; }
 
 }  // namespace lucent

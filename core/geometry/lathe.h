@@ -59,4 +59,20 @@ class Sor : public Shape {
   bool open_;
 };
 
+// The lathe module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const LatheDesc& d);
+std::unique_ptr<Shape> make_shape(const LatheDesc& d);
+bool tessellate(const LatheDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const LatheDesc& d);
+
+// The sor module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const SorDesc& d);
+std::unique_ptr<Shape> make_shape(const SorDesc& d);
+bool tessellate(const SorDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const SorDesc& d);
+
 }  // namespace lucent

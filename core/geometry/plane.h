@@ -36,4 +36,12 @@ class Plane final : public Shape {
   double distance_;  // along normal_
 };
 
+// The plane module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const PlaneDesc& d);
+std::unique_ptr<Shape> make_shape(const PlaneDesc& d);
+bool tessellate(const PlaneDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const PlaneDesc& d);
+
 }  // namespace lucent

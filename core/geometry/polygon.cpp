@@ -3,6 +3,12 @@
 #include "core/geometry/polygon.h"
 
 #include <cmath>
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
+#include <algorithm>
+#include "core/base/error.h"
+#include "core/mesh/mesh_clip.h"
+#include "core/mesh/outline2d.h"
 
 namespace lucent {
 
@@ -107,5 +113,92 @@ Vec3 Polygon::normal(const Vec3& /*p*/, const LocalCrossing& /*c*/) const {
 Bounds Polygon::bounds() const {
   return bounds_;
 }
+
+void check(const PolygonDesc& d) {
+  for (const Vec3& p : d.points)
+    if (!is_finite(p)) throw Error("polygon point is not finite");
+}
+
+std::unique_ptr<Shape> make_shape(const PolygonDesc& d) {
+  check(d);
+  return std::make_unique<Polygon>(d.points);
+}
+
+// POV-Ray's polygon: sub-polygons (each closed by a copy of its first point)
+// filled by the even-odd rule, so one inside another is a hole; an outline
+// that crosses itself (a pentagram) is filled on a grid cut along it.
+bool tessellate(const PolygonDesc& p, const TessellateOptions& o, TriMesh& m, std::string& note) {
+  check(p);
+  int detail = o.detail;
+  std::vector<std::vector<Vec3>> subs;
+  for (size_t start = 0; start < p.points.size();) {
+    size_t end = start + 1;
+    while (end < p.points.size() && p.points[end] != p.points[start]) ++end;
+    std::vector<Vec3> sub(p.points.begin() + long(start), p.points.begin() + long(std::min(end, p.points.size())));
+    if (sub.size() >= 3) subs.push_back(std::move(sub));
+    start = end + 1;
+  }
+  if (subs.empty()) throw Error("polygon needs at least three points");
+  Vec3 n(0.0);  // Newell's normal of the first sub-polygon
+  const auto& s0 = subs.front();
+  for (size_t i = 0; i < s0.size(); ++i) {
+    const Vec3& a = s0[i];
+    const Vec3& b = s0[(i + 1) % s0.size()];
+    n += Vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+  }
+  if (!(glm::length(n) > 0.0)) throw Error("polygon points are collinear");
+  n = glm::normalize(n);
+  // In the plane's 2D frame: depths, windings, then each outer loop with its holes.
+  Vec3 helper = std::abs(n.x) < 0.9 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);
+  Vec3 u = glm::normalize(glm::cross(helper, n)), v = glm::cross(n, u);
+  double d = glm::dot(s0.front(), n);
+  std::vector<std::vector<Vec2>> loops;
+  bool crossing = false;
+  for (const auto& sub : subs) {
+    loops.emplace_back();
+    for (const Vec3& q : sub) loops.back().push_back(Vec2(glm::dot(q, u), glm::dot(q, v)));
+    crossing = crossing || self_intersects(loops.back());
+  }
+  if (crossing) {
+    Vec2 lo(kInfinity), hi(-kInfinity);
+    for (const auto& l : loops)
+      for (const Vec2& q : l) {
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+      }
+    int cells = std::min(1024, 64 * detail);
+    TriMesh part;
+    add_grid_face(part, u * lo.x + v * lo.y + n * d, u * (hi.x - lo.x), v * (hi.y - lo.y), cells);
+    clip_mesh(part, [&](const Vec3& q) {
+      Vec2 p2(glm::dot(q, u), glm::dot(q, v));
+      bool in = false;
+      for (const auto& l : loops) in = in != in_loop(l, p2);
+      return in;
+    });
+    m.append(std::move(part));
+    note = "polygon: its self-crossing outline filled on a " + std::to_string(cells) + " x " +
+           std::to_string(cells) + " grid (corners rounded)";
+    return true;
+  }
+  if (subs.size() == 1) return add_flat(m, subs.front(), n), true;
+  std::vector<int> depth(loops.size(), 0);
+  for (size_t a = 0; a < loops.size(); ++a)
+    for (size_t b = 0; b < loops.size(); ++b)
+      if (a != b && in_loop(loops[b], loops[a].front())) ++depth[a];
+  for (size_t a = 0; a < loops.size(); ++a)
+    if ((loop_area(loops[a]) > 0.0) == (depth[a] % 2 == 1)) std::reverse(loops[a].begin(), loops[a].end());
+  for (size_t a = 0; a < loops.size(); ++a) {
+    if (depth[a] % 2 == 1) continue;
+    std::vector<std::vector<Vec2>> inner;
+    for (size_t b = 0; b < loops.size(); ++b)
+      if (depth[b] == depth[a] + 1 && in_loop(loops[a], loops[b].front())) inner.push_back(loops[b]);
+    std::vector<Vec3> pts;
+    for (const Vec2& q : bridge_holes(loops[a], inner)) pts.push_back(u * q.x + v * q.y + n * d);
+    add_flat(m, pts, n);
+  }
+  return true;
+}
+
+int crossing_bound(const PolygonDesc&) { return 1; }
 
 }  // namespace lucent

@@ -36,4 +36,12 @@ class Polygon : public Shape {
   bool degenerate_ = false;
 };
 
+// The polygon module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const PolygonDesc& d);
+std::unique_ptr<Shape> make_shape(const PolygonDesc& d);
+bool tessellate(const PolygonDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const PolygonDesc& d);
+
 }  // namespace lucent

@@ -7,6 +7,10 @@
 #include <utility>
 
 #include "core/math/polynomial.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
+#include <algorithm>
+#include "core/mesh/outline2d.h"
 
 namespace lucent {
 
@@ -148,5 +152,75 @@ Bounds Prism::bounds() const {
   return {Vec3(*std::min_element(xs, xs + 4), h1_, *std::min_element(zs, zs + 4)),
           Vec3(*std::max_element(xs, xs + 4), h2_, *std::max_element(zs, zs + 4))};
 }
+
+void check(const PrismDesc&) {}
+
+std::unique_ptr<Shape> make_shape(const PrismDesc& d) {
+  return std::make_unique<Prism>(d.spline, d.conic, d.height1, d.height2, d.points, d.open);
+}
+
+bool tessellate(const PrismDesc& p, const TessellateOptions& o, TriMesh& m, std::string& /*note*/) {
+  int detail = o.detail;
+  int steps = p.spline == SplineKind::Linear ? 1 : 8 * detail;
+  auto loops = sample_runs(prism_segments(p.spline, p.points), steps);
+  for (auto& l : loops)
+    if (l.size() > 1 && glm::length(l.back() - l.front()) <= 1e-9 * (1.0 + glm::length(l.front()))) l.pop_back();
+  std::erase_if(loops, [](const std::vector<Vec2>& l) { return l.size() < 3; });
+  double ylo = std::min(p.height1, p.height2), yhi = std::max(p.height1, p.height2);
+  auto at = [&](const Vec2& q, double y) {
+    return p.conic ? Vec3(q.x * y, y, q.y * y) : Vec3(q.x, y, q.y);
+  };
+  TriMesh part;
+  std::vector<int> depth(loops.size(), 0);  // even-odd: loops inside an odd number of others are holes
+  for (size_t li = 0; li < loops.size(); ++li)
+    for (size_t o = 0; o < loops.size(); ++o)
+      if (o != li && in_loop(loops[o], loops[li].front())) ++depth[li];
+  for (size_t li = 0; li < loops.size(); ++li)
+    if ((loop_area(loops[li]) > 0.0) == (depth[li] % 2 == 1)) std::reverse(loops[li].begin(), loops[li].end());
+  for (size_t li = 0; li < loops.size(); ++li) {
+    const auto& l = loops[li];
+    bool hole = depth[li] % 2 == 1;
+    size_t n = l.size();
+    size_t first_v = part.positions.size(), first_i = part.indices.size();
+    if (p.spline != SplineKind::Linear) {  // smooth sides: one shared ring, bottom then top
+      for (size_t r = 0; r < n; ++r) part.positions.push_back(at(l[r], ylo));
+      for (size_t r = 0; r < n; ++r) part.positions.push_back(at(l[r], yhi));
+      for (size_t r = 0; r < n; ++r) {
+        uint32_t b0 = uint32_t(first_v + r), b1 = uint32_t(first_v + (r + 1) % n);
+        uint32_t t0 = b0 + uint32_t(n), t1 = b1 + uint32_t(n);
+        add_triangle(part, b0, t1, b1);
+        add_triangle(part, b0, t0, t1);
+      }
+      compute_normals(part, first_v, first_i);
+    } else {  // flat sides: one quad of its own per edge
+      for (size_t k = 0; k < n; ++k) {
+        const Vec2& q0 = l[k];
+        const Vec2& q1 = l[(k + 1) % n];
+        uint32_t b = uint32_t(part.positions.size());
+        part.positions.insert(part.positions.end(), {at(q0, ylo), at(q1, ylo), at(q1, yhi), at(q0, yhi)});
+        size_t first = part.indices.size();
+        add_triangle(part, b, b + 2, b + 1);
+        add_triangle(part, b, b + 3, b + 2);
+        compute_normals(part, b, first);
+      }
+    }
+    if (p.open || hole) continue;
+    std::vector<std::vector<Vec2>> inner;  // the holes directly inside this loop
+    for (size_t o = 0; o < loops.size(); ++o)
+      if (depth[o] == depth[li] + 1 && in_loop(l, loops[o].front())) inner.push_back(loops[o]);
+    std::vector<Vec3> bottom, top;
+    for (const Vec2& q : bridge_holes(l, inner)) {
+      bottom.push_back(at(q, ylo));
+      top.push_back(at(q, yhi));
+    }
+    add_flat(part, bottom, Vec3(0.0, -1.0, 0.0));
+    add_flat(part, top, Vec3(0.0, 1.0, 0.0));
+  }
+  if (!p.open && signed_volume(part) < 0.0) part.flip();
+  m.append(std::move(part));
+  return true;
+}
+
+int crossing_bound(const PrismDesc&) { return kUnknownCrossings; }
 
 }  // namespace lucent

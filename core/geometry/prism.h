@@ -40,4 +40,12 @@ class Prism : public Shape {
   bool open_;
 };
 
+// The prism module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const PrismDesc& d);
+std::unique_ptr<Shape> make_shape(const PrismDesc& d);
+bool tessellate(const PrismDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const PrismDesc& d);
+
 }  // namespace lucent

@@ -4,6 +4,10 @@
 #include <cmath>
 
 #include "core/base/error.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
+#include <algorithm>
+#include "core/mesh/polygonize.h"
 
 namespace lucent {
 
@@ -65,5 +69,21 @@ Vec3 Quadric::normal(const Vec3& p, const LocalCrossing& /*c*/) const {
   double len = glm::length(g);
   return len > 0.0 ? g / len : Vec3(1.0, 0.0, 0.0);
 }
+
+void check(const QuadricDesc&) {}
+
+std::unique_ptr<Shape> make_shape(const QuadricDesc& d) {
+  return std::make_unique<Quadric>(d.square, d.mixed, d.linear, d.constant);
+}
+
+bool tessellate(const QuadricDesc& d, const TessellateOptions& o, TriMesh& m, std::string& note) {
+  if (!o.region.finite() || o.region.empty()) return note = "quadric skipped (nothing bounds it)", false;
+  Quadric q(d.square, d.mixed, d.linear, d.constant);
+  polygonize([&](const Vec3& p) { return q.value(p); }, o.region, std::min(256, 64 * o.detail), m);
+  note = "quadric polygonized within the scene's bounds";
+  return true;
+}
+
+int crossing_bound(const QuadricDesc&) { return 2; }
 
 }  // namespace lucent

@@ -30,4 +30,12 @@ class Quadric final : public Shape {
   double constant_;
 };
 
+// The quadric module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const QuadricDesc& d);
+std::unique_ptr<Shape> make_shape(const QuadricDesc& d);
+bool tessellate(const QuadricDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const QuadricDesc& d);
+
 }  // namespace lucent

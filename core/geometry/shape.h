@@ -4,11 +4,15 @@
 // phase and only for the hit that won, its normal and uv at a point.
 #pragma once
 
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "core/desc/shape_desc.h"
 #include "core/math/bounds.h"
 #include "core/math/ray.h"
 #include "core/math/types.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace lucent {
 

@@ -3,6 +3,8 @@
 #include "core/geometry/smooth_triangle.h"
 
 #include <cmath>
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
@@ -32,5 +34,26 @@ Vec3 SmoothTriangle::normal(const Vec3& /*p*/, const LocalCrossing& c) const {
   if (!(len > 0.0)) return face_normal_;
   return n / len;
 }
+
+void check(const SmoothTriangleDesc&) {}
+
+std::unique_ptr<Shape> make_shape(const SmoothTriangleDesc& d) {
+  return std::make_unique<SmoothTriangle>(d.p[0], d.n[0], d.p[1], d.n[1], d.p[2], d.n[2]);
+}
+
+bool tessellate(const SmoothTriangleDesc& d, const TessellateOptions& /*o*/, TriMesh& m, std::string& note) {
+  Vec3 fn = glm::cross(d.p[1] - d.p[0], d.p[2] - d.p[0]);
+  if (!(glm::length(fn) > 0.0)) return note = "degenerate triangle skipped", false;
+  uint32_t b = uint32_t(m.positions.size());
+  for (int k = 0; k < 3; ++k) {
+    m.positions.push_back(d.p[k]);
+    double len = glm::length(d.n[k]);
+    m.normals.push_back(len > 0.0 ? d.n[k] / len : glm::normalize(fn));
+  }
+  m.indices.insert(m.indices.end(), {b, b + 1, b + 2});
+  return true;
+}
+
+int crossing_bound(const SmoothTriangleDesc&) { return 1; }
 
 }  // namespace lucent

@@ -27,4 +27,12 @@ class SmoothTriangle : public Triangle {
   Vec3 n_[3];
 };
 
+// The smooth_triangle module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const SmoothTriangleDesc& d);
+std::unique_ptr<Shape> make_shape(const SmoothTriangleDesc& d);
+bool tessellate(const SmoothTriangleDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const SmoothTriangleDesc& d);
+
 }  // namespace lucent

@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "core/base/error.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
@@ -155,5 +157,30 @@ Vec2 Sphere::uv(const Vec3& p, const LocalCrossing& /*c*/) const {
   }
   return {u, lat};
 }
+
+void check(const SphereDesc& d) { require_positive(d.radius, "sphere radius"); }
+
+std::unique_ptr<Shape> make_shape(const SphereDesc& d) {
+  check(d);
+  return std::make_unique<Sphere>(d.center, d.radius);
+}
+
+bool tessellate(const SphereDesc& d, const TessellateOptions& o, TriMesh& m, std::string& /*note*/) {
+  check(d);
+  int segs = circle_segments(o.detail);
+  int rows = segs / 2;
+  Profile prof;
+  for (int j = 0; j <= rows; ++j) {
+    double th = kPi * double(j) / double(rows);
+    double r = (j == 0 || j == rows) ? 0.0 : d.radius * std::sin(th);
+    prof.push_back(Vec2(r, -d.radius * std::cos(th)));
+  }
+  TriMesh part;
+  revolve(part, prof, segs);
+  append_moved(m, std::move(part), Transform::translate(d.center));
+  return true;
+}
+
+int crossing_bound(const SphereDesc&) { return 2; }
 
 }  // namespace lucent

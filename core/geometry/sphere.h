@@ -79,4 +79,12 @@ class Sphere final : public Shape {
   double radius_;
 };
 
+// The sphere module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const SphereDesc& d);
+std::unique_ptr<Shape> make_shape(const SphereDesc& d);
+bool tessellate(const SphereDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const SphereDesc& d);
+
 }  // namespace lucent

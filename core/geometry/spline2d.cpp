@@ -142,4 +142,15 @@ int count_crossings(const std::vector<CubicSegment2>& segments, const Vec2& q) {
   return count;
 }
 
+std::vector<std::vector<Vec2>> sample_runs(const std::vector<CubicSegment2>& segs, int steps) {
+  std::vector<std::vector<Vec2>> runs;
+  for (const CubicSegment2& s : segs) {
+    Vec2 start = s.at(0.0);
+    if (runs.empty() || glm::length(runs.back().back() - start) > 1e-9 * (1.0 + glm::length(start)))
+      runs.push_back({start});
+    for (int k = 1; k <= steps; ++k) runs.back().push_back(s.at(double(k) / double(steps)));
+  }
+  return runs;
+}
+
 }  // namespace lucent

@@ -7,11 +7,12 @@
 
 #include <vector>
 
+#include "core/desc/shape_desc.h"
 #include "core/math/types.h"
 
 namespace lucent {
 
-enum class SplineKind { Linear, Quadratic, Cubic, Bezier };
+// SplineKind is in core/desc/shape_desc.h.
 
 struct CubicSegment2 {
   Vec2 a{0.0}, b{0.0}, c{0.0}, d{0.0};
@@ -42,5 +43,10 @@ std::vector<CubicSegment2> lathe_segments(SplineKind kind, const std::vector<Vec
 // segments, counting crossings at s in [0, 1] with x >= q.x (POV-Ray's
 // in_curve); odd means inside.
 int count_crossings(const std::vector<CubicSegment2>& segments, const Vec2& q);
+
+// Samples spline segments into continuous polylines, `steps` points per
+// segment (a new polyline wherever a segment does not start where the last
+// one ended): the outlines that prism and lathe tessellate.
+std::vector<std::vector<Vec2>> sample_runs(const std::vector<CubicSegment2>& segs, int steps);
 
 }  // namespace lucent

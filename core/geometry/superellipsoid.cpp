@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "core/base/error.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
@@ -33,8 +35,7 @@ double combine(double x, double y, double e) {
 }  // namespace
 
 Superellipsoid::Superellipsoid(double e, double n) {
-  if (!(e > 0.0) || !(n > 0.0) || !std::isfinite(e) || !std::isfinite(n))
-    throw Error("superellipsoid exponents must be positive");
+  require_exponents(e, n);
   ex_ = 2.0 / e;
   ez_ = 2.0 / n;
 }
@@ -160,5 +161,31 @@ Vec3 Superellipsoid::normal(const Vec3& p, const LocalCrossing& /*c*/) const {
 Bounds Superellipsoid::bounds() const {
   return {Vec3(-1.0), Vec3(1.0)};
 }
+
+void check(const SuperellipsoidDesc& d) { require_exponents(d.e, d.n); }
+
+std::unique_ptr<Shape> make_shape(const SuperellipsoidDesc& d) { return std::make_unique<Superellipsoid>(d.e, d.n); }
+
+bool tessellate(const SuperellipsoidDesc& s, const TessellateOptions& o, TriMesh& m, std::string& /*note*/) {
+  check(s);
+  int segs = circle_segments(o.detail);
+  auto spow = [](double c, double p) { return std::copysign(std::pow(std::abs(c), p), c); };
+  int rows = std::max(4, segs / 2) + 1;
+  TriMesh part;
+  auto f = [&](int i, int j) {
+    double u = 2.0 * kPi * double(i) / double(segs);
+    double v = -0.5 * kPi + kPi * double(j) / double(rows - 1);
+    if (j == 0) return Vec3(0.0, 0.0, -1.0);
+    if (j == rows - 1) return Vec3(0.0, 0.0, 1.0);
+    double cv = spow(std::cos(v), s.n);
+    return Vec3(cv * spow(std::cos(u), s.e), cv * spow(std::sin(u), s.e), spow(std::sin(v), s.n));
+  };
+  add_surface(part, segs, rows, false, f, [&](int j) { return j == 0 || j == rows - 1; });
+  orient_outward(part);
+  m.append(std::move(part));
+  return true;
+}
+
+int crossing_bound(const SuperellipsoidDesc&) { return kUnknownCrossings; }
 
 }  // namespace lucent

@@ -31,4 +31,12 @@ class Superellipsoid : public Shape {
   double ez_;  // 2 / n
 };
 
+// The superellipsoid module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const SuperellipsoidDesc& d);
+std::unique_ptr<Shape> make_shape(const SuperellipsoidDesc& d);
+bool tessellate(const SuperellipsoidDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const SuperellipsoidDesc& d);
+
 }  // namespace lucent

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "core/math/polynomial.h"
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
@@ -127,5 +129,30 @@ Vec2 Torus::uv(const Vec3& p, const LocalCrossing& /*c*/) const {
   double v = (std::atan2(p.y, rho - major_) + kPi) / (2.0 * kPi);
   return {u, v};
 }
+
+void check(const TorusDesc& d) {
+  require_positive(d.major, "torus major radius");
+  require_positive(d.minor, "torus minor radius");
+}
+
+std::unique_ptr<Shape> make_shape(const TorusDesc& d) {
+  check(d);
+  return std::make_unique<Torus>(d.major, d.minor);
+}
+
+bool tessellate(const TorusDesc& d, const TessellateOptions& o, TriMesh& m, std::string& /*note*/) {
+  check(d);
+  int segs = circle_segments(o.detail);
+  int tube = std::max(8, segs / 2);
+  Profile prof;
+  for (int k = 0; k < tube; ++k) {
+    double t = -kPi + 2.0 * kPi * double(k) / double(tube);
+    prof.push_back(Vec2(d.major + d.minor * std::cos(t), d.minor * std::sin(t)));
+  }
+  revolve(m, prof, segs, true);
+  return true;
+}
+
+int crossing_bound(const TorusDesc&) { return 4; }
 
 }  // namespace lucent

@@ -41,4 +41,12 @@ class Torus : public Shape {
   bool degenerate_;
 };
 
+// The torus module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const TorusDesc& d);
+std::unique_ptr<Shape> make_shape(const TorusDesc& d);
+bool tessellate(const TorusDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const TorusDesc& d);
+
 }  // namespace lucent

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include "core/geometry/shape_checks.h"
+#include "core/mesh/mesh_builders.h"
 
 namespace lucent {
 
@@ -82,5 +84,23 @@ Bounds Triangle::bounds() const {
   for (const Vec3& p : p_) b.extend(p);
   return b;
 }
+
+void check(const TriangleDesc&) {}
+
+std::unique_ptr<Shape> make_shape(const TriangleDesc& d) {
+  return std::make_unique<Triangle>(d.p[0], d.p[1], d.p[2]);
+}
+
+bool tessellate(const TriangleDesc& d, const TessellateOptions& /*o*/, TriMesh& m, std::string& note) {
+  Vec3 n = glm::cross(d.p[1] - d.p[0], d.p[2] - d.p[0]);
+  if (!(glm::length(n) > 0.0)) return note = "degenerate triangle skipped", false;
+  uint32_t b = uint32_t(m.positions.size());
+  m.positions.insert(m.positions.end(), {d.p[0], d.p[1], d.p[2]});
+  m.normals.resize(m.positions.size(), glm::normalize(n));
+  m.indices.insert(m.indices.end(), {b, b + 1, b + 2});
+  return true;
+}
+
+int crossing_bound(const TriangleDesc&) { return 1; }
 
 }  // namespace lucent

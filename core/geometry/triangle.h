@@ -40,4 +40,12 @@ class Triangle : public Shape {
   bool degenerate_ = false;
 };
 
+// The triangle module (core/geometry/shapes.h): the description's checks, the
+// shape built for rendering, its tessellation for export, and the most
+// surface crossings one line can have with it.
+void check(const TriangleDesc& d);
+std::unique_ptr<Shape> make_shape(const TriangleDesc& d);
+bool tessellate(const TriangleDesc& d, const TessellateOptions& o, TriMesh& out, std::string& note);
+int crossing_bound(const TriangleDesc& d);
+
 }  // namespace lucent

@@ -17,7 +17,7 @@
 
 #include "core/math/ray.h"
 #include "core/math/types.h"
-#include "core/scene/pbr_desc.h"
+#include "core/desc/pbr_desc.h"
 
 namespace lucent {
 

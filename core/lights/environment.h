@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "core/sampling/distribution.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "core/math/types.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 

@@ -12,7 +12,7 @@
 
 #include "core/lights/area_light.h"
 #include "core/math/types.h"
-#include "core/scene/pbr_desc.h"
+#include "core/desc/pbr_desc.h"
 
 namespace lucent {
 

@@ -11,7 +11,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/math/types.h"
-#include "core/scene/pbr_desc.h"
+#include "core/desc/pbr_desc.h"
 
 namespace lucent {
 

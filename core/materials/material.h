@@ -5,7 +5,7 @@
 #pragma once
 
 #include "core/materials/texture.h"
-#include "core/scene/material_desc.h"
+#include "core/desc/material_desc.h"
 
 namespace lucent {
 

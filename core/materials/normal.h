@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/materials/pattern.h"
-#include "core/scene/material_desc.h"
+#include "core/desc/material_desc.h"
 
 namespace lucent {
 

@@ -11,7 +11,7 @@
 
 #include "core/materials/noise.h"
 #include "core/math/types.h"
-#include "core/scene/material_desc.h"
+#include "core/desc/material_desc.h"
 
 namespace lucent {
 

@@ -11,7 +11,7 @@
 
 #include "core/materials/normal.h"
 #include "core/materials/pigment.h"
-#include "core/scene/material_desc.h"
+#include "core/desc/material_desc.h"
 
 namespace lucent {
 

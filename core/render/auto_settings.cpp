@@ -88,7 +88,7 @@ AutoDecision whitted_antialiasing(const SceneDesc& desc, const Scene& scene, Ren
                                   const AutoTuning& tuning) {
   RenderSettings p = pilot_settings(s);
   p.integrator = IntegratorKind::Whitted;
-  Film pilot = render_built(desc, scene, scene.camera(), p);
+  Film pilot = render_built(scene, p);
   double fraction = contrast_fraction(pilot, tuning.aa_threshold);
   std::string evidence = "a " + std::to_string(p.width) + "x" + std::to_string(p.height) +
                          " pilot has " + num(100.0 * fraction, 2) +
@@ -141,9 +141,9 @@ AutoDecision path_samples(const SceneDesc& desc, const Scene& scene, RenderSetti
   p.integrator = IntegratorKind::Path;
   p.spp = kPilotSpp;
   p.seed = s.seed * 2 + 1;
-  Film a = render_built(desc, scene, scene.camera(), p);
+  Film a = render_built(scene, p);
   p.seed = s.seed * 2 + 2;
-  Film b = render_built(desc, scene, scene.camera(), p);
+  Film b = render_built(scene, p);
   double noise = 0.0, signal = 0.0;
   for (size_t i = 0; i < a.pixels().size(); ++i)
     for (int c = 0; c < 3; ++c) {
@@ -205,7 +205,7 @@ std::vector<AutoDecision> choose_auto_settings(const SceneDesc& desc, const Scen
                                                const AutoTuning& tuning) {
   std::vector<AutoDecision> out;
   // The render itself makes the same choice again (s.integrator stays as given).
-  IntegratorChoice choice = choose_integrator(desc, given.integrator ? s.integrator : IntegratorKind::Auto);
+  IntegratorChoice choice = choose_integrator(scene, given.integrator ? s.integrator : IntegratorKind::Auto);
   out.push_back({"integrator", choice.kind == IntegratorKind::Path ? "path" : "whitted", choice.summary});
   if (choice.kind == IntegratorKind::Whitted) {
     if (given.aa) out.push_back({"antialiasing", "as asked", "given on the command line"});

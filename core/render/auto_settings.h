@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/render/renderer.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 

@@ -23,7 +23,7 @@
 #include "core/base/error.h"
 #include "core/lights/area_light.h"
 #include "core/math/ray.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/render/renderer.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 
@@ -21,6 +21,13 @@ struct IntegratorChoice {
   std::vector<std::string> features;  // the deciding features
 };
 
+class Scene;
+
+// From the built scene (the features the builder recorded), or from a
+// description not built yet (the command line's --dry-run); both give the same.
+IntegratorChoice choose_integrator(const Scene& scene, IntegratorKind requested);
 IntegratorChoice choose_integrator(const SceneDesc& scene, IntegratorKind requested);
+IntegratorChoice choose_integrator(const std::vector<std::string>& path_features, const GlobalSettings& globals,
+                                   IntegratorKind requested);
 
 }  // namespace lucent

@@ -4,7 +4,6 @@
 #include "core/render/renderer.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -107,23 +106,24 @@ Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderS
   auto t_build = Clock::now();
   std::unique_ptr<Scene> built = Scene::build(desc);
   double build_seconds = seconds_since(t_build);
-  Film film = render_built(desc, *built, built->camera(), settings, stats_out);
+  Film film = render_built(*built, settings, stats_out);
   if (stats_out) stats_out->build_seconds = build_seconds;
   return film;
 }
 
-Film render_built(const SceneDesc& desc, const Scene& built, const CameraDesc& camera_desc,
-                  const RenderSettings& settings_in, RenderStats* stats_out) {
+Film render_built(const Scene& built, const RenderSettings& settings_in, RenderStats* stats_out) {
   check_settings(settings_in);
   RenderSettings settings = settings_in;
   // POV-Ray compares AA colours as working values decoded by assumed_gamma
   // and encoded by the antialias gamma: one power law g / G.
-  if (!desc.globals.gamma_off && desc.globals.assumed_gamma > 0.0 && settings.aa.gamma > 0.0)
-    settings.aa.gamma /= desc.globals.assumed_gamma;
+  const GlobalSettings& globals = built.globals();
+  if (!globals.gamma_off && globals.assumed_gamma > 0.0 && settings.aa.gamma > 0.0)
+    settings.aa.gamma /= globals.assumed_gamma;
+  const CameraDesc& camera_desc = settings.camera ? *settings.camera : built.camera();
   const Scene* scene = &built;
   const double build_seconds = 0.0;  // render_scene fills it in
 
-  IntegratorChoice choice = choose_integrator(desc, settings.integrator);
+  IntegratorChoice choice = choose_integrator(built, settings.integrator);
   int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
   if (choice.kind == IntegratorKind::Path) {
     if (!scene->has_pbr() && scene->physical_lights().empty() && !scene->environment())
@@ -131,7 +131,6 @@ Film render_built(const SceneDesc& desc, const Scene& built, const CameraDesc& c
                   "lights or an environment); POV-Ray light_sources and finishes have no physical "
                   "units: render this scene with --integrator whitted (its radiosity{} block, if "
                   "any, gives diffuse interreflection)");
-    tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
     RenderStats st;
     auto t_render = Clock::now();
     Film film = render_path(*scene, settings, threads, st, &camera_desc);
@@ -163,8 +162,8 @@ Film render_built(const SceneDesc& desc, const Scene& built, const CameraDesc& c
   std::mutex progress_mutex;
   auto last_progress = Clock::now();
 
-  // Allow more workers than cores when asked (the determinism tests do).
-  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  // Our own arena: the host's TBB settings are left alone (no global_control
+  // in the library; a program that wants more workers than cores sets one).
   tbb::task_arena arena(threads);
   auto t_render = Clock::now();
   arena.execute([&] {
@@ -197,7 +196,7 @@ Film render_built(const SceneDesc& desc, const Scene& built, const CameraDesc& c
   });
 
   if (settings.aovs) whitted_aovs(*scene, camera, w, h, threads, *settings.aovs);
-  working_to_linear(desc.globals, film);
+  working_to_linear(globals, film);
   const uint64_t bad_pixels = sanitize_film(film);
   if (stats_out) {
     RenderStats& st = *stats_out;

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,7 @@
 
 #include "core/sampling/film.h"
 #include "core/sampling/pixel_sampler.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 
@@ -46,6 +47,8 @@ struct RenderSettings {
   AaSettings aa;
   int max_depth = -1;  // -1: the scene's max_trace_level
   int threads = 0;     // 0: all cores
+  // The camera to render through instead of the scene's own (a host's view).
+  std::optional<CameraDesc> camera;
   uint64_t seed = 0;
   // POV-Ray radiosity: gather rays per point at the first level and below it
   // (0: WhittedIntegrator's defaults).
@@ -94,12 +97,13 @@ struct RenderStats {
 Film render_scene(const SceneDesc& desc, const RenderSettings& settings, RenderStats* stats = nullptr);
 
 class Scene;
-// Renders `scene`, already built from `desc` (Scene::build), through `camera`
+// Renders a built scene (Scene::build), through settings.camera when set
 // instead of the scene's own: a host that only moved the camera keeps the
 // acceleration structure (the C ABI's viewport path). `scene` may be shared
 // by several renders at once. Whitted's interiors at the eye are those of
-// the camera the scene was built with.
-Film render_built(const SceneDesc& desc, const Scene& scene, const CameraDesc& camera, const RenderSettings& settings,
-                  RenderStats* stats = nullptr);
+// the camera the scene was built with. The integrator choice reads the
+// built scene. Runs in a task_arena of settings.threads; the process's TBB
+// limits (global_control) are the program's to set, never the library's.
+Film render_built(const Scene& scene, const RenderSettings& settings, RenderStats* stats = nullptr);
 
 }  // namespace lucent

@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "core/math/types.h"
-#include "core/scene/material_desc.h"
+#include "core/desc/material_desc.h"
 
 namespace lucent::whitted_detail {
 

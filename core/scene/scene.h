@@ -13,7 +13,7 @@
 #include "core/lights/physical_light.h"
 #include "core/materials/image_texture.h"
 #include "core/materials/material.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 
@@ -119,6 +119,8 @@ class Scene {
   double bounds_radius() const { return bounds_radius_; }
   // True when some material is physically based (glTF).
   bool has_pbr() const { return has_pbr_; }
+  // What needs the path tracer (scene_features.h), recorded when built.
+  const std::vector<std::string>& path_features() const { return path_features_; }
 
   // Every material (objects' and mesh triangles'; the default one last).
   const std::vector<Material>& materials() const { return materials_; }
@@ -162,6 +164,7 @@ class Scene {
   Vec3 bounds_center_{0.0};
   double bounds_radius_ = 1.0;
   bool has_pbr_ = false;
+  std::vector<std::string> path_features_;
 };
 
 }  // namespace lucent

@@ -9,23 +9,9 @@
 #include "core/base/error.h"
 #include "core/base/limits.h"
 #include "core/base/memory_budget.h"
-#include "core/geometry/blob.h"
-#include "core/geometry/box.h"
-#include "core/geometry/cone.h"
-#include "core/geometry/cylinder.h"
-#include "core/geometry/disc.h"
-#include "core/geometry/height_field.h"
-#include "core/geometry/lathe.h"
-#include "core/geometry/plane.h"
-#include "core/geometry/quadric.h"
-#include "core/geometry/polygon.h"
-#include "core/geometry/prism.h"
-#include "core/geometry/smooth_triangle.h"
-#include "core/geometry/sphere.h"
-#include "core/geometry/superellipsoid.h"
-#include "core/geometry/torus.h"
-#include "core/geometry/triangle.h"
+#include "core/geometry/shapes.h"
 #include "core/scene/scene.h"
+#include "core/scene/scene_features.h"
 
 namespace lucent {
 
@@ -86,7 +72,7 @@ class SceneBuilder {
       }
       s.solids_.push_back(build_solid(o, Transform(), material, object));
       bool see_through = !desc_opaque(s, o, material);
-      if (see_through && !o.flags.no_shadow) see_through_crossings += crossing_bound(o);
+      if (see_through && !o.flags.no_shadow) see_through_crossings += shape_crossing_bound(o.shape);
       solids.push_back({s.solids_.back().get(), object, hidden_mask(o.flags), see_through});
     }
     // Shadow rays may first ask for an opaque blocker only when no ray can
@@ -104,6 +90,7 @@ class SceneBuilder {
     }
     s.accel_ = std::make_unique<Accelerator>(std::move(solids), std::move(meshes), std::move(instances));
     build_physical_side(desc_, s);
+    s.path_features_ = path_tracing_features(desc_);
     return std::move(scene_);
   }
 
@@ -129,30 +116,6 @@ class SceneBuilder {
     for (const ObjectDesc& c : o.clipped_by)
       if (!desc_opaque(s, c, material)) return false;
     return true;
-  }
-
-  // The most surface crossings one line can have with the object, or 256
-  // where no small bound is known (meshes, blobs, sweeps, isosurfaces).
-  static int crossing_bound(const ObjectDesc& o) {
-    constexpr int kUnknown = 256;
-    if (const auto* csg = std::get_if<CsgDesc>(&o.shape)) {
-      int sum = 0;
-      for (const ObjectDesc& c : csg->children) sum = std::min(kUnknown, sum + crossing_bound(c));
-      return sum;
-    }
-    // Clipping only removes surface, so a clipped shape crosses no more often.
-    if (std::holds_alternative<SphereDesc>(o.shape) || std::holds_alternative<QuadricDesc>(o.shape) ||
-        std::holds_alternative<BoxDesc>(o.shape))
-      return 2;
-    if (std::holds_alternative<PlaneDesc>(o.shape) || std::holds_alternative<DiscDesc>(o.shape) ||
-        std::holds_alternative<TriangleDesc>(o.shape) ||
-        std::holds_alternative<SmoothTriangleDesc>(o.shape) ||
-        std::holds_alternative<PolygonDesc>(o.shape))
-      return 1;
-    if (std::holds_alternative<CylinderDesc>(o.shape) || std::holds_alternative<ConeDesc>(o.shape) ||
-        std::holds_alternative<TorusDesc>(o.shape))
-      return 4;
-    return kUnknown;
   }
 
   int resolve_material(int m, int inherited, const SourceLoc& loc) const {
@@ -205,77 +168,6 @@ class SceneBuilder {
     finite_all(m.colors, "colour");
   }
 
-  std::unique_ptr<Shape> make_shape(const ShapeDesc& shape, const SourceLoc& loc) const {
-    auto positive = [&](double v, const char* what) {
-      if (!(v > 0.0) || !std::isfinite(v)) throw Error(loc, std::string(what) + " must be positive");
-    };
-    if (const auto* s = std::get_if<SphereDesc>(&shape)) {
-      positive(s->radius, "sphere radius");
-      return std::make_unique<Sphere>(s->center, s->radius);
-    }
-    if (const auto* s = std::get_if<PlaneDesc>(&shape)) {
-      if (glm::length(s->normal) == 0.0) throw Error(loc, "plane normal must be non-zero");
-      return std::make_unique<Plane>(s->normal, s->distance);
-    }
-    if (const auto* s = std::get_if<BoxDesc>(&shape)) return std::make_unique<Box>(s->corner1, s->corner2);
-    if (const auto* s = std::get_if<CylinderDesc>(&shape)) {
-      positive(s->radius, "cylinder radius");
-      if (s->base == s->cap) throw Error(loc, "cylinder base and cap points coincide");
-      return std::make_unique<Cylinder>(s->base, s->cap, s->radius, s->open);
-    }
-    if (const auto* s = std::get_if<ConeDesc>(&shape)) {
-      if (s->base == s->cap) throw Error(loc, "cone base and cap points coincide");
-      if (s->base_radius < 0.0 || s->cap_radius < 0.0 || (s->base_radius == 0.0 && s->cap_radius == 0.0))
-        throw Error(loc, "cone radii must be non-negative and not both zero");
-      return std::make_unique<Cone>(s->base, s->base_radius, s->cap, s->cap_radius, s->open);
-    }
-    if (const auto* s = std::get_if<DiscDesc>(&shape)) {
-      positive(s->radius, "disc radius");
-      if (glm::length(s->normal) == 0.0) throw Error(loc, "disc normal must be non-zero");
-      return std::make_unique<Disc>(s->center, s->normal, s->radius, s->hole_radius);
-    }
-    if (const auto* s = std::get_if<TorusDesc>(&shape)) {
-      positive(s->major, "torus major radius");
-      positive(s->minor, "torus minor radius");
-      return std::make_unique<Torus>(s->major, s->minor);
-    }
-    if (const auto* s = std::get_if<TriangleDesc>(&shape))
-      return std::make_unique<Triangle>(s->p[0], s->p[1], s->p[2]);
-    if (const auto* s = std::get_if<SmoothTriangleDesc>(&shape))
-      return std::make_unique<SmoothTriangle>(s->p[0], s->n[0], s->p[1], s->n[1], s->p[2], s->n[2]);
-    if (const auto* s = std::get_if<PolygonDesc>(&shape)) {
-      for (const Vec3& p : s->points)
-        if (!is_finite(p)) throw Error(loc, "polygon point is not finite");
-      return std::make_unique<Polygon>(s->points);
-    }
-    if (const auto* s = std::get_if<PrismDesc>(&shape))
-      return std::make_unique<Prism>(s->spline, s->conic, s->height1, s->height2, s->points, s->open);
-    if (const auto* s = std::get_if<LatheDesc>(&shape))
-      return std::make_unique<Lathe>(s->spline, s->points);
-    if (const auto* s = std::get_if<SorDesc>(&shape)) return std::make_unique<Sor>(s->points, s->open);
-    if (const auto* s = std::get_if<SuperellipsoidDesc>(&shape))
-      return std::make_unique<Superellipsoid>(s->e, s->n);
-    if (const auto* s = std::get_if<BlobDesc>(&shape)) {
-      std::vector<BlobComponent> parts;
-      for (const BlobComponentDesc& c : s->components) {
-        if (!is_finite(c.a) || !is_finite(c.b) || !std::isfinite(c.radius) || !std::isfinite(c.strength))
-          throw Error(loc, "blob component is not finite");
-        parts.push_back({c.cylinder, c.a, c.b, c.radius, c.strength});
-      }
-      return std::make_unique<Blob>(parts, s->threshold);
-    }
-    if (const auto* s = std::get_if<HeightFieldDesc>(&shape))
-      return std::make_unique<HeightField>(s->width, s->depth, s->heights, s->smooth, s->water_level);
-    if (const auto* s = std::get_if<QuadricDesc>(&shape)) {
-      try {
-        return std::make_unique<Quadric>(s->square, s->mixed, s->linear, s->constant);
-      } catch (const Error& e) {
-        throw Error(loc, e.what());
-      }
-    }
-    throw Error(loc, "internal: unhandled shape kind");
-  }
-
   std::unique_ptr<Solid> build_solid(const ObjectDesc& o, const Transform& parent_to_world,
                                      int inherited_material, int object) const {
     for (int c = 0; c < 4; ++c)
@@ -297,7 +189,7 @@ class SceneBuilder {
     } else {
       std::unique_ptr<Shape> shape;
       try {
-        shape = make_shape(o.shape, o.loc);
+        shape = build_shape(o.shape);
       } catch (const Error& e) {
         if (e.loc().known()) throw;
         throw Error(o.loc, e.what());  // a shape constructor's complaint, located

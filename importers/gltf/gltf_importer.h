@@ -8,7 +8,7 @@
 // material per triangle), placed by one ObjectDesc {MeshRefDesc} per node
 // that uses it. Only the meshes the chosen scene uses are converted.
 //
-// Light units. Lucent's units are Cycles' (core/scene/pbr_desc.h). glTF gives
+// Light units. Lucent's units are Cycles' (core/desc/pbr_desc.h). glTF gives
 // point and spot intensity in candela and directional illuminance in lux.
 // Blender 3.4's exporter (io_scene_gltf2, lighting mode "SPEC", the default)
 // writes a point or spot light of P watts as P / (4 pi) * 683 cd
@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 

@@ -12,7 +12,7 @@
 #include <tiny_gltf.h>
 
 #include "core/base/error.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 #include "importers/gltf/gltf_importer.h"
 
 namespace lucent::gltf {

@@ -57,7 +57,7 @@
 #include <vector>
 
 #include "core/base/source_loc.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scene/pov_camera.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/pov_camera.h"
+#include "core/desc/scene_desc.h"
 #include "importers/pov/pov_function.h"
 #include "importers/pov/pov_lexer.h"
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <utility>
 
-#include "core/scene/pov_camera.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/pov_camera.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent::twin {
 

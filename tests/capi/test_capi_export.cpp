@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "capi/capi_internal.h"
-#include "core/scene/export_mapping.h"
+#include "core/export/export_mapping.h"
 #include "importers/gltf/gltf_importer.h"
 #include "importers/pov/pov_importer.h"
 

@@ -54,8 +54,8 @@ TEST(PovAuto, MatteOpaqueSceneNeedsDepthOneAndLosesNothing) {
   // The depth limit alone must not change a pixel (antialiasing aside).
   RenderSettings a = small(), b = small();
   b.max_depth = s.max_depth;
-  Film fa = render_built(d, *scene, scene->camera(), a);
-  Film fb = render_built(d, *scene, scene->camera(), b);
+  Film fa = render_built(*scene, a);
+  Film fb = render_built(*scene, b);
   ASSERT_EQ(fa.pixels().size(), fb.pixels().size());
   for (size_t i = 0; i < fa.pixels().size(); ++i) ASSERT_EQ(fa.pixels()[i], fb.pixels()[i]) << i;
 }

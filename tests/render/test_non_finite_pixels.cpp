@@ -12,7 +12,7 @@
 #include <limits>
 
 #include "core/render/renderer.h"
-#include "core/scene/demo_scene.h"
+#include "apps/demo_scene.h"
 
 namespace lucent {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/base/error.h"
-#include "core/scene/pov_camera.h"
+#include "core/desc/pov_camera.h"
 
 namespace lucent {
 namespace {

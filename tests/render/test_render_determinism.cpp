@@ -4,8 +4,10 @@
 
 #include <cstring>
 
+#include <tbb/global_control.h>
+
 #include "core/render/renderer.h"
-#include "core/scene/demo_scene.h"
+#include "apps/demo_scene.h"
 
 namespace lucent {
 namespace {
@@ -29,11 +31,31 @@ bool identical(const Film& a, const Film& b) {
 }
 
 TEST(RenderDeterminism, SameImageForOneAndTwoThreads) {
+  // The program, not the library, allows more workers than cores.
+  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 4);
   for (auto mode : {AaSettings::Mode::None, AaSettings::Mode::Adaptive, AaSettings::Mode::Stratified}) {
     Film one = render_with(1, mode), two = render_with(2, mode), four = render_with(4, mode);
     EXPECT_TRUE(identical(one, two)) << int(mode);
     EXPECT_TRUE(identical(one, four)) << int(mode);
   }
+}
+
+// A library must not change its host's threads: while a render runs with one
+// thread, the process-wide TBB limit stays what it was (Blender's other TBB
+// users keep every core). Before, the renderer held a tbb::global_control.
+TEST(RenderDeterminism, RenderingLeavesTheProcessThreadLimitAlone) {
+  const size_t before = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  RenderSettings s;
+  s.width = 32;
+  s.height = 24;
+  s.threads = 1;
+  std::vector<size_t> seen;
+  s.progress = [&](double) {
+    seen.push_back(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  };
+  render_scene(make_demo_scene(), s);
+  ASSERT_FALSE(seen.empty());
+  for (size_t v : seen) EXPECT_EQ(v, before);
 }
 
 TEST(RenderDeterminism, StatisticsAddUp) {

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "core/render/renderer.h"
-#include "core/scene/demo_scene.h"
+#include "apps/demo_scene.h"
 
 namespace lucent {
 namespace {

@@ -1,6 +1,6 @@
 // clip_mesh: per-vertex classification, then each straddling triangle split
 // into the one or two triangles of its kept part (see mesh_clip.h).
-#include "core/scene/mesh_clip.h"
+#include "core/mesh/mesh_clip.h"
 
 #include <unordered_map>
 #include <vector>

@@ -11,7 +11,7 @@
 #include "core/base/source_loc.h"
 #include "core/math/transform.h"
 #include "core/math/types.h"
-#include "core/scene/pbr_desc.h"
+#include "core/desc/pbr_desc.h"
 
 namespace lucent {
 

@@ -2,15 +2,16 @@
 // references), tessellates each shape into world space, cuts the triangles
 // of CSG parts along the other parts' surfaces (the solids' inside tests), maps materials and lights and
 // mirrors a left-handed scene (see scene_export.h).
-#include "core/scene/scene_export.h"
+#include "core/export/scene_export.h"
 
 #include <cstdio>
 #include <map>
 #include <memory>
 
 #include "core/base/error.h"
-#include "core/scene/export_mapping.h"
-#include "core/scene/mesh_clip.h"
+#include "core/export/export_mapping.h"
+#include "core/geometry/shapes.h"
+#include "core/mesh/mesh_clip.h"
 #include "core/scene/scene.h"
 
 namespace lucent {

@@ -9,6 +9,8 @@
 namespace lucent::test {
 
 inline const std::string kLucentBinary = LUCENT_BINARY_DIR "/bin/lucent";
+// The same command line with the reference scenes built in (reference/).
+inline const std::string kLucentRefBinary = LUCENT_BINARY_DIR "/bin/lucent-ref";
 
 struct CliRun {
   int status;
@@ -17,8 +19,9 @@ struct CliRun {
 
 // Runs `lucent ARGS` (ARGS as a shell would split them) with `dir` as the
 // current folder; stdout and stderr go to out.txt and err.txt there.
-inline CliRun run_lucent(const ScratchDir& dir, const std::string& args) {
-  std::string cmd = "cd " + shell_quote(dir.path().string()) + " && " + shell_quote(kLucentBinary) +
+inline CliRun run_lucent(const ScratchDir& dir, const std::string& args,
+                         const std::string& binary = kLucentBinary) {
+  std::string cmd = "cd " + shell_quote(dir.path().string()) + " && " + shell_quote(binary) +
                     " " + args + " > out.txt 2> err.txt";
   int status = run_shell(cmd);
   return {status, read_bytes(dir.file("out.txt")), read_bytes(dir.file("err.txt"))};

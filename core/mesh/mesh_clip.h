@@ -9,7 +9,7 @@
 
 #include <functional>
 
-#include "core/scene/tessellate.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace lucent {
 

@@ -1,8 +1,8 @@
-// Marching tetrahedra over a grid (see isosurface.h). Each tetrahedron with
+// Marching tetrahedra over a grid (see polygonize.h). Each tetrahedron with
 // corners on both sides of the surface gives one triangle (one corner apart)
 // or two (two and two), with vertices interpolated linearly along its edges;
 // each triangle is turned to face from the inside corners to the outside ones.
-#include "core/scene/isosurface.h"
+#include "core/mesh/polygonize.h"
 
 #include <cmath>
 #include <unordered_map>

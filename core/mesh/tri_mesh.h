@@ -1,7 +1,9 @@
-// Tessellation of POV-Ray shapes (ShapeDesc) into triangle meshes, for a
-// host application's importer (lucent_scene_export). Each shape is made in its
-// own object space, outward-facing (counter-clockwise seen from outside) with
-// per-vertex normals; `detail` scales the segment counts. Curved surfaces are
+// TriMesh, the triangle mesh that shapes tessellate themselves into (each
+// shape module's tessellate(), core/geometry/shapes.h) for a host
+// application's importer (lucent_scene_export) and the glTF writer, and the
+// options that control it. A shape is made in its own object space,
+// outward-facing (counter-clockwise seen from outside) with per-vertex
+// normals; `detail` scales the segment counts. Curved surfaces are
 // approximations: a sphere's vertices lie on it, its faces inside it.
 #pragma once
 
@@ -9,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "core/math/bounds.h"
 #include "core/math/transform.h"
-#include "core/scene/scene_desc.h"
 
 namespace lucent {
 
@@ -60,15 +62,6 @@ struct TessellateOptions {
 
 // The number of segments around a full circle at `detail` (32 * detail, capped).
 int circle_segments(int detail);
-
-// Tessellates `shape` in its object space into `out` (appended). Returns
-// false when the shape kind is not tessellated here (CSG and mesh references
-// are the caller's; a quadric without a region is skipped), with the reason in
-// `note`. Blobs and quadrics are polygonized (isosurface.h).
-// A non-empty `note` with true is an approximation worth a warning (a plane's
-// finite square, a polygon's holes). Throws Error for malformed parameters.
-bool tessellate_shape(const ShapeDesc& shape, const TessellateOptions& options, TriMesh& out,
-                      std::string& note);
 
 // Sets every normal to the area-weighted average of its faces' normals.
 void smooth_normals(TriMesh& m);

@@ -1,6 +1,6 @@
 // POV-Ray 3.7 camera resolution; see pov_camera.h. The steps and their order
 // follow POV-Ray's documented 3.5+ camera semantics, re-derived here.
-#include "core/scene/pov_camera.h"
+#include "core/desc/pov_camera.h"
 
 #include <cmath>
 

@@ -9,7 +9,7 @@
 #include "core/base/source_loc.h"
 #include "core/math/transform.h"
 #include "core/math/types.h"
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 

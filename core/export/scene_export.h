@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "core/scene/scene_desc.h"
-#include "core/scene/tessellate.h"
+#include "core/desc/scene_desc.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace lucent {
 

@@ -1,5 +1,5 @@
 // The built-in default scene; see demo_scene.h.
-#include "core/scene/demo_scene.h"
+#include "apps/demo_scene.h"
 
 namespace lucent {
 

@@ -1,7 +1,7 @@
 // POV-Ray materials and lights mapped to their nearest physically based
 // equivalents; the formulas and their reasons are at the top of
 // export_mapping.h.
-#include "core/scene/export_mapping.h"
+#include "core/export/export_mapping.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 // POV-Ray fact (Transform_Textures): a plain layer's transform goes to its
 // pigment and its normal; a patterned texture's goes to its own pattern only,
 // because its entries are evaluated at the point in that pattern's space.
-#include "core/scene/material_desc.h"
+#include "core/desc/material_desc.h"
 
 #include <algorithm>
 

@@ -18,7 +18,7 @@
 
 #include "core/image/image_io.h"
 #include "tests/image/image_test_util.h"
-#include "tests/render/cli_test_util.h"
+#include "tests/cli/cli_test_util.h"
 
 namespace lucent {
 namespace {

@@ -2,7 +2,7 @@
 // plane, a mirror sphere, a glass sphere, a point light and a sky colour).
 #pragma once
 
-#include "core/scene/scene_desc.h"
+#include "core/desc/scene_desc.h"
 
 namespace lucent {
 

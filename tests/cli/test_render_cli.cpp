@@ -7,7 +7,7 @@
 
 #include "core/image/image_io.h"
 #include "tests/image/image_test_util.h"
-#include "tests/render/cli_test_util.h"
+#include "tests/cli/cli_test_util.h"
 
 namespace lucent {
 namespace {
@@ -121,11 +121,24 @@ TEST_F(RenderCli, NeverWritesOverTheSceneFile) {
   EXPECT_EQ(test::read_bytes(dir_.file("scene.pov")), "sphere { 0, 1 }\n");
 }
 
+// The shipped `lucent` holds no test fixtures: its only built-in scene is the
+// demo. `lucent-ref` (the tests' and the report tool's) adds the reference
+// scenes and renders them.
 TEST_F(RenderCli, ListsBuiltinScenes) {
   CliRun r = run("render --list-builtins");
   ASSERT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("demo"), std::string::npos);
-  EXPECT_NE(r.out.find("checker_mirror_d3"), std::string::npos);
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_EQ(r.out.find("checker_mirror_d3"), std::string::npos);
+  CliRun missing = run("render --builtin checker_mirror_d3 -o x.png --quiet");
+  EXPECT_NE(missing.status, 0);
+  EXPECT_NE(missing.err.find("unknown built-in scene 'checker_mirror_d3'"), std::string::npos) << missing.err;
+  CliRun ref = test::run_lucent(dir_, "render --list-builtins", test::kLucentRefBinary);
+  ASSERT_EQ(ref.status, 0);
+  EXPECT_NE(ref.out.find("demo"), std::string::npos);
+  EXPECT_NE(ref.out.find("checker_mirror_d3"), std::string::npos);
+  EXPECT_EQ(test::run_lucent(dir_, "render --builtin checker_mirror_d3 -o ref.png --width 16 --height 12 --quiet",
+                             test::kLucentRefBinary).status, 0);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <functional>
 
 #include "core/math/bounds.h"
-#include "core/scene/tessellate.h"
+#include "core/mesh/tri_mesh.h"
 
 namespace lucent {
 
