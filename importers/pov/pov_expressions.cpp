@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/base/error.h"
+#include "importers/pov/pov_keywords.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
@@ -117,12 +118,7 @@ Vec3 Parser::parse_vector() {
 bool Parser::starts_float(const Token& t) const {
   if (t.kind == TokenKind::Number || t.sym("(") || t.sym("-") || t.sym("+") || t.sym("!")) return true;
   if (t.kind != TokenKind::Ident) return false;
-  static const std::set<std::string> k = {"on", "off", "true", "false", "yes", "no", "pi", "clock", "clock_delta", "clock_on",
-                                          "frame_number", "initial_clock", "final_clock", "initial_frame",
-                                          "final_frame", "image_width", "image_height",
-                                          "abs", "int", "min", "max", "sqrt", "pow", "select", "mod",
-                                          "div", "rand", "floor", "ceil", "sin", "cos", "version"};
-  if (k.count(t.text)) return true;
+  if (has_role(t.text, kFloatStart)) return true;
   const Value* v = lookup(t.text);
   return v && (v->kind == Value::Kind::Float || v->kind == Value::Kind::Macro ||
                v->kind == Value::Kind::Function);

@@ -1,46 +1,23 @@
 // The SDL built-in functions (maths, vectors, strings, rand/seed with
-// POV-Ray's own generator, defined/dimensions) and the reserved-word list.
+// POV-Ray's own generator, defined/dimensions) and the reserved-word check
+// (pov_keywords.h holds the words).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "core/base/error.h"
+#include "importers/pov/pov_keywords.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
 
 namespace {
 
-// Words the parser gives a meaning to; they cannot be #declared.
-const std::set<std::string>& reserved_words() {
-  static const std::set<std::string> words = {
-      "abs", "acos", "acosh", "adc_bailout", "ambient", "ambient_light", "angle", "area_light",
-      "array", "asc", "asin", "asinh", "assumed_gamma", "atan", "atan2", "atanh", "background",
-      "blue", "bounded_by", "box", "brilliance", "camera", "case", "ceil", "checker", "chr",
-      "clipped_by", "clock", "clock_delta", "color", "colour", "concat", "cone", "conserve_energy",
-      "cos", "cosh", "cylinder", "defined", "degrees", "difference", "diffuse", "dimension_size",
-      "dimensions", "direction", "disc", "div", "double_illuminate", "emission", "exp",
-      "exponent", "fade_color", "fade_colour", "fade_distance", "fade_power", "falloff", "false",
-      "file_exists", "filter", "finish", "floor", "fresnel", "function", "global_settings",
-      "green", "hollow", "int", "interior", "intersection", "inverse", "ior", "light_source",
-      "ln", "location", "log", "look_at", "material", "matrix", "max", "max_trace_level", "merge",
-      "mesh", "mesh2", "metallic", "min", "mod", "no", "no_image", "no_reflection", "no_shadow",
-      "normal", "object", "off", "on", "open", "orthographic", "parallel", "perspective",
-      "phong", "phong_size", "pi", "pigment", "plane", "point_at", "polygon", "pow", "radians",
-      "radius", "rand", "red", "reflection", "rgb", "rgbf", "rgbft", "rgbt", "right", "rotate",
-      "roughness", "scale", "seed", "select", "shadowless", "sin", "sinh", "sky", "smooth_triangle",
-      "specular", "sphere", "spotlight", "sqrt", "srgb", "srgbf", "srgbft", "srgbt", "str",
-      "strcmp", "strlen", "strlwr", "strupr", "substr", "tan", "tanh", "texture", "tightness",
-      "torus", "transform", "translate", "transmit", "triangle", "true", "union", "up", "val",
-      "vaxis_rotate", "vcross", "vdot", "version", "vlength", "vnormalize", "vrotate", "vstr",
-      "x", "y", "yes", "z", "u", "v", "t"};
-  return words;
-}
 
 }  // namespace
 
 bool Parser::is_keyword(const std::string& s) const {
-  return reserved_words().count(s) > 0;
+  return has_role(s, kReserved);
 }
 
 double Parser::next_rand(int stream, const SourceLoc& loc) {
@@ -52,14 +29,7 @@ double Parser::next_rand(int stream, const SourceLoc& loc) {
 
 bool Parser::try_function(const Token& t, Value& out) {
   const std::string& n = t.text;
-  static const std::set<std::string> kFunctions = {
-      "abs", "acos", "acosh", "asin", "asinh", "atan", "atanh", "ceil", "cos", "cosh", "degrees",
-      "exp", "floor", "int", "ln", "log", "radians", "sin", "sinh", "sqrt", "tan", "tanh", "seed",
-      "rand", "atan2", "div", "mod", "pow", "min", "max", "vdot", "strcmp", "select", "vcross",
-      "vnormalize", "vrotate", "vaxis_rotate", "vlength", "chr", "concat", "str", "strlen",
-      "strlwr", "strupr", "substr", "val", "asc", "vstr", "file_exists", "defined", "dimensions",
-      "dimension_size", "bitwise_and", "bitwise_or", "bitwise_xor"};
-  if (!kFunctions.count(n)) return false;
+  if (!has_role(n, kFunction)) return false;
   expect_sym("(", ("after " + n).c_str());
   if (n == "defined" || n == "dimensions" || n == "dimension_size") {
     Token id = next();

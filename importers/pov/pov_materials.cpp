@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/base/error.h"
+#include "importers/pov/pov_keywords.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
@@ -12,10 +13,7 @@ namespace lucent::pov {
 namespace {
 
 bool starts_color(const Token& t) {
-  static const std::set<std::string> k = {"rgb",  "rgbf",   "rgbt", "rgbft", "srgb",     "srgbf",
-                                          "srgbt", "srgbft", "red",  "green", "blue",     "filter",
-                                          "transmit", "color", "colour"};
-  return t.kind == TokenKind::Ident && k.count(t.text);
+  return t.kind == TokenKind::Ident && has_role(t.text, kColourStart);
 }
 
 }  // namespace
@@ -23,16 +21,11 @@ bool starts_color(const Token& t) {
 // Pigment patterns Lucent does not render yet, and modifiers that only
 // matter to them; each takes an optional value or block.
 const std::set<std::string>& unsupported_pattern_words() {
-  static const std::set<std::string> k = {
-      "aoi", "average", "cells", "crackle",
-      "density_file", "facets", "function",
-      "image_map", "image_pattern", "julia", "magnet", "mandel",
-      "object", "pavement", "pigment_pattern", "planar", "quilted", "slope",
-      "spiral1", "spiral2", "square", "tiling", "triangular",
-      "scallop_wave",
-      "warp", "quick_color", "quick_colour", "uv_mapping",
-      "form", "metric", "offset", "control0", "control1", "orientation",
-      "accuracy", "arms", "coords", "interpolate", "once", "map_type", "gamma", "premultiplied"};
+  static const std::set<std::string> k = [] {
+    std::set<std::string> words;
+    for (std::string_view w : keywords_with(kUnsupportedPattern)) words.emplace(w);
+    return words;
+  }();
   return k;
 }
 

@@ -9,6 +9,7 @@
 #include "core/base/error.h"
 #include "core/base/limits.h"
 #include "core/base/memory_budget.h"
+#include "importers/pov/pov_keywords.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
@@ -23,22 +24,6 @@ std::string format_count(double n) {
   return buf;
 }
 
-const std::set<std::string>& unsupported_shapes() {
-  static const std::set<std::string> k = {
-      "bicubic_patch", "cubic", "isosurface", "julia_fractal", "lemon", "ovus",
-      "parametric", "poly", "polynomial", "quartic", "sphere_sweep", "text",
-      "light_group"};
-  return k;
-}
-
-const std::set<std::string>& supported_shapes() {
-  static const std::set<std::string> k = {
-      "sphere", "plane",   "box",   "cylinder",     "cone",  "disc",  "torus",
-      "triangle", "smooth_triangle", "mesh", "mesh2", "union", "merge", "intersection",
-      "difference", "object", "polygon", "prism", "lathe", "sor", "superellipsoid", "blob",
-      "height_field", "quadric"};
-  return k;
-}
 
 Vec3 unit_or(const Vec3& v, const Vec3& fallback) {
   double l = glm::length(v);
@@ -64,7 +49,7 @@ uint64_t object_tree_bytes(const PovObject& o, uint64_t cap) {
 
 bool Parser::is_object_start(const Token& t) const {
   if (t.kind != TokenKind::Ident) return false;
-  return supported_shapes().count(t.text) || unsupported_shapes().count(t.text);
+  return has_role(t.text, kShape | kUnsupportedShape);
 }
 
 PovObject Parser::copy_declared_object(const PovObject& declared, const SourceLoc& loc) {
@@ -108,7 +93,7 @@ PovObject Parser::parse_object(const Token& kw) {
   o.desc.name = kw.text;
   account(sizeof(PovObject) + sizeof(MaterialDesc), kw.loc);
   const std::string& k = kw.text;
-  if (unsupported_shapes().count(k)) {
+  if (has_role(k, kUnsupportedShape)) {
     unsupported(kw.loc, "shape '" + k + "'");
     skip_block_after(kw);
     o.skipped = true;

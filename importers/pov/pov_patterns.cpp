@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/base/error.h"
+#include "importers/pov/pov_keywords.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
@@ -38,10 +39,7 @@ int block_entries(PatternKind k) {
 }
 
 bool starts_colour_token(const Token& t) {
-  static const std::set<std::string> k = {"rgb",  "rgbf",   "rgbt", "rgbft", "srgb",     "srgbf",
-                                          "srgbt", "srgbft", "red",  "green", "blue",     "filter",
-                                          "transmit", "color", "colour"};
-  return (t.kind == TokenKind::Ident && k.count(t.text)) || t.sym("<");
+  return (t.kind == TokenKind::Ident && has_role(t.text, kColourStart)) || t.sym("<");
 }
 
 }  // namespace

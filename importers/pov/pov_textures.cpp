@@ -11,6 +11,7 @@
 // entries are texture bodies (`[0.5 T_Gold]`, `[0.5 pigment {..} finish {..}]`).
 #include "core/base/error.h"
 #include "core/materials/pattern.h"
+#include "importers/pov/pov_keywords.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
@@ -19,11 +20,7 @@ namespace {
 
 // The unsupported words that modify a pattern rather than name one.
 bool is_modifier_word(const std::string& k) {
-  static const std::set<std::string> words = {
-      "warp", "quick_color", "quick_colour", "form", "metric", "offset", "control0", "control1",
-      "orientation", "accuracy", "arms", "coords", "interpolate", "once", "map_type", "gamma",
-      "premultiplied", "scallop_wave"};
-  return words.count(k) > 0;
+  return has_role(k, kPatternModifier);
 }
 
 bool patterned(const MaterialDesc& m) {
