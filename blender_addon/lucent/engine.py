@@ -15,8 +15,14 @@ Albedo with view_layer.lucent.use_pass_albedo.
 Any failure ends in self.report({'ERROR'}, message), which makes the render
 operator fail, so a black image is never passed off as a render. Warnings
 (material fallbacks, missing textures) are reported once each.
-Module level, for tests: cancel_active_renders() (any thread) and
+Module level, for tests: cancel_active_renders() (any thread; jobs.py) and
 last_render_info().
+
+The engine frees what it makes: Blender frees a RenderEngine when its final
+render ends or its viewport leaves Rendered shading, and __del__ (Blender's
+free, as Cycles' engine.free) stops the viewport render and releases the
+viewport's scene; the final render releases its own scene and render in
+render()'s finally.
 """
 
 import threading
@@ -27,27 +33,16 @@ import ctypes
 
 import bpy
 
-from . import camera, capi, library
+from . import camera, capi, library, viewport
+from .jobs import RenderJob, cancel_active_renders, render_settings  # noqa: F401 (module API)
 from .report import Warnings
 from .sync import SceneSync
 
-_INTEGRATORS = {"AUTO": capi.INTEGRATOR_AUTO, "WHITTED": capi.INTEGRATOR_WHITTED,
-                "PATH": capi.INTEGRATOR_PATH}
 POLL_SECONDS = 0.02
 
 _lock = threading.Lock()
-_active = set()
 _last_info = {"status": None, "seconds": 0.0, "cancel_latency_s": None, "integrator": "",
               "warnings": [], "export_seconds": 0.0}
-
-
-def cancel_active_renders():
-    """Cancels every running Lucent render (final and viewport). Any thread."""
-    with _lock:
-        jobs = list(_active)
-    for job in jobs:
-        job.cancel()
-    return len(jobs)
 
 
 def last_render_info():
@@ -62,83 +57,6 @@ def _set_info(**kw):
     with _lock:
         _last_info.clear()
         _last_info.update(kw)
-
-
-class RenderJob:
-    """One ABI render running on a Python thread; cancellable from anywhere."""
-
-    def __init__(self, lib, handle):
-        self.lib = lib
-        self.handle = handle
-        self.status = None
-        self.cancel_time = None
-        self.error = ""
-        self.lock = threading.Lock()  # guards the handle against cancel after release
-        self.released = threading.Event()
-        self.thread = threading.Thread(target=self._run, name="lucent-render", daemon=True)
-
-    def _run(self):
-        try:
-            self.status = int(self.lib.lucent_render_run(self.handle, capi.NO_PROGRESS_FN, None))
-            if self.status not in (capi.OK, capi.ERROR_CANCELLED):
-                self.error = self.lib.last_error()
-        except Exception as e:  # noqa: BLE001 (the thread must never die silently)
-            self.status = capi.ERROR_INTERNAL
-            self.error = str(e)
-
-    def start(self):
-        with _lock:
-            _active.add(self)
-        self.thread.start()
-
-    def cancel(self):
-        with self.lock:
-            if self.released.is_set():
-                return
-            if self.cancel_time is None:
-                self.cancel_time = time.perf_counter()
-            self.lib.lucent_render_cancel(self.handle)
-
-    def release(self):
-        """Releases the handle (once); cancel() after this does nothing."""
-        with _lock:
-            _active.discard(self)
-        with self.lock:
-            if not self.released.is_set():
-                self.released.set()
-                self.lib.lucent_render_release(self.handle)
-
-    def poll(self):
-        done = ctypes.c_double(0.0)
-        samples = ctypes.c_int32(0)
-        running = ctypes.c_int32(0)
-        self.lib.lucent_render_poll(self.handle, ctypes.byref(done), ctypes.byref(samples),
-                                    ctypes.byref(running))
-        return done.value, samples.value, bool(running.value)
-
-    def finish(self):
-        self.thread.join()
-        with _lock:
-            _active.discard(self)
-
-
-def render_settings(lib, scene, width, height, preview=False):
-    """LucentRenderSettings from scene.lucent."""
-    p = scene.lucent
-    s = lib.render_settings()
-    s.width, s.height = int(width), int(height)
-    s.samples = int(p.preview_samples if preview else p.samples)
-    s.integrator = _INTEGRATORS.get(p.integrator, capi.INTEGRATOR_AUTO)
-    s.max_bounces = p.max_bounces
-    s.max_diffuse = p.max_diffuse
-    s.max_glossy = p.max_glossy
-    s.max_transmission = p.max_transmission
-    s.max_transparent = p.max_transparent
-    s.clamp_indirect = p.clamp_indirect
-    s.threads = p.threads
-    s.seed = p.seed
-    s.progressive = 1 if (p.progressive or preview) else 0
-    return s
 
 
 def wanted_passes(view_layer):
@@ -173,9 +91,20 @@ class LucentRenderEngine(bpy.types.RenderEngine):
         self._warnings = None
 
     def __del__(self):
-        vp = getattr(self, "viewport", None)
-        if vp is not None:
-            vp.stop()
+        self.free()
+
+    def free(self):
+        """Stops the viewport render and releases the viewport's scene, without
+        waiting (the render thread releases its render when run returns, within
+        ~100 ms). Called by __del__ when Blender frees the engine; safe to call
+        again; never raises."""
+        try:
+            vp = getattr(self, "viewport", None)
+            if vp is not None:
+                self.viewport = None
+                vp.close(timeout=0.0)
+        except Exception:  # noqa: BLE001 (never into Blender's free)
+            traceback.print_exc()
 
     # --- passes --------------------------------------------------------------
     def update_render_passes(self, scene=None, renderlayer=None):
@@ -196,10 +125,10 @@ class LucentRenderEngine(bpy.types.RenderEngine):
                 "warnings": [], "export_seconds": 0.0}
         lib = None
         scene_handle = ctypes.c_void_p()
-        job = None
+        jobs = []  # the render's job, once its handle exists (released below, whatever fails)
         try:
             lib = library.get()
-            job = self._render(lib, depsgraph, scene_handle, warnings, info)
+            self._render(lib, depsgraph, scene_handle, warnings, info, jobs)
         except capi.LucentLoadError as e:
             info["error"] = str(e)
             self.report({"ERROR"}, "Lucent: %s" % e)
@@ -211,10 +140,11 @@ class LucentRenderEngine(bpy.types.RenderEngine):
             info["error"] = "%s: %s" % (type(e).__name__, e)
             self.report({"ERROR"}, "Lucent: internal error: %s" % info["error"])
         finally:
-            if job is not None:
+            for job in jobs:
                 if job.thread.is_alive():
                     job.cancel()
-                job.finish()
+                if job.thread.ident is not None:  # started
+                    job.finish()
                 job.release()
                 if job.cancel_time is not None:
                     info["cancel_latency_s"] = time.perf_counter() - job.cancel_time
@@ -224,7 +154,7 @@ class LucentRenderEngine(bpy.types.RenderEngine):
             info["warnings"] = warnings.list()
             _set_info(**info)
 
-    def _render(self, lib, depsgraph, scene_handle, warnings, info):
+    def _render(self, lib, depsgraph, scene_handle, warnings, info, jobs):
         scene = depsgraph.scene
         view_layer = depsgraph.view_layer
         width, height = camera.image_size(scene)
@@ -252,12 +182,13 @@ class LucentRenderEngine(bpy.types.RenderEngine):
             settings.passes |= 1 << pid
         handle = ctypes.c_void_p()
         lib.check(lib.lucent_render_create(scene_handle, ctypes.byref(settings), ctypes.byref(handle)))
-        job = RenderJob(lib, handle)
+        job = RenderJob(lib, handle, width, height)
+        jobs.append(job)
         if any(name == "Albedo" for _, name, _ in extra):
             self.add_pass("Albedo", 3, "RGB")
         result = self.begin_result(0, 0, width, height)
         try:
-            self._run_job(lib, job, result, settings, width, height)
+            self._run_job(job, result, settings)
             info["integrator"] = (lib.lucent_render_integrator(handle) or b"").decode()
             if job.status == capi.ERROR_CANCELLED:
                 info["status"] = "CANCELLED"
@@ -265,13 +196,11 @@ class LucentRenderEngine(bpy.types.RenderEngine):
                 raise capi.LucentError(job.status, job.error)
             else:
                 info["status"] = "OK"
-            self._write_passes(lib, handle, result, width, height, extra,
-                               final=job.status == capi.OK)
+            self._write_passes(job, result, extra, final=job.status == capi.OK)
         finally:
             self.end_result(result, cancel=job.status not in (capi.OK, capi.ERROR_CANCELLED))
-        return job
 
-    def _run_job(self, lib, job, result, settings, width, height):
+    def _run_job(self, job, result, settings):
         job.start()
         last_samples = 0
         total = max(1, settings.samples)
@@ -285,24 +214,23 @@ class LucentRenderEngine(bpy.types.RenderEngine):
             if settings.progressive and samples != last_samples and samples > 0 \
                     and job.thread.is_alive():
                 last_samples = samples
-                self._write_passes(lib, job.handle, result, width, height, [], final=False)
+                self._write_passes(job, result, [], final=False)
                 self.update_result(result)
         job.finish()
 
-    def _write_passes(self, lib, handle, result, width, height, extra, final):
+    def _write_passes(self, job, result, extra, final):
         """ONE foreach_set of every pass of the layer, in the layer's pass order."""
         layer = result.layers[0]
-        n = width * height
-        combined = array("f", [0.0]) * (4 * n)
-        lib.check(lib.lucent_render_read_pixels(handle, capi.buffer_address(combined), len(combined)))
+        n = job.width * job.height
+        status, combined = job.read() or (capi.ERROR_INTERNAL, None)
+        job.lib.check(status)
         by_name = {"Combined": combined}
         if final:
             for pid, name, ch in extra:
-                buf = array("f", [0.0]) * (ch * n)
-                status = lib.lucent_render_read_pass(handle, pid, capi.buffer_address(buf), len(buf))
+                status, buf = job.read(pid, ch) or (capi.ERROR_INTERNAL, None)
                 if status != capi.OK:
                     msg = "the %s pass could not be read (%s); it is left empty" % (
-                        name, lib.last_error())
+                        name, job.lib.last_error())
                     self.report({"WARNING"}, "Lucent: " + msg)
                     if self._warnings is not None:
                         self._warnings.add(msg)
@@ -318,7 +246,6 @@ class LucentRenderEngine(bpy.types.RenderEngine):
 
     # --- viewport --------------------------------------------------------------
     def view_update(self, context, depsgraph):
-        from . import viewport
         try:
             if self.viewport is None:
                 self.viewport = viewport.ViewportSession(library.get())
@@ -332,7 +259,6 @@ class LucentRenderEngine(bpy.types.RenderEngine):
             print("Lucent: viewport: internal error: %s" % self._viewport_error)
 
     def view_draw(self, context, depsgraph):
-        from . import viewport
         try:
             viewport.draw(self, context, depsgraph)
         except Exception as e:  # noqa: BLE001 (never into Blender's draw loop)

@@ -16,6 +16,10 @@ headless (no GPU needed):
   printed to the console once ("Lucent: viewport: warning: ...").
 Restarting never waits for the old render: it is cancelled and its thread
 releases it when run returns (within ~100 ms), so the UI never blocks.
+close() releases the session's LucentScene at once (a running render keeps
+its own snapshot) and may wait for the render thread; the engine's free
+(RenderEngine.__del__) calls it without waiting, so a viewport session
+leaves nothing alive in the library once its render thread has ended.
 
 draw(engine, context, depsgraph) is view_draw: it feeds the region's view to
 the session, uploads the newest pixels into a GPUTexture when they changed,
@@ -25,10 +29,9 @@ and tags a redraw while the render refines.
 
 import ctypes
 import time
-from array import array
 
 from . import camera, capi
-from .engine import RenderJob, render_settings
+from .jobs import RenderJob, render_settings
 from .report import Warnings
 from .sync import SceneSync, dirty_from_updates
 
@@ -37,20 +40,20 @@ class _ViewJob(RenderJob):
     """A viewport render that releases itself when its run ends."""
 
     def __init__(self, lib, handle, width, height):
-        super().__init__(lib, handle)
-        self.width, self.height = width, height
+        super().__init__(lib, handle, width, height)
         self.final = None
 
     def _run(self):
         super()._run()
-        if self.status == capi.OK:
-            # Keep the finished image: the handle is released right after.
-            _, samples, _ = self.poll()
-            px = array("f", [0.0]) * (4 * self.width * self.height)
-            if self.lib.lucent_render_read_pixels(self.handle, capi.buffer_address(px),
-                                                  len(px)) == capi.OK:
-                self.final = (samples, self.width, self.height, px)
-        self.release()
+        try:
+            if self.status == capi.OK:
+                # Keep the finished image: the handle is released right after.
+                _, samples, _ = self.poll()
+                read = self.read()
+                if read is not None and read[0] == capi.OK:
+                    self.final = (samples, self.width, self.height, read[1])
+        finally:
+            self.release()
 
 
 class ViewportSession:
@@ -72,6 +75,8 @@ class ViewportSession:
 
     # --- scene -------------------------------------------------------------
     def sync(self, depsgraph):
+        if self._stopped:
+            return
         self.scene = depsgraph.scene
         if self.counters["full_syncs"] == 0:
             self.syncer.sync(depsgraph)
@@ -101,7 +106,7 @@ class ViewportSession:
         """Sets the viewport camera; restarts only when the view or size changed."""
         key = (tuple(tuple(float(x) for x in row) for row in view_matrix),
                tuple(tuple(float(x) for x in row) for row in projection), int(width), int(height))
-        if key == self.view:
+        if key == self.view or self._stopped:
             return False
         self.view = key
         self.size = (max(1, int(width)), max(1, int(height)))
@@ -142,20 +147,17 @@ class ViewportSession:
         job = self.job
         if job is None:
             return self._pixels
-        with job.lock:
-            if job.released.is_set():
-                if job.final is not None and job.final[0] != self._pixels_samples:
-                    self._pixels = job.final
-                    self._pixels_samples = job.final[0]
-                return self._pixels
-            _, samples, _ = job.poll()
-            if samples != self._pixels_samples and samples > 0:
-                px = array("f", [0.0]) * (4 * job.width * job.height)
-                status = self.lib.lucent_render_read_pixels(job.handle, capi.buffer_address(px),
-                                                           len(px))
-                if status == capi.OK:
-                    self._pixels = (samples, job.width, job.height, px)
-                    self._pixels_samples = samples
+        if job.released.is_set():
+            if job.final is not None and job.final[0] != self._pixels_samples:
+                self._pixels = job.final
+                self._pixels_samples = job.final[0]
+            return self._pixels
+        _, samples, _ = job.poll()
+        if samples != self._pixels_samples and samples > 0:
+            read = job.read()  # None when the job was released meanwhile
+            if read is not None and read[0] == capi.OK:
+                self._pixels = (samples, job.width, job.height, read[1])
+                self._pixels_samples = samples
         return self._pixels
 
     def wait(self, timeout=None):
@@ -173,15 +175,20 @@ class ViewportSession:
         self._stopped = True
         self._cancel_current()
 
-    def close(self):
-        """Stops rendering and releases the scene (renders keep their snapshot)."""
+    def close(self, timeout=2.0):
+        """Stops rendering and releases the scene at once (a running render keeps
+        its snapshot); then waits up to `timeout` seconds for the render thread
+        to release its render (0: do not wait). Safe to call again."""
         job = self.job
         self.stop()
-        if job is not None:
-            job.released.wait(2.0)
         if self.handle.value:
             self.lib.lucent_scene_release(self.handle)
-            self.handle = ctypes.c_void_p()
+            # In place: the syncer holds this same c_void_p, so a late call
+            # passes null (an error), never the released scene.
+            self.handle.value = None
+        if job is not None and timeout:
+            job.released.wait(timeout)
+            job.thread.join(timeout)
 
 
 # --- drawing (needs a GPU context; not run headless) ---------------------------

@@ -51,6 +51,14 @@ lucent_blender_test(cancel test_cancel.py)
 # (measured: 2 ms alone, up to 127 ms next to another blender test at -j2).
 set_tests_properties(blender.cancel PROPERTIES RUN_SERIAL TRUE)
 lucent_blender_test(memory test_memory.py)
+# 20 viewport sessions through the engine's lifecycle (and 20 closed directly,
+# 20 freed while rendering): the library's live scenes return to zero.
+lucent_blender_test(viewport_sessions test_viewport_sessions.py)
+# The addon's modules import each other without a cycle (parsed, no Blender needed).
+add_test(NAME blender.addon_imports
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_addon_imports.py
+                 ${PROJECT_SOURCE_DIR}/blender_addon/lucent)
+set_tests_properties(blender.addon_imports PROPERTIES LABELS blender TIMEOUT 60)
 lucent_blender_test(library_missing test_library_errors.py ARGS missing)
 lucent_blender_test(library_broken test_library_errors.py ARGS broken)
 lucent_blender_test(bad_material test_bad_material.py)
