@@ -21,7 +21,9 @@ the image must show something. The viewport must raise nothing but a
 LucentError (and that only where F12 fails too, or where Blender's own
 projection of the camera is all zeros), give finite pixels, and its
 warnings must name the same culprits. The EDIT case edits a live viewport
-scene into hostile states and back through depsgraph_update_post.
+scene into hostile states and back through depsgraph_update_post. After the
+last case the library's live objects (lucent_live_counts) must all be 0:
+failed renders and closed viewport sessions release what they made.
 
   python3 test_addon_hostile.py --blender B --zip Z --out DIR [--timeout S]
       [--only case,case]
@@ -392,6 +394,17 @@ def main():
         if not ok:
             failed.append(name)
     harness.figure("addon_hostile.inside_seconds", f"{time.perf_counter() - t0:.1f}")
+    # Every case, failed renders and viewport sessions included, released what
+    # it made in the library (render threads end within ~100 ms of a cancel).
+    from lucent import library
+    t_live = time.monotonic()
+    live = library.get().live_counts()
+    while live["renders"] and time.monotonic() - t_live < 5.0:
+        time.sleep(0.02)
+        live = library.get().live_counts()
+    harness.figure("addon_hostile.live_objects_after_all_cases", str(live))
+    if any(live.values()):
+        failed.append(f"(the library still holds {live} after the cases)")
     if failed:
         harness.fail(f"{len(failed)} of {len(cases)} cases failed: {', '.join(failed)}")
     harness.finish()

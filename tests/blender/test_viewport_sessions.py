@@ -3,7 +3,7 @@
 In ONE Blender process, with the library's live-object counts
 (lucent_live_counts) checked after each step:
 1. SESSIONS viewport sessions through the engine as Blender runs it: a
-   RenderEngine subclass of Lucent's whose render() does what Blender asks of
+   RenderEngine made of Lucent's engine functions whose render() does what Blender asks of
    a viewport engine (view_update, then the view of a 3D view and its
    progressive render until it has pixels) and returns; Blender then frees
    the engine (__del__, its free), which must stop the render and release the
@@ -13,8 +13,12 @@ In ONE Blender process, with the library's live-object counts
 3. SESSIONS sessions freed while their render is running (100,000 samples):
    the engine's free does not wait (under 0.25 s), and the render thread
    releases the render when it stops.
+4. Three final renders (F12) whose lucent_render_run fails (the library's
+   function replaced by one returning LUCENT_ERROR_INTERNAL): the operator
+   fails and the render handle is released all the same.
 Before issue 16 the engine's free only stopped the render: one scene (and its
-snapshot) stayed alive per viewport session, 20 after 20.
+snapshot) stayed alive per viewport session, 20 after 20; and a final render
+whose run failed kept its render (and snapshot).
 
   run.py test_viewport_sessions.py -- --zip Z --out DIR
 """
@@ -63,9 +67,18 @@ def main():
     # --- 1. the engine's lifecycle, as Blender runs a viewport --------------
     stats = {"engines": 0, "frees": 0, "lit": [], "live_during": [], "errors": []}
 
-    class ViewportLifecycleEngine(engine.LucentRenderEngine):
+    real = engine.LucentRenderEngine
+
+    class ViewportLifecycleEngine(bpy.types.RenderEngine):
+        """Lucent's engine code (its own functions) with a render() that runs a
+        viewport session. Not a subclass of LucentRenderEngine: registering a
+        subclass of a registered engine takes the Python class from Blender's
+        LUCENT ("unable to get Python class for RNA struct 'LUCENT'")."""
         bl_idname = "LUCENT_VIEWPORT_LIFECYCLE_TEST"
         bl_label = "Lucent viewport lifecycle (test)"
+        __init__ = real.__init__
+        __del__ = real.__del__
+        view_update = real.view_update
 
         def render(self, depsgraph):
             stats["engines"] += 1
@@ -86,7 +99,7 @@ def main():
 
         def free(self):
             stats["frees"] += 1
-            super().free()
+            real.free(self)
 
     bpy.utils.register_class(ViewportLifecycleEngine)
     sc.render.engine = ViewportLifecycleEngine.bl_idname
@@ -151,6 +164,35 @@ def main():
     # take that long (or close()'s 2 s); measured 0.1 ms, the bar leaves room for load.
     harness.figure("viewport_sessions.free_while_rendering_s", f"{worst_free_s:.4f} (bar 0.25)")
     harness.check(worst_free_s < 0.25, f"the engine's free waited {worst_free_s:.3f} s for the render")
+
+    # --- 4. a final render whose run fails releases its render -------------
+    sc.lucent.preview_samples = 4
+    real_run = lib.lucent_render_run
+    calls = []
+
+    def failing_run(handle, progress, user):
+        calls.append(handle)
+        return 6  # LUCENT_ERROR_INTERNAL, as a run that failed inside the library
+
+    lib.lucent_render_run = failing_run
+    try:
+        for i in range(3):
+            failed_with = None
+            try:
+                harness.render_to(os.path.join(args.out, "failed_run.exr"))
+            except RuntimeError as e:
+                failed_with = str(e)
+            info = engine.last_render_info()
+            harness.check(failed_with is not None and info["status"] == "ERROR" and "INTERNAL" in
+                          info.get("error", ""), f"a final render whose run failed: operator error "
+                          f"{failed_with!r}, last_render_info {info}")
+    finally:
+        lib.lucent_render_run = real_run
+    live = settled()
+    harness.check(len(calls) == 3, f"the failing run was called {len(calls)} times")
+    harness.figure("viewport_sessions.after_failed_final_renders", str(live))
+    harness.check(all(v == 0 for v in live.values()),
+                  f"after 3 final renders whose run failed the library holds {live}")
     harness.finish()
 
 
