@@ -3,6 +3,7 @@
 // turns them into render-ready materials. Defaults are POV-Ray 3.7's.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -50,6 +51,9 @@ enum class PatternKind {
   Ripples,
   Waves,
 };
+// The number of kinds: the pattern table (core/materials/pattern_table.cpp)
+// has one row for each. Keep Waves the last kind, or move this along.
+constexpr size_t kPatternKindCount = size_t(PatternKind::Waves) + 1;
 
 // POV-Ray's wave types: how a pattern's value (after frequency and phase)
 // is reshaped before the map lookup.

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/materials/pattern_table.h"
+
 namespace lucent {
 
 namespace {
@@ -17,15 +19,11 @@ std::string fmt(double v) {
   return buf;
 }
 
-// POV-Ray's default colour maps when a pattern has none.
+// The colour of a pigment that uses its pattern's default map (the pattern
+// table's export average).
 ColorFT default_map_average(PatternKind k) {
   ColorFT c;
-  switch (k) {
-    case PatternKind::Checker: c.rgb = Color(0.0, 0.5, 0.5); break;               // blue, green
-    case PatternKind::Hexagon: c.rgb = Color(1.0 / 3.0); break;                   // blue, green, red
-    case PatternKind::Brick: c.rgb = Color(1.0, 0.5, 0.5); break;                // white, red
-    default: c.rgb = Color(0.5); break;                                           // black to white
-  }
+  c.rgb = pattern_info(k).export_average;
   return c;
 }
 

@@ -26,6 +26,7 @@
 #include <cmath>
 
 #include "core/base/error.h"
+#include "core/materials/pattern_table.h"
 
 namespace lucent {
 
@@ -48,10 +49,7 @@ double hermite(double t, const SlopeMapEntry& a, const SlopeMapEntry& b) {
   return r + t * a.slope + a.height;
 }
 
-bool own_perturbation(PatternKind k) {
-  return k == PatternKind::Bumps || k == PatternKind::Dents || k == PatternKind::Wrinkles ||
-         k == PatternKind::Ripples || k == PatternKind::Waves;
-}
+bool own_perturbation(PatternKind k) { return pattern_info(k).normal == PatternNormal::OwnPerturbation; }
 
 NormalDesc inherit_no_bump_scale(const NormalDesc& child, bool parent) {
   NormalDesc d = child;

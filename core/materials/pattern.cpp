@@ -1,4 +1,5 @@
-// PatternEvaluator, the wave helpers and the pattern factory; see pattern.h.
+// PatternEvaluator, the wave helpers and the pattern factory (through the
+// pattern table, pattern_table.h); see pattern.h.
 //
 // POV-Ray facts used here (pattern.cpp, warps.cpp, parstxtr.cpp):
 //  * A pigment's transforms come first in its warp list and classic
@@ -14,6 +15,8 @@
 //    sign flipped), rounds f * 50000 / 50000 through doubles and returns
 //    sin(f * 2 pi).
 #include "core/materials/pattern.h"
+
+#include "core/materials/pattern_table.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,24 +46,13 @@ void search_blend_map(const std::vector<double>& values, double v, size_t& prev,
   if (v == values[cur]) prev = cur;
 }
 
-int block_pattern_entries(PatternKind kind) {
-  switch (kind) {
-    case PatternKind::Checker: return 2;
-    case PatternKind::Hexagon: return 3;
-    case PatternKind::Brick: return 2;
-    default: return 0;
-  }
-}
+int block_pattern_entries(PatternKind kind) { return pattern_info(kind).block_entries; }
 
-bool is_block_pattern(PatternKind kind) {
-  return kind == PatternKind::Checker || kind == PatternKind::Hexagon || kind == PatternKind::Brick;
-}
+bool is_block_pattern(PatternKind kind) { return block_pattern_entries(kind) > 0; }
 
 std::unique_ptr<Pattern> make_pattern(PatternKind kind, const PatternParams& params) {
-  if (kind == PatternKind::Solid) return nullptr;
-  if (auto p = make_block_pattern(kind, params)) return p;
-  if (auto p = make_shape_pattern(kind, params)) return p;
-  return make_noise_pattern(kind, params);
+  const PatternInfo& info = pattern_info(kind);
+  return info.make ? info.make(params) : nullptr;
 }
 
 PatternEvaluator::PatternEvaluator(PatternKind kind, const PatternParams& params)
@@ -71,7 +63,7 @@ PatternEvaluator::PatternEvaluator(PatternKind kind, const PatternParams& params
       frequency_(block_ ? 0.0 : params.frequency),
       phase_(params.phase),
       exponent_(params.poly_exponent) {
-  bool own_turbulence = kind == PatternKind::Marble || kind == PatternKind::Wood;
+  bool own_turbulence = pattern_info(kind).own_turbulence;
   displaces_ = !own_turbulence && turbulence_ != Vec3(0.0);
   WaveType own_wave = own_turbulence ? WaveType::Triangle : WaveType::Ramp;
   wave_ = params.wave.value_or(own_wave);

@@ -23,13 +23,10 @@ class Pattern {
   virtual double value(const Vec3& p) const = 0;
 };
 
-// The raw pattern for a kind; nullptr for Solid. The factories are split by
-// family (patterns_block.cpp, patterns_shape.cpp, patterns_noise.cpp); each
-// returns nullptr for kinds it does not own.
+// The raw pattern for a kind; nullptr for Solid. Each kind's evaluator is
+// named in the pattern table (pattern_table.h); they live by family in
+// patterns_block.cpp, patterns_shape.cpp and patterns_noise.cpp.
 std::unique_ptr<Pattern> make_pattern(PatternKind kind, const PatternParams& params);
-std::unique_ptr<Pattern> make_block_pattern(PatternKind kind, const PatternParams& params);
-std::unique_ptr<Pattern> make_shape_pattern(PatternKind kind, const PatternParams& params);
-std::unique_ptr<Pattern> make_noise_pattern(PatternKind kind, const PatternParams& params);
 
 // True for the patterns whose value is a map entry index.
 bool is_block_pattern(PatternKind kind);

@@ -90,17 +90,17 @@ class BrickPattern final : public Pattern {
 
 }  // namespace
 
-std::unique_ptr<Pattern> make_block_pattern(PatternKind kind, const PatternParams& params) {
-  switch (kind) {
-    case PatternKind::Checker:
-      return std::make_unique<CheckerPattern>();
-    case PatternKind::Hexagon:
-      return std::make_unique<HexagonPattern>();
-    case PatternKind::Brick:
-      return std::make_unique<BrickPattern>(params);
-    default:
-      return nullptr;
-  }
+std::unique_ptr<Pattern> make_checker_pattern(const PatternParams& /*params*/) {
+  return std::make_unique<CheckerPattern>();
 }
+
+std::unique_ptr<Pattern> make_hexagon_pattern(const PatternParams& /*params*/) {
+  return std::make_unique<HexagonPattern>();
+}
+
+std::unique_ptr<Pattern> make_brick_pattern(const PatternParams& params) {
+  return std::make_unique<BrickPattern>(params);
+}
+
 
 }  // namespace lucent

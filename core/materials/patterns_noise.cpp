@@ -187,32 +187,49 @@ class WavesPattern final : public Pattern {
 
 }  // namespace
 
-std::unique_ptr<Pattern> make_noise_pattern(PatternKind kind, const PatternParams& q) {
-  const int g = q.noise_generator;
-  switch (kind) {
-    case PatternKind::Bozo:
-    case PatternKind::Spotted:
-    case PatternKind::Bumps:
-      return std::make_unique<NoisePattern>(g, false);
-    case PatternKind::Dents:
-      return std::make_unique<NoisePattern>(g, true);
-    case PatternKind::Wrinkles:
-      return std::make_unique<WrinklesPattern>(g);
-    case PatternKind::Granite:
-      return std::make_unique<GranitePattern>(g);
-    case PatternKind::Marble:
-      return std::make_unique<MarblePattern>(q);
-    case PatternKind::Wood:
-      return std::make_unique<WoodPattern>(q);
-    case PatternKind::Agate:
-      return std::make_unique<AgatePattern>(q);
-    case PatternKind::Ripples:
-      return std::make_unique<WavesPattern>(q, true);
-    case PatternKind::Waves:
-      return std::make_unique<WavesPattern>(q, false);
-    default:
-      return nullptr;
-  }
+std::unique_ptr<Pattern> make_bozo_pattern(const PatternParams& q) {
+  return std::make_unique<NoisePattern>(q.noise_generator, false);
 }
+
+std::unique_ptr<Pattern> make_spotted_pattern(const PatternParams& q) {
+  return std::make_unique<NoisePattern>(q.noise_generator, false);
+}
+
+std::unique_ptr<Pattern> make_bumps_pattern(const PatternParams& q) {
+  return std::make_unique<NoisePattern>(q.noise_generator, false);
+}
+
+std::unique_ptr<Pattern> make_dents_pattern(const PatternParams& q) {
+  return std::make_unique<NoisePattern>(q.noise_generator, true);
+}
+
+std::unique_ptr<Pattern> make_wrinkles_pattern(const PatternParams& q) {
+  return std::make_unique<WrinklesPattern>(q.noise_generator);
+}
+
+std::unique_ptr<Pattern> make_granite_pattern(const PatternParams& q) {
+  return std::make_unique<GranitePattern>(q.noise_generator);
+}
+
+std::unique_ptr<Pattern> make_marble_pattern(const PatternParams& q) {
+  return std::make_unique<MarblePattern>(q);
+}
+
+std::unique_ptr<Pattern> make_wood_pattern(const PatternParams& q) {
+  return std::make_unique<WoodPattern>(q);
+}
+
+std::unique_ptr<Pattern> make_agate_pattern(const PatternParams& q) {
+  return std::make_unique<AgatePattern>(q);
+}
+
+std::unique_ptr<Pattern> make_ripples_pattern(const PatternParams& q) {
+  return std::make_unique<WavesPattern>(q, true);
+}
+
+std::unique_ptr<Pattern> make_waves_pattern(const PatternParams& q) {
+  return std::make_unique<WavesPattern>(q, false);
+}
+
 
 }  // namespace lucent

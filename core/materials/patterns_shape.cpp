@@ -85,25 +85,33 @@ class CylindricalPattern final : public Pattern {
 
 }  // namespace
 
-std::unique_ptr<Pattern> make_shape_pattern(PatternKind kind, const PatternParams& params) {
-  switch (kind) {
-    case PatternKind::Gradient:
-      return std::make_unique<GradientPattern>(params.gradient);
-    case PatternKind::Radial:
-      return std::make_unique<RadialPattern>();
-    case PatternKind::Onion:
-      return std::make_unique<OnionPattern>();
-    case PatternKind::Leopard:
-      return std::make_unique<LeopardPattern>();
-    case PatternKind::Boxed:
-      return std::make_unique<BoxedPattern>();
-    case PatternKind::Spherical:
-      return std::make_unique<SphericalPattern>();
-    case PatternKind::Cylindrical:
-      return std::make_unique<CylindricalPattern>();
-    default:
-      return nullptr;
-  }
+std::unique_ptr<Pattern> make_gradient_pattern(const PatternParams& params) {
+  return std::make_unique<GradientPattern>(params.gradient);
 }
+
+std::unique_ptr<Pattern> make_radial_pattern(const PatternParams& /*params*/) {
+  return std::make_unique<RadialPattern>();
+}
+
+std::unique_ptr<Pattern> make_onion_pattern(const PatternParams& /*params*/) {
+  return std::make_unique<OnionPattern>();
+}
+
+std::unique_ptr<Pattern> make_leopard_pattern(const PatternParams& /*params*/) {
+  return std::make_unique<LeopardPattern>();
+}
+
+std::unique_ptr<Pattern> make_boxed_pattern(const PatternParams& /*params*/) {
+  return std::make_unique<BoxedPattern>();
+}
+
+std::unique_ptr<Pattern> make_spherical_pattern(const PatternParams& /*params*/) {
+  return std::make_unique<SphericalPattern>();
+}
+
+std::unique_ptr<Pattern> make_cylindrical_pattern(const PatternParams& /*params*/) {
+  return std::make_unique<CylindricalPattern>();
+}
+
 
 }  // namespace lucent

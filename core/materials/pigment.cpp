@@ -21,6 +21,7 @@
 #include <algorithm>
 
 #include "core/base/error.h"
+#include "core/materials/pattern_table.h"
 
 namespace lucent {
 
@@ -31,50 +32,13 @@ ColorFT lerp(const ColorFT& a, const ColorFT& b, double f) {
           a.transmit + f * (b.transmit - a.transmit)};
 }
 
-struct Entry {
-  double value;
-  Color rgb;
-};
-
-std::vector<PigmentMapEntry> to_map(std::initializer_list<Entry> entries) {
-  std::vector<PigmentMapEntry> map;
-  for (const Entry& e : entries)
-    map.push_back({e.value, std::make_shared<PigmentDesc>(PigmentDesc::solid(e.rgb))});
-  return map;
-}
-
 }  // namespace
 
 std::vector<PigmentMapEntry> default_pigment_map(PatternKind kind) {
-  const Color red(1, 0, 0), green(0, 1, 0), blue(0, 0, 1), white(1), black(0);
-  switch (kind) {
-    case PatternKind::Solid:
-      return {};
-    case PatternKind::Checker:
-      return to_map({{0.0, blue}, {1.0, green}});
-    case PatternKind::Hexagon:
-      return to_map({{0.0, blue}, {1.0, green}, {2.0, red}});
-    case PatternKind::Brick:
-      return to_map({{0.0, Color(0.5)}, {1.0, {0.6, 0.15, 0.15}}});
-    case PatternKind::Bozo:
-      return to_map(
-          {{0.4, white}, {0.4, green}, {0.6, green}, {0.6, blue}, {0.8, blue}, {0.8, red}});
-    case PatternKind::Wood:
-      return to_map({{0.6, {0.666, 0.312, 0.2}}, {0.6, {0.4, 0.1333, 0.066}}});
-    case PatternKind::Marble:
-      return to_map({{0.0, {0.9, 0.8, 0.8}}, {0.9, {0.9, 0.08, 0.08}}, {0.9, black}});
-    case PatternKind::Agate:
-      return to_map({{0.0, white},
-                     {0.5, {0.95, 0.75, 0.5}},
-                     {0.5, {0.9, 0.7, 0.5}},
-                     {0.6, {0.9, 0.7, 0.4}},
-                     {0.6, {1.0, 0.7, 0.4}},
-                     {1.0, {0.6, 0.3, 0.0}}});
-    case PatternKind::Radial:
-      return to_map({{0.0, {0, 1, 1}}, {0.333, {1, 1, 0}}, {0.666, {1, 0, 1}}, {1.0, {0, 1, 1}}});
-    default:
-      return to_map({{0.0, black}, {1.0, white}});
-  }
+  std::vector<PigmentMapEntry> map;
+  for (const auto& [value, rgb] : pattern_info(kind).default_map)
+    map.push_back({value, std::make_shared<PigmentDesc>(PigmentDesc::solid(rgb))});
+  return map;
 }
 
 Pigment::Pigment(const PigmentDesc& desc)

@@ -84,8 +84,7 @@ RenderSettings pilot_settings(const RenderSettings& s) {
   return p;
 }
 
-AutoDecision whitted_antialiasing(const SceneDesc& desc, const Scene& scene, RenderSettings& s,
-                                  const AutoTuning& tuning) {
+AutoDecision whitted_antialiasing(const Scene& scene, RenderSettings& s, const AutoTuning& tuning) {
   RenderSettings p = pilot_settings(s);
   p.integrator = IntegratorKind::Whitted;
   Film pilot = render_built(scene, p);
@@ -134,8 +133,7 @@ AutoDecision whitted_depth(const SceneDesc& desc, const Scene& scene, RenderSett
 // Path tracer samples: two pilots with different seeds estimate the noise of
 // one sample per pixel; the count is the power of two that brings the
 // expected relative MSE to the target.
-AutoDecision path_samples(const SceneDesc& desc, const Scene& scene, RenderSettings& s,
-                          const AutoTuning& tuning) {
+AutoDecision path_samples(const Scene& scene, RenderSettings& s, const AutoTuning& tuning) {
   constexpr int kPilotSpp = 16;
   RenderSettings p = pilot_settings(s);
   p.integrator = IntegratorKind::Path;
@@ -209,11 +207,11 @@ std::vector<AutoDecision> choose_auto_settings(const SceneDesc& desc, const Scen
   out.push_back({"integrator", choice.kind == IntegratorKind::Path ? "path" : "whitted", choice.summary});
   if (choice.kind == IntegratorKind::Whitted) {
     if (given.aa) out.push_back({"antialiasing", "as asked", "given on the command line"});
-    else out.push_back(whitted_antialiasing(desc, scene, s, tuning));
+    else out.push_back(whitted_antialiasing(scene, s, tuning));
     out.push_back(whitted_depth(desc, scene, s, given.max_depth));
   } else {
     if (given.spp) out.push_back({"samples per pixel", std::to_string(s.spp), "asked for (--spp)"});
-    else out.push_back(path_samples(desc, scene, s, tuning));
+    else out.push_back(path_samples(scene, s, tuning));
     out.push_back(path_depths(desc, s, given.path_depths));
   }
   describe_fixed(desc, out);

@@ -6,37 +6,13 @@
 #include <map>
 
 #include "core/base/error.h"
+#include "core/materials/pattern_table.h"
 #include "importers/pov/pov_keywords.h"
 #include "importers/pov/pov_parser.h"
 
 namespace lucent::pov {
 
 namespace {
-
-const std::map<std::string, PatternKind>& pattern_words() {
-  static const std::map<std::string, PatternKind> k = {
-      {"checker", PatternKind::Checker},   {"hexagon", PatternKind::Hexagon},
-      {"brick", PatternKind::Brick},       {"gradient", PatternKind::Gradient},
-      {"radial", PatternKind::Radial},     {"onion", PatternKind::Onion},
-      {"leopard", PatternKind::Leopard},   {"boxed", PatternKind::Boxed},
-      {"spherical", PatternKind::Spherical}, {"cylindrical", PatternKind::Cylindrical},
-      {"bozo", PatternKind::Bozo},         {"spotted", PatternKind::Spotted},
-      {"bumps", PatternKind::Bumps},       {"dents", PatternKind::Dents},
-      {"marble", PatternKind::Marble},     {"wood", PatternKind::Wood},
-      {"agate", PatternKind::Agate},       {"granite", PatternKind::Granite},
-      {"wrinkles", PatternKind::Wrinkles}, {"ripples", PatternKind::Ripples},
-      {"waves", PatternKind::Waves}};
-  return k;
-}
-
-int block_entries(PatternKind k) {
-  switch (k) {
-    case PatternKind::Checker: return 2;
-    case PatternKind::Hexagon: return 3;
-    case PatternKind::Brick: return 2;
-    default: return 0;
-  }
-}
 
 bool starts_colour_token(const Token& t) {
   return (t.kind == TokenKind::Ident && has_role(t.text, kColourStart)) || t.sym("<");
@@ -73,11 +49,11 @@ bool Parser::try_pattern_item(PigmentDesc& p, const Token& t) {
   if (t.kind != TokenKind::Ident) return false;
   const std::string& k = t.text;
   PatternParams& pp = p.params;
-  if (auto it = pattern_words().find(k); it != pattern_words().end()) {
-    p.pattern = it->second;
+  if (const PatternInfo* info = find_pattern(k)) {
+    p.pattern = info->kind;
     p.map.clear();
     if (p.pattern == PatternKind::Gradient) pp.gradient = parse_vector();
-    int n = block_entries(p.pattern);
+    int n = info->block_entries;
     for (int i = 0; i < n; ++i) {
       Token e = peek();
       const Value* ev = e.kind == TokenKind::Ident ? lookup(e.text) : nullptr;
@@ -109,9 +85,9 @@ bool Parser::try_pattern_item(PigmentDesc& p, const Token& t) {
 }
 
 std::optional<PatternKind> Parser::pattern_keyword(const std::string& word) {
-  auto it = pattern_words().find(word);
-  if (it == pattern_words().end()) return std::nullopt;
-  return it->second;
+  const PatternInfo* info = find_pattern(word);
+  if (!info) return std::nullopt;
+  return info->kind;
 }
 
 std::vector<PigmentMapEntry> Parser::parse_pigment_map() {
