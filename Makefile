@@ -37,7 +37,7 @@ test: build
 # importer and C ABI tests already run. Tests that spawn bin/lucent run the
 # sanitized binary. LeakSanitizer checks each test process at exit.
 ASAN_BUILD ?= build-asan
-ASAN_LABELS ?= math geometry image sampling bsdf render pov gltf capi stability hostile fuzz
+ASAN_LABELS ?= math geometry image sampling bsdf render pov gltf cli capi stability hostile fuzz layers
 # Tests that are wrong under ASan for a reason of ASan's own, by name (a ctest
 # regex), each with the reason:
 # - LimitsCli.DefaultBudgetFollowsTheSmallestLimit, LimitsCli.AFailedAllocationIsAClearError:

@@ -2,4 +2,6 @@
 // the demo; the reference scenes are in `lucent-ref` (reference/).
 #include "apps/commands.h"
 
-int main(int argc, char** argv) { return lucent::cli::run_cli(argc, argv); }
+int main(int argc, char** argv) {
+  return lucent::cli::run_cli(argc, argv);
+}

@@ -15,7 +15,9 @@ std::vector<CatalogScene>& catalog() {
 
 }  // namespace
 
-const std::vector<CatalogScene>& catalog_scenes() { return catalog(); }
+const std::vector<CatalogScene>& catalog_scenes() {
+  return catalog();
+}
 
 const CatalogScene* find_catalog_scene(std::string_view name) {
   for (const CatalogScene& s : catalog())

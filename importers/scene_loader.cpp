@@ -21,9 +21,13 @@ struct Importer {
 
 const std::vector<Importer>& importers() {
   static const std::vector<Importer> table = {
-      {SceneFormat::PovRay, "POV-Ray .pov", {".pov"},
+      {SceneFormat::PovRay,
+       "POV-Ray .pov",
+       {".pov"},
        [](const std::string& p, const LoadOptions& o) { return load_pov_scene(p, o.pov); }},
-      {SceneFormat::Gltf, "glTF .gltf/.glb", {".gltf", ".glb"},
+      {SceneFormat::Gltf,
+       "glTF .gltf/.glb",
+       {".gltf", ".glb"},
        [](const std::string& p, const LoadOptions& o) { return load_gltf_scene(p, o.gltf); }},
   };
   return table;
@@ -31,7 +35,8 @@ const std::vector<Importer>& importers() {
 
 const Importer* importer_for(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
   for (const Importer& i : importers())
     for (const char* e : i.extensions)
       if (ext == e) return &i;
@@ -54,7 +59,9 @@ std::string loadable_formats() {
 
 SceneDesc load_scene(const std::string& path, const LoadOptions& options) {
   const Importer* i = importer_for(path);
-  if (!i) throw Error("cannot load '" + path + "': no importer for this file type (" + loadable_formats() + ")");
+  if (!i)
+    throw Error("cannot load '" + path + "': no importer for this file type (" +
+                loadable_formats() + ")");
   return i->load(path, options);
 }
 

@@ -8,7 +8,8 @@
 
 int main(int argc, char** argv) {
   std::vector<lucent::cli::CatalogScene> scenes;
-  for (const lucent::BuiltinScene& s : lucent::builtin_scenes()) scenes.push_back({s.name, s.description, s.build});
+  for (const lucent::BuiltinScene& s : lucent::builtin_scenes())
+    scenes.push_back({s.name, s.description, s.build});
   lucent::cli::add_catalog_scenes(scenes);
   return lucent::cli::run_cli(argc, argv);
 }

@@ -22,9 +22,13 @@ void require_positive(double v, const char* what) {
   if (!(v > 0.0) || !std::isfinite(v)) throw Error(std::string(what) + " must be positive");
 }
 
-void require_plane_normal(const Vec3& normal) { require_unit_able(normal, "plane normal must be non-zero"); }
+void require_plane_normal(const Vec3& normal) {
+  require_unit_able(normal, "plane normal must be non-zero");
+}
 
-void require_disc_normal(const Vec3& normal) { require_unit_able(normal, "disc normal must be non-zero"); }
+void require_disc_normal(const Vec3& normal) {
+  require_unit_able(normal, "disc normal must be non-zero");
+}
 
 void require_exponents(double e, double n) {
   if (!(e > 0.0) || !(n > 0.0) || !std::isfinite(e) || !std::isfinite(n))
@@ -40,6 +44,8 @@ void require_height_field_size(int width, int depth, size_t heights) {
     throw Error("height_field needs at least 2 x 2 heights");
 }
 
-int fine_splits(const TessellateOptions& o) { return o.fine ? 16 * std::max(1, o.detail) : 1; }
+int fine_splits(const TessellateOptions& o) {
+  return o.fine ? 16 * std::max(1, o.detail) : 1;
+}
 
 }  // namespace lucent

@@ -34,7 +34,8 @@ std::unique_ptr<Shape> build_shape(const ShapeDesc& shape) {
       shape);
 }
 
-bool tessellate_shape(const ShapeDesc& shape, const TessellateOptions& o, TriMesh& m, std::string& note) {
+bool tessellate_shape(const ShapeDesc& shape, const TessellateOptions& o, TriMesh& m,
+                      std::string& note) {
   return std::visit(
       [&](const auto& d) -> bool {
         using D = std::decay_t<decltype(d)>;
@@ -54,7 +55,8 @@ int shape_crossing_bound(const ShapeDesc& shape) {
         using D = std::decay_t<decltype(d)>;
         if constexpr (std::is_same_v<D, CsgDesc>) {
           int sum = 0;
-          for (const ObjectDesc& c : d.children) sum = std::min(kUnknownCrossings, sum + shape_crossing_bound(c.shape));
+          for (const ObjectDesc& c : d.children)
+            sum = std::min(kUnknownCrossings, sum + shape_crossing_bound(c.shape));
           return sum;
         } else if constexpr (std::is_same_v<D, MeshRefDesc>) {
           return kUnknownCrossings;

@@ -25,9 +25,11 @@ enum class PatternNormal {
 
 struct PatternInfo {
   PatternKind kind;
-  const char* name;   // the SDL keyword ("" for Solid)
-  int block_entries;  // map entries of a block pattern (checker 2, hexagon 3, brick 2); 0: continuous
-  bool own_turbulence;  // marble, wood: turbulence inside the pattern, and a triangle wave by default
+  const char* name;     // the SDL keyword ("" for Solid)
+  int block_entries;    // map entries of a block pattern (checker 2, hexagon 3, brick 2); 0:
+                        // continuous
+  bool own_turbulence;  // marble, wood: turbulence inside the pattern, and a triangle wave by
+                        // default
   PatternNormal normal;
   std::unique_ptr<Pattern> (*make)(const PatternParams&);  // null for Solid
   // POV-Ray's colour map for a pigment with this pattern and no map.

@@ -27,8 +27,8 @@ void compute_normals(TriMesh& m, size_t first_vertex, size_t first_index);
 // 0..rows-1 (row rows-1 joins row 0 when `wrap_rows`); f(i, j) gives the
 // point, pole(j) says a row is one point. Quads (i, j)-(i+1, j+1) become
 // triangles (a, c, b), (a, d, c).
-void add_surface(TriMesh& m, int cols, int rows, bool wrap_rows, const std::function<Vec3(int, int)>& f,
-                 const std::function<bool(int)>& pole);
+void add_surface(TriMesh& m, int cols, int rows, bool wrap_rows,
+                 const std::function<Vec3(int, int)>& f, const std::function<bool(int)>& pole);
 
 // Revolves a profile about the y axis (x = r cos phi, z = r sin phi); r = 0
 // points are poles; `closed` joins the last point to the first.
@@ -55,7 +55,7 @@ void add_grid_face(TriMesh& m, const Vec3& origin, const Vec3& du, const Vec3& d
 
 // A cylinder or cone frustum from `base` (radius r0) to `cap` (radius r1):
 // its side, split n times along its length, and flat caps unless `open`.
-void add_cone_frustum(const Vec3& base, double r0, const Vec3& cap, double r1, bool open, int segs, int n,
-                      TriMesh& m);
+void add_cone_frustum(const Vec3& base, double r0, const Vec3& cap, double r1, bool open, int segs,
+                      int n, TriMesh& m);
 
 }  // namespace lucent

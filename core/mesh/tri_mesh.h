@@ -38,12 +38,14 @@ struct TriMesh {
     std::vector<uint32_t> kept;
     kept.reserve(indices.size());
     for (size_t t = 0; t < triangle_count(); ++t)
-      if (keep(t)) kept.insert(kept.end(), indices.begin() + long(3 * t), indices.begin() + long(3 * t + 3));
+      if (keep(t))
+        kept.insert(kept.end(), indices.begin() + long(3 * t), indices.begin() + long(3 * t + 3));
     indices.swap(kept);
   }
   Vec3 centroid(size_t triangle) const {
     return (positions[indices[3 * triangle]] + positions[indices[3 * triangle + 1]] +
-            positions[indices[3 * triangle + 2]]) / 3.0;
+            positions[indices[3 * triangle + 2]]) /
+           3.0;
   }
 };
 
@@ -72,6 +74,7 @@ double signed_volume(const TriMesh& m);
 // Triangulates a simple planar polygon (no repeated closing point) by ear
 // clipping in the plane with normal `n`: indices into `points`, appended to
 // `out`, counter-clockwise seen from the side `n` points to.
-void triangulate_polygon(const std::vector<Vec3>& points, const Vec3& n, std::vector<uint32_t>& out);
+void triangulate_polygon(const std::vector<Vec3>& points, const Vec3& n,
+                         std::vector<uint32_t>& out);
 
 }  // namespace lucent

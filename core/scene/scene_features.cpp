@@ -41,9 +41,12 @@ std::vector<std::string> path_tracing_features(const SceneDesc& d) {
   }
   if (!d.environment.empty()) note("env", "environment light (image-based or constant)");
   for (const PhysicalLightDesc& l : d.physical_lights) {
-    note("physical", "physical lights in radiometric units (inverse-square falloff): '" + l.name + "'");
-    bool area = l.kind == PhysicalLightDesc::Kind::Rectangle || l.kind == PhysicalLightDesc::Kind::Disk;
-    if (l.radius > 0.0 || l.angle > 0.0 || area) note("soft", "soft light: '" + l.name + "' has a size");
+    note("physical",
+         "physical lights in radiometric units (inverse-square falloff): '" + l.name + "'");
+    bool area =
+        l.kind == PhysicalLightDesc::Kind::Rectangle || l.kind == PhysicalLightDesc::Kind::Disk;
+    if (l.radius > 0.0 || l.angle > 0.0 || area)
+      note("soft", "soft light: '" + l.name + "' has a size");
   }
   return out;
 }

@@ -35,7 +35,9 @@ const std::vector<Keyword>& keyword_table();
 
 // The word's roles (with kKnown), or 0 when the table does not hold it.
 uint32_t keyword_roles(std::string_view word);
-inline bool has_role(std::string_view word, uint32_t role) { return (keyword_roles(word) & role) != 0; }
+inline bool has_role(std::string_view word, uint32_t role) {
+  return (keyword_roles(word) & role) != 0;
+}
 
 // The words that have `role`, in table order.
 std::vector<std::string_view> keywords_with(uint32_t role);

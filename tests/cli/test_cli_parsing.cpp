@@ -13,7 +13,9 @@
 namespace lucent::cli {
 namespace {
 
-bool has(const Args& a, const std::string& s) { return std::find(a.begin(), a.end(), s) != a.end(); }
+bool has(const Args& a, const std::string& s) {
+  return std::find(a.begin(), a.end(), s) != a.end();
+}
 
 // The value after option `opt` in `a` ("" when absent).
 std::string after(const Args& a, const std::string& opt) {

@@ -25,13 +25,16 @@ std::string message_of(const std::string& error) {
 TEST(PovKeywords, EveryReservedShapeIsRefusedLikeSphere) {
   std::string sphere = message_of(parse_error("#declare sphere = 1;"));
   ASSERT_NE(sphere.find("'sphere' is a reserved word"), std::string::npos) << sphere;
-  for (const char* w : {"lathe", "prism", "sor", "blob", "superellipsoid", "height_field", "quadric", "isosurface",
-                        "text", "sphere_sweep", "julia_fractal", "bicubic_patch"}) {
+  for (const char* w :
+       {"lathe", "prism", "sor", "blob", "superellipsoid", "height_field", "quadric", "isosurface",
+        "text", "sphere_sweep", "julia_fractal", "bicubic_patch"}) {
     std::string e = message_of(parse_error(std::string("#declare ") + w + " = 1;"));
     std::string want = sphere;
     want.replace(want.find("sphere"), 6, w);
     EXPECT_EQ(e, want) << w;
-    EXPECT_NE(message_of(parse_error(std::string("#local ") + w + " = 1;")).find("reserved"), std::string::npos) << w;
+    EXPECT_NE(message_of(parse_error(std::string("#local ") + w + " = 1;")).find("reserved"),
+              std::string::npos)
+        << w;
   }
 }
 
@@ -75,7 +78,9 @@ TEST(PovKeywords, TheFuzzDictionaryHoldsEveryWord) {
   ss << in.rdbuf();
   std::string dict = ss.str();
   for (const Keyword& k : keyword_table())
-    EXPECT_NE(dict.find("kw_" + std::string(k.word) + "=\"" + std::string(k.word) + "\""), std::string::npos) << k.word;
+    EXPECT_NE(dict.find("kw_" + std::string(k.word) + "=\"" + std::string(k.word) + "\""),
+              std::string::npos)
+        << k.word;
   for (std::string_view d : keywords_with(kDirective))
     EXPECT_NE(dict.find("=\"#" + std::string(d) + " \""), std::string::npos) << d;
 }
