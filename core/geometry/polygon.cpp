@@ -181,12 +181,7 @@ bool tessellate(const PolygonDesc& p, const TessellateOptions& o, TriMesh& m, st
     return true;
   }
   if (subs.size() == 1) return add_flat(m, subs.front(), n), true;
-  std::vector<int> depth(loops.size(), 0);
-  for (size_t a = 0; a < loops.size(); ++a)
-    for (size_t b = 0; b < loops.size(); ++b)
-      if (a != b && in_loop(loops[b], loops[a].front())) ++depth[a];
-  for (size_t a = 0; a < loops.size(); ++a)
-    if ((loop_area(loops[a]) > 0.0) == (depth[a] % 2 == 1)) std::reverse(loops[a].begin(), loops[a].end());
+  std::vector<int> depth = orient_by_nesting(loops);
   for (size_t a = 0; a < loops.size(); ++a) {
     if (depth[a] % 2 == 1) continue;
     std::vector<std::vector<Vec2>> inner;

@@ -171,12 +171,8 @@ bool tessellate(const PrismDesc& p, const TessellateOptions& o, TriMesh& m, std:
     return p.conic ? Vec3(q.x * y, y, q.y * y) : Vec3(q.x, y, q.y);
   };
   TriMesh part;
-  std::vector<int> depth(loops.size(), 0);  // even-odd: loops inside an odd number of others are holes
-  for (size_t li = 0; li < loops.size(); ++li)
-    for (size_t o = 0; o < loops.size(); ++o)
-      if (o != li && in_loop(loops[o], loops[li].front())) ++depth[li];
-  for (size_t li = 0; li < loops.size(); ++li)
-    if ((loop_area(loops[li]) > 0.0) == (depth[li] % 2 == 1)) std::reverse(loops[li].begin(), loops[li].end());
+  // Even-odd: loops inside an odd number of others are holes.
+  std::vector<int> depth = orient_by_nesting(loops);
   for (size_t li = 0; li < loops.size(); ++li) {
     const auto& l = loops[li];
     bool hole = depth[li] % 2 == 1;

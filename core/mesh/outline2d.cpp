@@ -71,6 +71,16 @@ std::vector<Vec2> bridge_holes(std::vector<Vec2> outer, std::vector<std::vector<
   return outer;
 }
 
+std::vector<int> orient_by_nesting(std::vector<std::vector<Vec2>>& loops) {
+  std::vector<int> depth(loops.size(), 0);
+  for (size_t a = 0; a < loops.size(); ++a)
+    for (size_t b = 0; b < loops.size(); ++b)
+      if (a != b && in_loop(loops[b], loops[a].front())) ++depth[a];
+  for (size_t a = 0; a < loops.size(); ++a)
+    if ((loop_area(loops[a]) > 0.0) == (depth[a] % 2 == 1)) std::reverse(loops[a].begin(), loops[a].end());
+  return depth;
+}
+
 bool self_intersects(const std::vector<Vec2>& l) {
   size_t n = l.size();
   if (n > 2000) return false;  // not checked (quadratic)

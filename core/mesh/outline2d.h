@@ -27,6 +27,12 @@ bool crosses_any(const Vec2& a, const Vec2& b, const std::vector<Vec2>& loop);
 // ear clipping fills the area between them (the bridge's ends are doubled).
 std::vector<Vec2> bridge_holes(std::vector<Vec2> outer, std::vector<std::vector<Vec2>> holes);
 
+// The even-odd nesting of a set of loops: depth[i] is how many other loops
+// hold loop i's first point (odd: a hole). Each loop is turned to run
+// counter-clockwise when it is an outer loop and clockwise when it is a hole,
+// as bridge_holes() and the caps' triangulation expect.
+std::vector<int> orient_by_nesting(std::vector<std::vector<Vec2>>& loops);
+
 // True when two edges of the loop that are not neighbours cross (loops of
 // more than 2,000 points are not checked and report false).
 bool self_intersects(const std::vector<Vec2>& loop);

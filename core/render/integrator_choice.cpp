@@ -4,20 +4,7 @@
 #include "core/scene/scene.h"
 #include "core/scene/scene_features.h"
 
-#include <set>
-#include <sstream>
-
 namespace lucent {
-
-namespace {
-
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
-}  // namespace
 
 IntegratorChoice choose_integrator(const SceneDesc& d, IntegratorKind requested) {
   return choose_integrator(path_tracing_features(d), d.globals, requested);
@@ -50,7 +37,7 @@ IntegratorChoice choose_integrator(const std::vector<std::string>& features, con
       c.features.push_back("radiosity { }: diffuse interreflection by Monte Carlo gathering inside "
                            "the Whitted integrator (recursion_limit " +
                            std::to_string(g.radiosity.recursion_limit) + ", brightness " +
-                           num(g.radiosity.brightness) + "); the specular part stays Whitted");
+                           feature_number(g.radiosity.brightness) + "); the specular part stays Whitted");
     return c;
   }
   c.kind = IntegratorKind::Path;

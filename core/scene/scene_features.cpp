@@ -6,15 +6,11 @@
 
 namespace lucent {
 
-namespace {
-
-std::string num(double v) {
+std::string feature_number(double v) {
   std::ostringstream o;
   o << v;
   return o.str();
 }
-
-}  // namespace
 
 std::vector<std::string> path_tracing_features(const SceneDesc& d) {
   std::vector<std::string> out;
@@ -28,12 +24,12 @@ std::vector<std::string> path_tracing_features(const SceneDesc& d) {
     std::string name = m.name.empty() ? "a material" : "material '" + m.name + "'";
     if (p.metallic < 1.0 && p.transmission < 1.0)
       note("diffuse", "diffuse interreflection: " + name + " has a diffuse part (metallic " +
-                          num(p.metallic) + ")");
+                          feature_number(p.metallic) + ")");
     if (p.roughness > 0.0)
-      note("glossy", "glossy reflection: " + name + " has roughness " + num(p.roughness));
+      note("glossy", "glossy reflection: " + name + " has roughness " + feature_number(p.roughness));
     if (p.transmission > 0.0)
       note("transmission", "physically based transmission: " + name + " (transmission " +
-                               num(p.transmission) + ", ior " + num(p.ior) + ")");
+                               feature_number(p.transmission) + ", ior " + feature_number(p.ior) + ")");
     if (max_component(p.emission()) > 0.0)
       note("emission", "emissive meshes act as area lights: " + name);
     if (p.alpha_mode == PbrMaterialDesc::AlphaMode::Blend)

@@ -14,4 +14,7 @@ namespace lucent {
 
 std::vector<std::string> path_tracing_features(const SceneDesc& desc);
 
+// A number as the feature lines write it (the shortest of ostream's forms).
+std::string feature_number(double v);
+
 }  // namespace lucent
