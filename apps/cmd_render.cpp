@@ -421,18 +421,16 @@ int cmd_render(const Args& args) {
       std::ifstream in(o.scene);
       if (!in) throw Error("cannot open scene '" + o.scene + "'");
       if (same_file(o.scene, o.output)) throw Error("refusing to write the output over the scene file");
-      if (scene_format(o.scene) == SceneFormat::Unknown)
+      const SceneFormat format = scene_format(o.scene);
+      if (format == SceneFormat::Unknown)
         throw Error("cannot load '" + o.scene + "': no importer for this file type (" + loadable_formats() +
                     "); use --demo or --builtin NAME");
-      if (scene_format(o.scene) == SceneFormat::PovRay) {
-        try {
-          desc = load_scene(o.scene, {o.pov, o.gltf});
-        } catch (const Error& e) {
-          std::fputs(format_pov_diagnostic(e).c_str(), stderr);
-          return 1;
-        }
-      } else {
+      try {
         desc = load_scene(o.scene, {o.pov, o.gltf});
+      } catch (const Error& e) {
+        if (format != SceneFormat::PovRay) throw;
+        std::fputs(format_pov_diagnostic(e).c_str(), stderr);  // with the offending line and a caret
+        return 1;
       }
     }
     // Never write over the input: the scene, nor any file it read (includes,

@@ -219,6 +219,7 @@ std::unique_ptr<Shape> make_shape(const BlobDesc& d) {
 }
 
 bool tessellate(const BlobDesc& d, const TessellateOptions& o, TriMesh& m, std::string& note) {
+  check(d);
   Blob blob(components_of(d), d.threshold);
   Bounds b = blob.bounds();
   if (!b.finite() || b.empty()) return note = "blob with no components skipped", false;

@@ -17,10 +17,6 @@ constexpr bool kHoldsObjects = std::is_same_v<D, CsgDesc> || std::is_same_v<D, M
 
 }  // namespace
 
-bool holds_objects(const ShapeDesc& shape) {
-  return std::visit([](const auto& d) { return kHoldsObjects<std::decay_t<decltype(d)>>; }, shape);
-}
-
 std::unique_ptr<Shape> build_shape(const ShapeDesc& shape) {
   return std::visit(
       [](const auto& d) -> std::unique_ptr<Shape> {

@@ -37,9 +37,6 @@
 
 namespace lucent {
 
-// True for the ShapeDesc alternatives that are not analytic shapes.
-bool holds_objects(const ShapeDesc& shape);
-
 // The analytic shape, checked and built (throws Error without a location;
 // the caller adds the object's). Throws for CSG and mesh references.
 std::unique_ptr<Shape> build_shape(const ShapeDesc& shape);
