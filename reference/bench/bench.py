@@ -116,7 +116,8 @@ def run_gltf(args, size_override, rows):
         rows.extend(mine)
         chart = f"gltf_{name}.svg"
         charts.svg_chart(f"{name} (glTF, path tracer)", mine, os.path.join(args.out, chart))
-        out["scenes"][name] = {"chart": chart}
+        out["scenes"][name] = {"chart": chart,
+                               "peak_rss_mib": {"lucent": max(x["peak_rss_mib"] for x in mine)}}
     return out
 
 

@@ -73,6 +73,14 @@ def _gltf_section(doc, page):
                 "point's relative MSE.</p>")
     if g.get("note"):
         page.append(f"<p><i>{html.escape(g['note'])}</i></p>")
+    if g["scenes"]:
+        page.append("<table><tr><th>scene</th><th>Lucent peak RSS (MiB)</th>"
+                    "<th>POV-Ray peak RSS (MiB)</th></tr>")
+        for name, s in g["scenes"].items():
+            rss = s.get("peak_rss_mib", {}).get("lucent")
+            page.append(f"<tr><td>{html.escape(name)}</td><td>{_fmt(rss, '.1f', '')}</td>"
+                        "<td>n/a (no glTF)</td></tr>")
+        page.append("</table>")
     for name, s in g["scenes"].items():
         page.append(f"<h3>{html.escape(name)}</h3><img src='{html.escape(s['chart'])}' "
                     "alt='error against time chart'>")
