@@ -25,9 +25,10 @@ void print_usage() {
       "                                      later ones win\n"
       "  diff A B [--json] [--heatmap OUT.png] [--fail-psnr DB] [--fail-fraction F --fail-threshold T]\n"
       "                                      compare two images\n"
-      "  bench [--suite pov|gltf|mesh|all] [--scenes A B ...] [--repeats N] [--out DIR] [--quick]\n"
+      "  bench [--suite pov|corpus|gltf|mesh|all] [--scenes A B ...] [--repeats N] [--out DIR]\n"
       "                                      error against time, Lucent vs POV-Ray (needs povray),\n"
-      "                                      the path tracer's spp, mesh rays vs bare Embree\n"
+      "                                      POV-Ray's sample scenes, the path tracer's spp, mesh\n"
+      "                                      rays vs bare Embree ('lucent bench --help': all options)\n"
       "Run 'lucent <command> --help' for a command's options.\n",
       stdout);
 }

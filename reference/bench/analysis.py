@@ -92,6 +92,32 @@ def auto_figure(rows):
             "beyond_front": a["rel_mse"] < front[-1][1] or a["rel_mse"] > front[0][1]}
 
 
+EXTRAPOLATE = 2.0  # equal_error_ratio: how far past POV-Ray's two errors its line is used
+
+
+def equal_error_ratio(pov, mode, lucent):
+    """The corpus suite's speed ratio at equal error, from two points per
+    renderer: POV-Ray's time at Lucent's error over Lucent's time. pov maps a
+    mode to POV-Ray's (time, error) in it, lucent is Lucent's (time, error) in
+    `mode`. POV-Ray's time at an error comes from the log-log line through its
+    two points (its -A and +A0.3 renders), taken from its point in the same
+    mode, so when the errors are equal the ratio is the plain time ratio; past
+    the two points the line is used at most EXTRAPOLATE times further in error.
+    When the line is degenerate (the finer mode is not more accurate, or not
+    slower) the plain time ratio of the same mode. Returns (ratio, how) with
+    how 'line' or 'same setting'; (None, reason) without times."""
+    t_l, e_l = lucent
+    t_p, e_p = pov[mode]
+    if not (t_l and t_p and t_l > 0 and t_p > 0):
+        return None, "no time"
+    (ta, ea), (tb, eb) = sorted(pov.values(), key=lambda p: p[1])  # a: the more accurate
+    if not (ea > 0 and eb > ea and ta > tb > 0 and e_l > 0 and e_p > 0):
+        return t_p / t_l, "same setting"
+    slope = (math.log(ta) - math.log(tb)) / (math.log(ea) - math.log(eb))  # < 0
+    e = min(max(e_l, ea / EXTRAPOLATE), eb * EXTRAPOLATE)
+    return math.exp(math.log(t_p) + slope * (math.log(e) - math.log(e_p))) / t_l, "line"
+
+
 def geomean(values):
     vs = [v for v in values if v]
     return math.exp(sum(map(math.log, vs)) / len(vs)) if vs else None

@@ -5,24 +5,35 @@
 # scene (charts.py) and index.html (report.py).
 """lucent bench: error against time, Lucent against POV-Ray and bare Embree.
 
-  lucent bench [--suite pov|gltf|mesh|all] [--scenes A B ... | --scenes all]
+  lucent bench [--suite pov|corpus|gltf|mesh|all] [--scenes A B ... | --scenes all]
                [--repeats N] [--out DIR] [--quick] [--width W --height H]
                [--threads T] [--ref-spp N] [--mesh-triangles N]
+               [--max-scenes N] [--corpus-list FILE ...] [--slowest N] [--no-profile]
+               [--timeout S] [--resume]
 
 Suites:
   pov   SDL scenes (reference/pov/suite.py; default five of them) on Lucent and
         POV-Ray: AA off; +AM1 +R3 at 0.3, 0.1; +AM2 +R3 at 0.3, 0.1, 0.03; +AM2
         +R4 at 0.1, 0.03; Lucent's --auto when `lucent render --help` lists it.
-        Error against POV-Ray +A0.0 +AM2 +R5 (cached in OUT/ref). Interleaved
+        1280x960. Error against POV-Ray +A0.0 +AM2 +R5 (cached in OUT/ref). Interleaved
         A B A B, --repeats times; medians of wall time, of the renderers' own
         render and build times (Lucent --stats-json, POV-Ray's Parse and Trace
         Time) and the largest child peak RSS. Headline: POV-Ray time / Lucent
         time at equal relative MSE, on wall time and on trace time.
+  corpus  POV-Ray's sample scenes that meet the suite's bar (reference/pov/
+        examples.txt, plus the matching scenes of sweep_examples.py's summary.json
+        when build/reference/examples has one; --corpus-list to choose; --scenes
+        filters by name or path part; --max-scenes N keeps the first N), 640x480,
+        +A0.3 -J and -A on both renderers, interleaved, --repeats medians. Error
+        against POV-Ray +A0.1 +AM2 +R3 -J (cached); the ratio at equal error per
+        mode from POV-Ray's line through its two points; the bar checked again at
+        -A; peak RSS; the ratio charts; the --slowest (20) scenes with the top
+        entry of a perf profile of Lucent (--no-profile: none).
   gltf  glTF scenes of reference/cycles on the path tracer: --spp 1, 4, 16, 64
         (256 when cheap) against a --ref-spp (1024) Lucent reference. No POV-Ray.
   mesh  bench_mesh (built next to lucent): Lucent's Scene::intersect against a
         bare Embree rtcIntersect1 loop on a --mesh-triangles mesh.
-  all   the three.
+  all   pov, gltf and mesh (not corpus: it takes hours).
 --quick: 160x120, a short subset of each sweep, a small mesh (smoke tests).
 Exit status: 0 ok, 1 a render failed, 2 bad arguments, 77 povray missing (pov).
 """
@@ -38,6 +49,8 @@ sys.path.insert(0, BENCH_DIR)
 sys.path.insert(0, os.path.join(REPO_ROOT, "reference", "pov"))
 import analysis  # noqa: E402
 import charts  # noqa: E402
+import corpus  # noqa: E402
+import corpus_report  # noqa: E402
 import measure  # noqa: E402
 import report  # noqa: E402
 import suite  # noqa: E402  (the scene catalogue of the POV-Ray reference suite)
@@ -94,6 +107,56 @@ def run_sdl(ap, args, size, rows):
     return out
 
 
+def run_corpus(args, size, rows):
+    scenes, notes = corpus.corpus_scenes(args)
+    for n in notes:
+        print(f"corpus: {n}", flush=True)
+    print(f"corpus: {len(scenes)} scenes at {size[0]}x{size[1]}, {args.threads} threads, "
+          f"{args.repeats} repeats", flush=True)
+    records, scene_rows = [], {}
+    for i, scene in enumerate(scenes, 1):
+        print(f"[{i}/{len(scenes)}] {scene['name']}", flush=True)
+        saved = corpus.load_record(args, scene, size) if args.resume else None
+        if saved:
+            mine, rec = saved
+            print("  (resumed)", flush=True)
+        else:
+            mine, rec = corpus.bench_corpus_scene(args, scene, size)
+            corpus.save_record(args, scene, mine, rec)
+        corpus.print_record(rec)
+        rows.extend(mine)
+        records.append(rec)
+        scene_rows[scene["name"]] = mine
+    out = {"notes": notes, "size": list(size), "modes": [m._asdict() for m in sweep.CORPUS_MODES],
+           "reference": sweep.CORPUS_REFERENCE, "scenes": {r["scene"]: r for r in records}}
+    out["summary"] = corpus.summarise(records, args.slowest)
+    why = None if args.no_profile else corpus.perf_available()
+    out["profile"] = "off (--no-profile)" if args.no_profile else (why or "perf record -F 999")
+    if why:
+        print(f"corpus: profiles skipped: {why}", flush=True)
+    elif not args.no_profile:
+        by_key = {s["name"]: s for s in scenes}
+        for name in out["summary"]["slowest"]:
+            rec = out["scenes"][name]
+            if "top" not in rec.get("profile", {}):  # --resume keeps earlier profiles
+                corpus.profile_scene(args, by_key[name], size, rec)
+                corpus.save_record(args, by_key[name], scene_rows[name], rec)
+            print(f"profile {name}: {corpus.top_entry(rec)}", flush=True)
+    bar = {r["scene"] for r in records if not r["failed"] and r["meets_bar"]}
+    out["charts"] = {}
+    for m in sweep.CORPUS_MODES:
+        fig = out["summary"]["modes"][m.name]
+        floors = corpus.FLOORS if m.name == sweep.CORPUS_MODES[0].name else {}
+        panels = [(f"{metric} time, {m.label}", {n: out["scenes"][n]["modes"][m.name][
+            f"{metric}_ratio"] for n in bar}, fig[metric]["geomean"], floors.get(metric))
+            for metric in ("wall", "trace")]
+        chart = f"corpus_{m.name}.svg"
+        charts.svg_ratio_bars(f"Corpus, {m.label}, {size[0]}x{size[1]}: {len(bar)} scenes, "
+                              "one bar each, sorted", panels, os.path.join(args.out, chart))
+        out["charts"][m.name] = chart
+    return out
+
+
 def run_gltf(args, size_override, rows):
     cat = suites.gltf_catalogue()
     out = {"scenes": {}, "reference_spp": args.ref_spp, "note": None}
@@ -125,9 +188,10 @@ def main():
     ap = argparse.ArgumentParser(prog="lucent bench", description=__doc__,
                                  formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--lucent", required=True, help="the lucent executable")
-    ap.add_argument("--suite", default="pov", choices=["pov", "gltf", "mesh", "all"],
-                    help="which suite (default pov)")
-    ap.add_argument("--scenes", nargs="+", help="SDL scene names, or all (default: five)")
+    ap.add_argument("--suite", default="pov", choices=["pov", "corpus", "gltf", "mesh", "all"],
+                    help="which suite (default pov; all: pov, gltf and mesh)")
+    ap.add_argument("--scenes", nargs="+", help="SDL scene names, or all (default: five); "
+                    "corpus: names or parts of paths under the sample folder (filters)")
     ap.add_argument("--repeats", type=int, default=3, help="runs per setting (default 3)")
     ap.add_argument("--out", default="bench-out", help="output folder (default bench-out)")
     ap.add_argument("--quick", action="store_true", help="160x120, short sweeps: smoke tests")
@@ -139,6 +203,20 @@ def main():
     ap.add_argument("--mesh-triangles", type=int, default=None,
                     help="bench_mesh triangles (default 1000000; --quick 20000)")
     ap.add_argument("--bench-mesh", help="the bench_mesh executable (default: next to lucent)")
+    ap.add_argument("--max-scenes", type=int, help="corpus: only the first N scenes")
+    ap.add_argument("--corpus-list", nargs="+", metavar="FILE",
+                    help="corpus: the scene lists (sweep_examples.py summary.json or files in "
+                    "examples.txt's format) instead of the default")
+    ap.add_argument("--slowest", type=int, default=sweep.CORPUS_SLOWEST,
+                    help="corpus: how many slowest scenes to list and profile (default "
+                    f"{sweep.CORPUS_SLOWEST})")
+    ap.add_argument("--no-profile", action="store_true",
+                    help="corpus: no perf profile of the slowest scenes")
+    ap.add_argument("--timeout", type=float, default=900.0,
+                    help="corpus: seconds one render may take (default 900); past it the scene "
+                    "is listed as failed")
+    ap.add_argument("--resume", action="store_true",
+                    help="corpus: keep the scenes an earlier run into the same --out finished")
     args = ap.parse_args()
     if args.repeats < 1 or args.threads < 1:
         ap.error("--repeats and --threads must be at least 1")
@@ -147,22 +225,30 @@ def main():
     if args.mesh_triangles is None:
         args.mesh_triangles = 20000 if args.quick else 1000000
     run = {"pov", "gltf", "mesh"} if args.suite == "all" else {args.suite}
-    if "pov" in run and shutil.which("povray") is None:
+    if run & {"pov", "corpus"} and shutil.which("povray") is None:
         print("lucent bench: povray is not on PATH (Debian: apt-get install povray)",
               file=sys.stderr)
-        if args.suite == "pov":
+        if args.suite in ("pov", "corpus"):
             return SKIP
         run.discard("pov")
+    if "corpus" in run and not os.path.isdir(corpus.SAMPLES):
+        print(f"lucent bench: {corpus.SAMPLES} is missing (Debian: apt-get install "
+              "povray-examples)", file=sys.stderr)
+        return SKIP
     override = (args.width, args.height) if args.width and args.height else None
-    size = override or ((160, 120) if args.quick else (320, 240))
+    quick = (160, 120) if args.quick else None
+    size = override or quick or sweep.SDL_SIZE
     args.lucent = os.path.abspath(args.lucent)
     args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
     rows = []
-    doc = {"suites": sorted(run), "sdl": {"scenes": {}}, "gltf": {"scenes": {}}, "mesh": None}
+    doc = {"suites": sorted(run), "sdl": {"scenes": {}}, "gltf": {"scenes": {}}, "mesh": None,
+           "corpus": None}
     try:
         if "pov" in run:
             doc["sdl"] = run_sdl(ap, args, size, rows)
+        if "corpus" in run:
+            doc["corpus"] = run_corpus(args, override or quick or sweep.CORPUS_SIZE, rows)
         if "gltf" in run:
             doc["gltf"] = run_gltf(args, override or ((80, 60) if args.quick else None), rows)
         if "mesh" in run:
@@ -178,6 +264,9 @@ def main():
         print(f"geometric mean speed ratio: wall {report._fmt(sdl['speed_ratio_geomean'])}, "
               f"trace {report._fmt(sdl['trace_speed_ratio_geomean'])} over {n} of "
               f"{len(sdl['scenes'])} scenes")
+    if doc["corpus"]:
+        for line in corpus_report.corpus_headline(doc["corpus"]):
+            print(line)
     if doc["mesh"] and "rows" in doc["mesh"]:
         for r in doc["mesh"]["rows"]:
             print(f"mesh {r['rays']}: Lucent {r['lucent_mrays']:.2f} Mrays/s, bare Embree "

@@ -106,3 +106,74 @@ def svg_chart(title, rows, path, subtitle=""):
     out.append("</svg>")
     with open(path, "w") as f:
         f.write("\n".join(out) + "\n")
+
+
+def _bar_panel(out, top, height, W, L, R, title, bars, lines):
+    """One panel of svg_ratio_bars: bars [(scene, ratio)] sorted, log y."""
+    B = 34 if len(bars) > 40 else 120  # room for the scene names when few
+    vals = [v for _, v in bars] + [v for v, _, _ in lines] + [1.0]
+    k0 = math.floor(math.log10(min(vals) / 1.05))
+    k1 = math.ceil(math.log10(max(vals) * 1.05))
+    k1 = max(k1, k0 + 1)
+
+    def py(v):
+        return top + height - B - (math.log10(v) - k0) / (k1 - k0) * (height - 30 - B)
+
+    out.append(f'<text x="{(L + W - R) / 2}" y="{top + 18}" text-anchor="middle" '
+               f'font-size="14">{html.escape(title)}</text>')
+    for v in ticks(k0, k1):
+        y = py(v)
+        out.append(f'<line x1="{L}" y1="{y:.1f}" x2="{W - R}" y2="{y:.1f}" stroke="#ddd"/>')
+        out.append(f'<text x="{L - 6}" y="{y + 4:.1f}" text-anchor="end">{v:g}x</text>')
+    n = max(len(bars), 1)
+    step = (W - L - R) / n
+    y1 = py(1.0)
+    for i, (scene, v) in enumerate(bars):
+        x, y = L + i * step, py(v)
+        colour = "#2ca02c" if v >= 1.0 else "#d62728"
+        out.append(f'<rect class="bar" data-scene="{html.escape(scene)}" data-ratio="{v:.4g}" '
+                   f'x="{x + 0.1 * step:.2f}" y="{min(y, y1):.2f}" width="{0.8 * step:.2f}" '
+                   f'height="{max(abs(y1 - y), 0.5):.2f}" fill="{colour}">'
+                   f'<title>{html.escape(scene)}: {v:.2f}x</title></rect>')
+        if len(bars) <= 40:
+            out.append(f'<text x="{x + 0.5 * step:.1f}" y="{top + height - B + 8}" '
+                       f'font-size="9" text-anchor="end" transform="rotate(-60 '
+                       f'{x + 0.5 * step:.1f} {top + height - B + 8})">'
+                       f'{html.escape(scene)}</text>')
+    out.append(f'<line x1="{L}" y1="{y1:.1f}" x2="{W - R}" y2="{y1:.1f}" stroke="black" '
+               'stroke-width="1.5"/>')
+    out.append(f'<text x="{W - R + 6}" y="{y1 + 4:.1f}">1x</text>')
+    for v, label, dash in lines:
+        y = py(v)
+        out.append(f'<line x1="{L}" y1="{y:.1f}" x2="{W - R}" y2="{y:.1f}" stroke="#333" '
+                   f'stroke-dasharray="{dash}"/><text x="{W - R + 6}" y="{y + 4:.1f}">'
+                   f'{html.escape(label)}</text>')
+    out.append(f'<rect x="{L}" y="{top + 30}" width="{W - L - R}" height="{height - 30 - B}" '
+               'fill="none" stroke="black"/>')
+    if len(bars) > 40:
+        out.append(f'<text x="{(L + W - R) / 2}" y="{top + height - B + 18}" '
+                   f'text-anchor="middle">{len(bars)} scenes, sorted by ratio</text>')
+
+
+def svg_ratio_bars(title, panels, path):
+    """The corpus suite's ratio distribution: one panel per metric, each a bar
+    per scene (POV-Ray time / Lucent time at equal error), sorted, on a log
+    scale, with a line at 1x and dashed lines for the geometric mean (and the
+    floor where given). panels: [(subtitle, {scene: ratio}, geomean, floor)]."""
+    W, L, R, PH = 960, 70, 150, 380
+    H = 40 + PH * len(panels)
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" '
+           f'viewBox="0 0 {W} {H}" font-family="sans-serif" font-size="12">',
+           f'<rect width="{W}" height="{H}" fill="white"/>',
+           f'<text x="{W / 2}" y="22" text-anchor="middle" font-size="15">'
+           f'{html.escape(title)}</text>',
+           f'<text id="y-label" transform="translate(16 {H / 2}) rotate(-90)" '
+           'text-anchor="middle">POV-Ray time / Lucent time at equal error (log scale)</text>']
+    for i, (sub, ratios, gm, floor) in enumerate(panels):
+        bars = sorted(((s, v) for s, v in ratios.items() if v), key=lambda sv: sv[1])
+        lines = ([(gm, f"geomean {gm:.2f}x", "6,3")] if gm else []) + (
+            [(floor, f"floor {floor:g}x", "2,3")] if floor else [])
+        _bar_panel(out, 30 + i * PH, PH, W, L, R, sub, bars, lines)
+    out.append("</svg>")
+    with open(path, "w") as f:
+        f.write("\n".join(out) + "\n")

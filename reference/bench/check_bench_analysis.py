@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 # The ctest of the bench's figures (label bench), on made-up rows with known
 # answers: the Pareto front, the speed ratio at equal error (wall and trace
-# columns), the auto-to-front figure, POV-Ray's statistics parser, and the
-# sweep table's auto row skipped when Lucent lacks --auto. No renders.
+# columns), the auto-to-front figure, the corpus suite's two-point equal-error
+# ratio, POV-Ray's statistics parser, and the sweep table's auto row skipped
+# when Lucent lacks --auto. No renders.
 """check_bench_analysis.py: unit checks of analysis.py, measure.py, sweep.py."""
 
 import math
@@ -62,6 +63,20 @@ def main():
     expect(analysis.speed_ratio(rows + [row("lucent", "auto", 0.01, 1e-9)])[0] == ratio,
            "the auto row changed Lucent's curve")
 
+    # The corpus suite's two-point figure: POV-Ray -A (1 s, error 1e-2) and
+    # +A0.3 (4 s, 1e-3): time ~ error^-0.602 along its line.
+    pov = {"noaa": (1.0, 1e-2), "aa": (4.0, 1e-3)}
+    r, how = analysis.equal_error_ratio(pov, "aa", (2.0, 1e-3))
+    expect(how == "line" and math.isclose(r, 2.0), f"equal errors: plain ratio 2, got {r} {how}")
+    r, _ = analysis.equal_error_ratio(pov, "aa", (2.0, math.sqrt(1e-5)))  # half-way in log error
+    expect(math.isclose(r, 1.0), f"Lucent's error half-way: POV-Ray's 2 s over 2 s, got {r}")
+    r, _ = analysis.equal_error_ratio(pov, "noaa", (0.5, 1e-1))  # 10x worse: capped at 2x
+    expect(math.isclose(r, 2.0 * 2.0 ** -math.log10(4.0)),
+           f"extrapolation past -A capped at 2x the error, got {r}")
+    r, how = analysis.equal_error_ratio({"noaa": (1.0, 1e-3), "aa": (4.0, 1e-3)}, "aa", (2.0, 5e-4))
+    expect(how == "same setting" and math.isclose(r, 2.0), f"degenerate line: {r} {how}")
+    expect(analysis.equal_error_ratio(pov, "aa", (None, 1e-3))[0] is None, "a ratio without time")
+
     stats = ("Parser Time\n  Parse Time:       0 hours  0 minutes  0 seconds (0.002 seconds)\n"
              "  Bounding Time:    0 hours  0 minutes  0 seconds (0.010 seconds)\n"
              "Render Time:\n  Photon Time:      No photons\n"
@@ -83,8 +98,8 @@ def main():
     for f in FAILURES:
         print(f"FAIL: {f}")
     if not FAILURES:
-        print("PASS: pareto, speed ratios (wall 2x, trace 4x), auto figure, POV-Ray statistics, "
-              "sweep table")
+        print("PASS: pareto, speed ratios (wall 2x, trace 4x), auto figure, the corpus's "
+              "two-point ratio, POV-Ray statistics, sweep table")
     return 1 if FAILURES else 0
 
 

@@ -11,6 +11,7 @@ import re
 import struct
 import subprocess
 import tempfile
+import threading
 import time
 import zlib
 
@@ -31,19 +32,29 @@ def povray_times(stderr_text):
     return {m.group(1).lower(): float(m.group(2)) for m in _POV_TIME.finditer(stderr_text)}
 
 
-def run_measured(cmd, cwd, stats_json=None):
+def run_measured(cmd, cwd, stats_json=None, timeout=None):
     """Runs cmd. Returns {'wall', 'rss_mib', 'render', 'build'}: wall seconds, the
     child's peak RSS in MiB, and the renderer's own render and scene-build
-    seconds (None when it did not say). Raises BenchError on failure."""
+    seconds (None when it did not say). Raises BenchError on failure, and when
+    it runs past timeout seconds (then it is killed)."""
     start = time.perf_counter()
     with tempfile.TemporaryFile() as err_file:
         p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=err_file)
-        _, status, usage = os.wait4(p.pid, 0)
+        timer = threading.Timer(timeout, p.kill) if timeout else None
+        if timer:
+            timer.start()
+        try:
+            _, status, usage = os.wait4(p.pid, 0)
+        finally:
+            if timer:
+                timer.cancel()
         wall = time.perf_counter() - start
         err_file.seek(0)
         err = err_file.read().decode(errors="replace")
     code = os.waitstatus_to_exitcode(status)
     p.returncode = code
+    if timeout and code == -9 and wall >= timeout:
+        raise BenchError(f"{' '.join(cmd)} ran past {timeout:g} s (killed)")
     if code != 0:
         raise BenchError(f"{' '.join(cmd)} exited with {code}:\n{err[-2000:]}")
     out = {"wall": wall, "rss_mib": usage.ru_maxrss / 1024.0, "render": None, "build": None}

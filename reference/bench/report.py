@@ -1,7 +1,8 @@
 # The outputs of `lucent bench`: bench.csv (one row per renderer, scene and
 # setting), bench.json (everything, with the per-scene figures) and
 # index.html (the speed ratios on wall and trace time, peak memory, where
-# auto lands, the charts, the path-tracer suite, the mesh throughput table).
+# auto lands, the charts, the corpus suite (corpus_report.py, which also
+# writes corpus.csv), the path-tracer suite, the mesh throughput table).
 """write_outputs: CSV, JSON and the HTML page."""
 
 import csv
@@ -9,7 +10,9 @@ import html
 import json
 import os
 import platform
+import subprocess
 
+import corpus_report
 import sweep
 
 COLUMNS = ["suite", "scene", "renderer", "setting", "method", "switches", "width", "height",
@@ -110,6 +113,17 @@ def _mesh_section(doc, page):
     page.append("</table>")
 
 
+def _git_head():
+    """The commit of the tree the bench's scripts are in (the binary may be
+    built from another: bench.json keeps its path and time too), or None."""
+    try:
+        r = subprocess.run(["git", "-C", os.path.dirname(os.path.abspath(__file__)),
+                            "rev-parse", "HEAD"], capture_output=True, text=True)
+    except OSError:
+        return None
+    return r.stdout.strip() or None
+
+
 def write_outputs(args, doc):
     rows = doc["rows"]
     with open(os.path.join(args.out, "bench.csv"), "w", newline="") as f:
@@ -119,6 +133,8 @@ def write_outputs(args, doc):
     doc = dict(doc, machine={"host": platform.node(), "cpus": os.cpu_count(),
                              "load_average": os.getloadavg(),
                              "python": platform.python_version()},
+               lucent={"executable": args.lucent, "built": os.path.getmtime(args.lucent),
+                       "bench_tree_commit": _git_head()},
                threads=args.threads, repeats=args.repeats,
                error_metric="relative MSE = MSE / mean(reference^2)")
     with open(os.path.join(args.out, "bench.json"), "w") as f:
@@ -132,6 +148,7 @@ def write_outputs(args, doc):
             f"relative MSE (MSE / mean(reference²)); {os.cpu_count()} CPUs, load average "
             f"{load} at the end.</p>"]
     _sdl_section(doc, page)
+    corpus_report.write(args, doc, page)
     _gltf_section(doc, page)
     _mesh_section(doc, page)
     if rows:

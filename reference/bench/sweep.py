@@ -49,8 +49,23 @@ GLTF_REFERENCE_SPP = 1024
 # glTF scenes of reference/cycles (the path tracer's proofs against Cycles).
 GLTF_SCENES = ["cornell", "spheres", "glass"]
 
+# The corpus suite (corpus.py): POV-Ray's sample scenes in two modes, the
+# issue's `+A0.3 -J` (POV-Ray's defaults spelt out: +AM1 +R3) and `-A`, both
+# renderers, against a cached POV-Ray reference one step finer than either
+# (AM2 at a third of the threshold). name: the CSV's setting and the mode's id.
+CorpusMode = namedtuple("CorpusMode", "name label switches")
+CORPUS_MODES = [
+    CorpusMode("aa", "+A0.3 -J", ["+A0.3", "+AM1", "+R3", "-J"]),
+    CorpusMode("noaa", "-A", ["-A", "-J"]),
+]
+CORPUS_REFERENCE = ["+A0.1", "+AM2", "+R3", "-J"]
+CORPUS_SIZE = (640, 480)
+CORPUS_SLOWEST = 20  # the slowest scenes listed (and profiled, with perf)
+
 # The default SDL scenes (reference/pov/suite.py names); --scenes all: every
-# installed scene of the suite.
+# installed scene of the suite. The default size is 1280x960, where
+# POV-Ray's start-up (0.6-0.8 s) no longer hides the trace; --quick 160x120.
+SDL_SIZE = (1280, 960)
 DEFAULT_SDL_SCENES = ["whitted_classic", "quadric_shapes", "checker_textures",
                       "normal_bumps_dents", "area_light_grid"]
 

@@ -32,3 +32,12 @@ add_test(NAME bench.gltf_quick
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/reference/bench/check_bench.py
                  $<TARGET_FILE:lucent> ${CMAKE_BINARY_DIR}/bench/gltf_quick --gltf)
 set_tests_properties(bench.gltf_quick PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# `lucent bench --suite corpus` on two small POV-Ray sample scenes at 160x120:
+# corpus.csv's columns, the bench.csv rows, the ratio charts, the slowest list
+# with its profile's top entry (or the skip said); skips (77) without povray or
+# povray-examples.
+add_test(NAME bench.corpus_quick
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/reference/bench/check_bench_corpus.py
+                 $<TARGET_FILE:lucent> ${CMAKE_BINARY_DIR}/bench/corpus_quick)
+set_tests_properties(bench.corpus_quick PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 60)
