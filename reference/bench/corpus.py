@@ -28,6 +28,10 @@ SWEEP_SUMMARY = os.path.join(REPO_ROOT, "build", "reference", "examples", "summa
 MIN_PSNR, MAX_PIXELS_OVER_2 = 40.0, 0.005  # the suite's bar (reference/pov/suite.py)
 RENDERERS = ("lucent", "povray")  # interleaved in this order
 FLOORS = {"wall": 3.0, "trace": 2.5}  # issue 17, +A0.3 mode: geometric means
+# The ratios computed per mode: wall time (the headline), the renderers' own
+# trace time, and the processes' CPU time (user + system: steadier than wall
+# time on a loaded machine, but it counts every thread's spinning too).
+METRICS = (("wall", "time_s"), ("trace", "render_s"), ("cpu", "cpu_s"))
 
 
 # ---- the scene list ----------------------------------------------------------
@@ -168,6 +172,7 @@ def bench_corpus_scene(args, scene, size):
                    "times_s": [x["wall"] for x in rr],
                    "render_s": _median([x["render"] for x in rr]),
                    "build_s": _median([x["build"] for x in rr]),
+                   "cpu_s": _median([x["cpu"] for x in rr]),
                    "peak_rss_mib": max(x["rss_mib"] for x in rr)}
             row.update(measure.error_columns(args.lucent, png, ref, ref_ms))
             rows.append(row)
@@ -178,7 +183,7 @@ def bench_corpus_scene(args, scene, size):
                          "psnr_db": d["psnr"], "pixels_over_2": d["pixels_over_2"]}
     for m in sweep.CORPUS_MODES:
         x = modes[m.name]
-        for metric, key in (("wall", "time_s"), ("trace", "render_s")):
+        for metric, key in METRICS:
             pov = {n: (modes[n]["povray"][key], modes[n]["povray"]["rel_mse"]) for n in modes}
             ratio, how = analysis.equal_error_ratio(
                 pov, m.name, (x["lucent"][key], x["lucent"]["rel_mse"]))
@@ -190,7 +195,8 @@ def bench_corpus_scene(args, scene, size):
     rec["modes"] = {n: {k: v for k, v in x.items() if k not in RENDERERS} | {
         "lucent_time_s": x["lucent"]["time_s"], "povray_time_s": x["povray"]["time_s"],
         "lucent_render_s": x["lucent"]["render_s"], "povray_render_s": x["povray"]["render_s"],
-        "lucent_rel_mse": x["lucent"]["rel_mse"], "povray_rel_mse": x["povray"]["rel_mse"]}
+        "lucent_rel_mse": x["lucent"]["rel_mse"], "povray_rel_mse": x["povray"]["rel_mse"],
+        "lucent_cpu_s": x["lucent"]["cpu_s"], "povray_cpu_s": x["povray"]["cpu_s"]}
         for n, x in modes.items()}
     return rows, rec
 
@@ -259,7 +265,7 @@ def summarise(records, slowest):
            "off_bar": [r["scene"] for r in ok if not r["meets_bar"]], "modes": {}}
     for m in sweep.CORPUS_MODES:
         fig = {}
-        for metric in ("wall", "trace"):
+        for metric, _ in METRICS:
             vals = [r["modes"][m.name][f"{metric}_ratio"] for r in bar]
             vals = [v for v in vals if v]
             fig[metric] = {"geomean": analysis.geomean(vals), "scenes": len(vals),

@@ -13,9 +13,10 @@ import sweep
 
 CSV_COLUMNS = ["scene", "status", "meets_bar", "psnr_db", "pixels_over_2"] + [
     f"{m}_{c}" for m in ("aa", "noaa") for c in (
-        "wall_ratio", "trace_ratio", "wall_ratio_same_setting", "trace_ratio_same_setting",
-        "wall_how", "error_ratio", "lucent_time_s", "povray_time_s", "lucent_render_s",
-        "povray_render_s", "lucent_rel_mse", "povray_rel_mse", "psnr_db")] + [
+        "wall_ratio", "trace_ratio", "cpu_ratio", "wall_ratio_same_setting",
+        "trace_ratio_same_setting", "wall_how", "error_ratio", "lucent_time_s", "povray_time_s",
+        "lucent_render_s", "povray_render_s", "lucent_cpu_s", "povray_cpu_s", "lucent_rel_mse",
+        "povray_rel_mse", "psnr_db")] + [
     "lucent_peak_rss_mib", "povray_peak_rss_mib", "reference_s", "profile_top"]
 
 
@@ -63,7 +64,8 @@ def corpus_headline(c):
         lines.append(f"corpus {m.label}: geometric mean POV-Ray/Lucent at equal error: wall "
                      f"{_f(f['wall']['geomean'])} (lowest {_f(f['wall']['min'])}, "
                      f"{f['wall']['below_1x']} below 1x), trace {_f(f['trace']['geomean'])} "
-                     f"(lowest {_f(f['trace']['min'])}, {f['trace']['below_1x']} below 1x)")
+                     f"(lowest {_f(f['trace']['min'])}, {f['trace']['below_1x']} below 1x), "
+                     f"CPU {_f(f['cpu']['geomean'])}")
     fl = s["floors"]
     lines.append(f"corpus floors (+A0.3: wall >= {fl['wall_geomean']:g}x, trace >= "
                  f"{fl['trace_geomean']:g}x, none below 1x): {'met' if fl['met'] else 'not met'}")
@@ -99,17 +101,18 @@ def html_section(doc, page):
         "Lucent's relative MSE over POV-Ray's in that mode (1 = equal error, and the ratio is "
         "the plain time ratio). Geometric means over the scenes that meet the suite's bar "
         "(PSNR &ge; 40 dB, &le; 0.5% pixels over 2/255, Lucent against POV-Ray at -A) at this "
-        f"size. Profiles: {html.escape(c['profile'])}.</p>")
+        "size. CPU time: the processes' user + system seconds over all threads, steadier "
+        f"than wall time on a loaded machine. Profiles: {html.escape(c['profile'])}.</p>")
     page.append("<table><tr><th>mode</th><th>scenes</th><th>geomean wall</th><th>lowest wall"
                 "</th><th>below 1x</th><th>geomean trace</th><th>lowest trace</th>"
-                "<th>below 1x</th></tr>")
+                "<th>below 1x</th><th>geomean CPU time</th></tr>")
     for m in sweep.CORPUS_MODES:
         f = s["modes"][m.name]
         page.append(f"<tr><td>{html.escape(m.label)}</td><td>{f['wall']['scenes']}</td>"
                     f"<td><b>{_f(f['wall']['geomean'])}</b></td><td>{_f(f['wall']['min'])}</td>"
                     f"<td>{f['wall']['below_1x']}</td><td><b>{_f(f['trace']['geomean'])}</b>"
                     f"</td><td>{_f(f['trace']['min'])}</td><td>{f['trace']['below_1x']}</td>"
-                    "</tr>")
+                    f"<td>{_f(f['cpu']['geomean'])}</td></tr>")
     fl = s["floors"]
     page.append(f"</table><p>Issue 17's floors at +A0.3: geometric mean &ge; "
                 f"{fl['wall_geomean']:g}x wall and &ge; {fl['trace_geomean']:g}x trace, no "

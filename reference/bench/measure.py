@@ -33,9 +33,10 @@ def povray_times(stderr_text):
 
 
 def run_measured(cmd, cwd, stats_json=None, timeout=None):
-    """Runs cmd. Returns {'wall', 'rss_mib', 'render', 'build'}: wall seconds, the
-    child's peak RSS in MiB, and the renderer's own render and scene-build
-    seconds (None when it did not say). Raises BenchError on failure, and when
+    """Runs cmd. Returns {'wall', 'rss_mib', 'render', 'build', 'cpu'}: wall
+    seconds, the child's peak RSS in MiB, the renderer's own render and
+    scene-build seconds (None when it did not say) and the child's CPU seconds
+    (user + system, all threads). Raises BenchError on failure, and when
     it runs past timeout seconds (then it is killed)."""
     start = time.perf_counter()
     with tempfile.TemporaryFile() as err_file:
@@ -57,7 +58,8 @@ def run_measured(cmd, cwd, stats_json=None, timeout=None):
         raise BenchError(f"{' '.join(cmd)} ran past {timeout:g} s (killed)")
     if code != 0:
         raise BenchError(f"{' '.join(cmd)} exited with {code}:\n{err[-2000:]}")
-    out = {"wall": wall, "rss_mib": usage.ru_maxrss / 1024.0, "render": None, "build": None}
+    out = {"wall": wall, "rss_mib": usage.ru_maxrss / 1024.0, "render": None, "build": None,
+           "cpu": usage.ru_utime + usage.ru_stime}
     if stats_json:
         try:
             with open(stats_json) as f:
