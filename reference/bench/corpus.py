@@ -156,9 +156,14 @@ def bench_corpus_scene(args, scene, size):
                     if not rec["meets_bar"]:
                         return [], rec
         ref, ref_ms, rec["reference_s"] = _reference(args, scene, size)
+        return _figures(args, scene, size, work, runs, ref, ref_ms, rec)
     except BenchError as e:
         rec["failed"] = str(e).splitlines()[0][:300]
         return [], rec
+
+
+def _figures(args, scene, size, work, runs, ref, ref_ms, rec):
+    """The rows and the record's figures of a scene that meets the bar."""
     rows, modes = [], {}
     for m in sweep.CORPUS_MODES:
         per = {}
