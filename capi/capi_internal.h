@@ -134,8 +134,10 @@ struct LucentScene {
   std::shared_ptr<const lucent::SceneDesc> desc() const { return snapshot()->desc_ptr(); }
   // Called by every edit except the camera's.
   void edited() { snapshot_.reset(); }
-  // The bytes the tables hold (meshes, textures, materials' own images).
-  uint64_t data_bytes() const;
+  // The bytes the tables hold (meshes, textures, materials' own images);
+  // `with_textures` false: the meshes' only (a snapshot copies those; it shares
+  // the images' pixel buffers).
+  uint64_t data_bytes(bool with_textures = true) const;
   // A memory budget with the device's limit, already charged with data_bytes().
   std::shared_ptr<lucent::MemoryBudget> budget() const;
 

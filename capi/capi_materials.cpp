@@ -1,7 +1,8 @@
 // The C ABI's textures and materials: image textures from files (PNG by
-// libpng, other formats by the OpenImageIO plugin) or
-// the caller's pixels (row 0 at the bottom, flipped to ImageDesc's top row
-// first), the physically based material with its texture slots mapped onto
+// libpng, other formats by the OpenImageIO plugin; kept in the file's
+// precision) or the caller's pixels (row 0 at the bottom, flipped to
+// ImageDesc's top row first; floats that are exactly 8-bit values kept as
+// bytes), the physically based material with its texture slots mapped onto
 // glTF's (metallic and roughness combined into one image, G = roughness,
 // B = metallic; a separate alpha texture folded into the base colour's
 // alpha), and the POV-Ray finish material for Whitted.
@@ -33,7 +34,8 @@ float nearest(const ImageDesc& im, double u, double v, int c) {
 }
 
 // A new image of `like`'s size whose texel (x, y) is f(u, v) per channel,
-// with u, v the texel centre in [0, 1).
+// with u, v the texel centre in [0, 1); 8-bit when every value is one an
+// 8-bit image holds (the channels of 8-bit sources), float otherwise.
 template <class F>
 ImagePtr make_image(const ImageDesc& like, int channels, const std::string& name, bool linear, F&& f) {
   auto im = std::make_shared<ImageDesc>();
@@ -42,13 +44,14 @@ ImagePtr make_image(const ImageDesc& like, int channels, const std::string& name
   im->height = like.height;
   im->channels = channels;
   im->linear = linear;
-  im->pixels.resize(size_t(like.width) * size_t(like.height) * size_t(channels));
+  std::vector<float> values(size_t(like.width) * size_t(like.height) * size_t(channels));
   for (int y = 0; y < like.height; ++y)
     for (int x = 0; x < like.width; ++x) {
       double u = (x + 0.5) / like.width, v = (y + 0.5) / like.height;
-      float* o = &im->pixels[(size_t(y) * size_t(like.width) + size_t(x)) * size_t(channels)];
+      float* o = &values[(size_t(y) * size_t(like.width) + size_t(x)) * size_t(channels)];
       f(x, y, u, v, o);
     }
+  im->pixels = lucent::ImagePixels::narrowed(std::move(values));
   return im;
 }
 
@@ -172,7 +175,7 @@ ImagePtr read_image_file(const std::string& path, bool linear) {
   if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error("cannot open texture '" + path + "'");
   lucent::DecodedImage d;
   try {
-    d = lucent::decode_image_file(path, false);
+    d = lucent::decode_image_file(path, false, true);
   } catch (const lucent::Error& e) {
     std::string m = e.what(), prefix = "cannot read " + path + ": ";
     if (m.rfind(prefix, 0) == 0) m = m.substr(prefix.size());
@@ -182,13 +185,21 @@ ImagePtr read_image_file(const std::string& path, bool linear) {
   im->name = path;
   im->width = d.width;
   im->height = d.height;
-  im->channels = std::min(d.channels, 4);
   im->linear = linear;
-  if (im->width <= 0 || im->height <= 0 || im->channels <= 0)
+  if (d.width <= 0 || d.height <= 0 || d.channels <= 0)
     throw std::runtime_error("cannot read texture '" + path + "': unsupported image layout");
-  im->pixels = lucent::normalized_pixels(d, im->channels);
-  for (float& v : im->pixels)
-    if (!std::isfinite(v)) v = 0.0f;  // an .exr's NaN or Inf
+  lucent::keep_channels(d, 4);
+  im->channels = d.channels;
+  // The values in the file's precision: 8-bit stays 8-bit, 16-bit 16-bit.
+  if (d.bits == 32) {
+    for (float& v : d.floats)
+      if (!std::isfinite(v)) v = 0.0f;  // an .exr's NaN or Inf
+    im->pixels = std::move(d.floats);
+  } else if (d.bits == 16) {
+    im->pixels = std::move(d.ints);
+  } else {
+    im->pixels = std::move(d.bytes);
+  }
   return im;
 }
 
@@ -232,12 +243,15 @@ LucentStatus lucent_scene_add_texture_pixels(LucentScene* scene, const float* pi
     im->channels = channels;
     im->linear = linear != 0;
     const size_t row = size_t(width) * size_t(channels);
-    im->pixels.resize(row * size_t(height));
-    for (size_t i = 0; i < im->pixels.size(); ++i)
+    std::vector<float> values(row * size_t(height));
+    for (size_t i = 0; i < values.size(); ++i)
       if (!std::isfinite(pixels[i])) return fail(kBad, "pixels[" + std::to_string(i) + "] is not finite");
     for (int y = 0; y < height; ++y)  // the caller's row 0 is the bottom
       std::copy(pixels + size_t(height - 1 - y) * row, pixels + size_t(height - y) * row,
-                im->pixels.begin() + std::ptrdiff_t(size_t(y) * row));
+                values.begin() + std::ptrdiff_t(size_t(y) * row));
+    // An 8-bit image read as floats (Blender's pixels of a PNG) is kept as
+    // its bytes, which read back as the same floats; anything else as floats.
+    im->pixels = lucent::ImagePixels::narrowed(std::move(values));
     scene->textures.push_back(std::move(im));
     *out = int32_t(scene->textures.size() - 1);
     return LUCENT_OK;

@@ -245,13 +245,18 @@ LucentStatus lucent_scene_set_world_texture(LucentScene* scene, int32_t texture,
     const lucent::ImageDesc& im = *scene->textures[size_t(texture)];
     std::shared_ptr<const lucent::ImageDesc> decoded;
     if (!im.linear) {
-      // Stored sRGB-encoded (an 8-bit image, say): the world is radiance.
+      // Stored sRGB-encoded (an 8-bit image, say): the world is radiance, as floats.
       auto d = std::make_shared<lucent::ImageDesc>(im);
-      for (size_t i = 0; i < d->pixels.size(); ++i) {
-        if (d->channels == 4 && i % 4 == 3) continue;  // alpha stays
-        float& v = d->pixels[i];
-        v = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+      std::vector<float> values(im.pixels.size());
+      for (size_t i = 0; i < values.size(); ++i) {
+        float v = im.pixels[i];
+        if (d->channels == 4 && i % 4 == 3) {
+          values[i] = v;  // alpha stays
+          continue;
+        }
+        values[i] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
       }
+      d->pixels = std::move(values);
       d->linear = true;
       decoded = d;
     }

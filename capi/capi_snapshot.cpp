@@ -98,10 +98,10 @@ void adopt(LucentScene& s, SceneDesc&& d) {
 
 }  // namespace lucent::capi
 
-uint64_t LucentScene::data_bytes() const {
+uint64_t LucentScene::data_bytes(bool with_textures) const {
   uint64_t bytes = 0;
   auto image = [&](const lucent::ImageDesc* im) {
-    if (im) bytes += im->pixels.size() * sizeof(float);
+    if (im && with_textures) bytes += im->pixels.bytes();
   };
   for (const auto& m : meshes)
     if (m) bytes += m->bytes();
@@ -122,9 +122,10 @@ std::shared_ptr<lucent::MemoryBudget> LucentScene::budget() const {
 std::shared_ptr<lucent::capi::Snapshot> LucentScene::snapshot() const {
   using namespace lucent;
   if (snapshot_) return snapshot_;
-  // The snapshot copies the tables: charged before copying, and the build charges the rest.
+  // The snapshot copies the meshes (and shares the images' pixels): charged
+  // before copying, and the build charges the rest.
   std::shared_ptr<MemoryBudget> b = budget();
-  b->charge(data_bytes(), "the render snapshot's copy of the meshes and textures");
+  b->charge(data_bytes(false), "the render snapshot's copy of the meshes");
   auto d = std::make_shared<SceneDesc>(base);
   d->objects.clear();
   for (const auto& t : textures) d->images.push_back(*t);

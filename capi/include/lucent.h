@@ -290,7 +290,7 @@ LUCENT_API LucentStatus lucent_device_create(int32_t threads, LucentDevice** out
 /* Sets (or clears with null) the device's error callback. Not while the device is in use elsewhere. */
 LUCENT_API LucentStatus lucent_device_set_error_callback(LucentDevice* device, LucentErrorFn fn, void* user);
 /* Sets the memory budget for scene building on this device's scenes, in bytes: a scene's meshes
- * and textures, the render snapshot's copy of them and the built scene (its BVH included). A
+ * and textures, the render snapshot's copy of the meshes and the built scene (its BVH included). A
  * call that would take a scene over it fails with LUCENT_ERROR_OUT_OF_MEMORY and a message
  * ("scene building needs about 5.2 GiB (...), more than the memory budget of 4.0 GiB ...")
  * before allocating. 0 restores the default: 3/4 of the physical memory or of the cgroup

@@ -16,18 +16,20 @@
 #include <vector>
 
 #include "core/base/source_loc.h"
+#include "core/desc/image_pixels.h"
 #include "core/math/transform.h"
 #include "core/math/types.h"
 
 namespace lucent {
 
-// A decoded image, values as stored (8- and 16-bit integers normalised to
-// 0..1, no colour-space conversion). Row 0 is the top row (glTF's uv (0, 0)
-// is the top-left corner).
+// A decoded image, values as stored, in the source's precision (8- and
+// 16-bit integers stay integers and read as 0..1; no colour-space
+// conversion). Row 0 is the top row (glTF's uv (0, 0) is the top-left
+// corner). Copies share the pixel buffer (image_pixels.h).
 struct ImageDesc {
   std::string name;  // file name or "data:" / "bufferView N" for embedded ones
   int width = 0, height = 0, channels = 0;
-  std::vector<float> pixels;  // width * height * channels, interleaved
+  ImagePixels pixels;  // width * height * channels, interleaved
   // Data, even in a colour slot: never decoded from sRGB (the C ABI's linear textures).
   bool linear = false;
   SourceLoc loc;

@@ -42,11 +42,12 @@ struct HeaderCheck {
   std::exception_ptr refused;
 };
 
+// What is charged per value: the plugin's buffer and adopt()'s copy of it.
 int check_header(void* ctx, int32_t width, int32_t height, int32_t channels, int32_t type, char* err,
                  size_t err_size) {
   try {
     check_decoded_size(uint64_t(std::max(width, 0)), uint64_t(std::max(height, 0)),
-                       uint64_t(std::max(channels, 0)), type == LUCENT_OIIO_FLOAT ? 8 : 2 + 4);
+                       uint64_t(std::max(channels, 0)), type == LUCENT_OIIO_FLOAT ? 4 + 4 : 2 + 2);
     return 1;
   } catch (...) {
     static_cast<HeaderCheck*>(ctx)->refused = std::current_exception();
@@ -68,7 +69,7 @@ void rethrow_refusal(const HeaderCheck& check, const std::string& prefix) {
 
 // Takes the plugin's pixels over into a DecodedImage and releases them (their
 // size was checked and charged by check_header).
-DecodedImage adopt(const LucentOiioApi& api, LucentOiioPixels& px) {
+DecodedImage adopt(const LucentOiioApi& api, LucentOiioPixels& px, bool keep_bytes) {
   struct Release {
     const LucentOiioApi& api;
     LucentOiioPixels& px;
@@ -83,7 +84,10 @@ DecodedImage adopt(const LucentOiioApi& api, LucentOiioPixels& px) {
   if (px.type == LUCENT_OIIO_UINT8) {
     img.bits = 8;
     const auto* p = static_cast<const uint8_t*>(px.data);
-    img.ints.assign(p, p + n);
+    if (keep_bytes)
+      img.bytes.assign(p, p + n);
+    else
+      img.ints.assign(p, p + n);
   } else if (px.type == LUCENT_OIIO_UINT16) {
     img.bits = 16;
     const auto* p = static_cast<const uint16_t*>(px.data);
@@ -158,6 +162,24 @@ std::vector<float> normalized_pixels(const DecodedImage& img, int channels) {
   return out;
 }
 
+void keep_channels(DecodedImage& img, int channels) {
+  if (channels < 1 || channels >= img.channels) return;
+  const size_t pixels = size_t(img.width) * size_t(img.height), from = size_t(img.channels);
+  auto compact = [&](auto& values) {
+    if (values.empty()) return;
+    for (size_t i = 0; i < pixels; ++i)
+      for (size_t c = 0; c < size_t(channels); ++c)
+        values[i * size_t(channels) + c] = values[i * from + c];
+    values.resize(pixels * size_t(channels));
+    values.shrink_to_fit();
+  };
+  compact(img.ints);
+  compact(img.bytes);
+  compact(img.floats);
+  img.channels = channels;
+  if (img.alpha_channel >= channels) img.alpha_channel = -1;
+}
+
 void check_decoded_size(uint64_t width, uint64_t height, uint64_t channels,
                         uint64_t bytes_per_value) {
   if (width > uint64_t(kMaxTextureSide) || height > uint64_t(kMaxTextureSide))
@@ -168,7 +190,7 @@ void check_decoded_size(uint64_t width, uint64_t height, uint64_t channels,
                 "a " + std::to_string(width) + "x" + std::to_string(height) + " image");
 }
 
-DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha) {
+DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha, bool keep_bytes) {
   record_input_file(path);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error("cannot read " + path + ": no such file");
@@ -178,7 +200,7 @@ DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha)
   if (reader.empty()) {
     std::vector<unsigned char> bytes = read_file(path);
     try {
-      return png_decode(bytes.data(), bytes.size());
+      return png_decode(bytes.data(), bytes.size(), keep_bytes);
     } catch (const Error& e) {
       throw Error("cannot read " + path + ": " + e.what());
     }
@@ -197,16 +219,17 @@ DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha)
     if (check.refused) rethrow_refusal(check, "cannot read " + path + ": ");
     throw Error("cannot read " + path + ": " + (err[0] ? err : "unknown format"));
   }
-  return adopt(*api, px);
+  return adopt(*api, px, keep_bytes);
 }
 
 DecodedImage decode_image_memory(const unsigned char* data, size_t size, const std::string& ext,
-                                 bool unassociated_alpha) {
+                                 bool unassociated_alpha, bool keep_bytes) {
   if (size == 0) throw Error("empty image");
   std::string e = ext.empty() ? std::string() : (ext[0] == '.' ? ext : "." + ext);
   for (char& ch : e) ch = char(std::tolower(static_cast<unsigned char>(ch)));
   std::string reader = route(e, data, size);
-  if (reader.empty() || reader == "*") return png_decode(data, size);  // unknown bytes: as PNG
+  if (reader.empty() || reader == "*")
+    return png_decode(data, size, keep_bytes);  // unknown: as PNG
   const LucentOiioApi& api = oiio_plugin(needed_for(reader));
   std::string name = "memory" + reader;
   LucentOiioPixels px{};
@@ -217,7 +240,7 @@ DecodedImage decode_image_memory(const unsigned char* data, size_t size, const s
     if (check.refused) rethrow_refusal(check, "");
     throw Error(err[0] ? err : "unknown format");
   }
-  return adopt(api, px);
+  return adopt(api, px, keep_bytes);
 }
 
 }  // namespace lucent

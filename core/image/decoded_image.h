@@ -16,9 +16,11 @@ struct DecodedImage {
   int height = 0;
   int channels = 0;
   int alpha_channel = -1;  // the channel holding alpha, -1: none
-  // 8 or 16: integer values as stored, in `ints`; 32: floats, in `floats`.
+  // 8 or 16: integer values as stored, in `ints` (8 bits decoded with
+  // `keep_bytes`: in `bytes`, one byte each); 32: floats, in `floats`.
   int bits = 8;
   std::vector<uint16_t> ints;
+  std::vector<uint8_t> bytes;
   std::vector<float> floats;
 
   size_t value_count() const { return size_t(width) * size_t(height) * size_t(channels); }
@@ -26,9 +28,14 @@ struct DecodedImage {
   // v * (1 / max) in single precision.
   float normalized(size_t i) const {
     if (bits == 32) return floats[i];
+    if (bits == 8 && !bytes.empty()) return float(bytes[i]) * (1.0f / 255.0f);
     return float(ints[i]) * (bits == 8 ? 1.0f / 255.0f : 1.0f / 65535.0f);
   }
 };
+
+// Keeps the first `channels` channels of each pixel (in place; nothing
+// happens when the image has no more than that).
+void keep_channels(DecodedImage& img, int channels);
 
 // All values as floats (normalized()), keeping the first `channels` channels
 // of each pixel (at most the image's own count).
@@ -37,13 +44,16 @@ std::vector<float> normalized_pixels(const DecodedImage& img, int channels);
 // Reads the first subimage of an image file. PNG (by signature or extension)
 // is read with libpng and always straight; for other formats
 // `unassociated_alpha` false keeps OpenImageIO's default (premultiplied).
+// `keep_bytes`: 8-bit values go to `bytes` (textures keep them so) instead
+// of being widened into `ints`.
 // Throws lucent::Error ("cannot read <path>: <reason>").
-DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha = true);
+DecodedImage decode_image_file(const std::string& path, bool unassociated_alpha = true,
+                               bool keep_bytes = false);
 
 // Decodes an encoded image held in memory; `ext` (".jpg") picks the reader
 // when the bytes are not PNG. Throws lucent::Error with the bare reason.
 DecodedImage decode_image_memory(const unsigned char* data, size_t size, const std::string& ext,
-                                 bool unassociated_alpha = true);
+                                 bool unassociated_alpha = true, bool keep_bytes = false);
 
 // True when `data` starts with the 8-byte PNG signature.
 bool has_png_signature(const unsigned char* data, size_t size);

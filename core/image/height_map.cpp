@@ -23,15 +23,10 @@ HeightMap read_height_map(const std::string& path) {
   // Integer images are read as stored and turned into floats the way
   // POV-Ray's image classes do (value / max in single precision), so the
   // truncated heights come out the same to the unit.
+  // Read in place (no float copy of the whole image).
   const bool u8 = d.bits == 8;
-  const size_t count = d.value_count();
-  std::vector<float> buf(count);
-  if (d.bits == 32) {
-    buf = std::move(d.floats);
-  } else {
-    const float max = u8 ? 255.0f : 65535.0f;
-    for (size_t i = 0; i < count; ++i) buf[i] = float(d.ints[i]) / max;
-  }
+  const float max = u8 ? 255.0f : 65535.0f;
+  auto at = [&](size_t i) { return d.bits == 32 ? d.floats[i] : float(d.ints[i]) / max; };
   const bool gray = nch <= 2;
   const bool deep_bits = !u8;  // more than 8 bits per channel
   HeightMap m;
@@ -39,7 +34,8 @@ HeightMap read_height_map(const std::string& path) {
   m.height = h;
   m.values.resize(size_t(w) * size_t(h));
   for (size_t i = 0; i < m.values.size(); ++i) {
-    const float* p = buf.data() + i * size_t(nch);
+    const size_t first = i * size_t(nch);
+    const float p[3] = {at(first), nch > 1 ? at(first + 1) : 0.0f, nch > 2 ? at(first + 2) : 0.0f};
     float v;
     if (gray) {
       v = p[0] * 65535.0f;

@@ -125,7 +125,7 @@ bool write_phase(png_structp png, png_infop info, const PngEncodeInput* in, png_
 
 }  // namespace
 
-DecodedImage png_decode(const unsigned char* data, size_t size) {
+DecodedImage png_decode(const unsigned char* data, size_t size, bool keep_bytes) {
   if (size < 8 || png_sig_cmp(data, 0, 8) != 0) throw Error("not a PNG file");
   PngIo io;
   io.data = data;
@@ -149,9 +149,10 @@ DecodedImage png_decode(const unsigned char* data, size_t size) {
     throw Error("truncated file (the header promises " + std::to_string(h.width) + "x" +
                 std::to_string(h.height) + " pixels)");
 
-  // Before allocating: the decoded values (16-bit), the 8-bit rows and the
-  // float copy a texture makes of them.
-  check_decoded_size(h.width, h.height, uint64_t(h.channels), 2 + 1 + 4);
+  // Before allocating: the decoded values; 8-bit ones are read into rows of
+  // bytes, then widened to 16 bits unless `keep_bytes` keeps the rows.
+  const uint64_t bytes_per_value = h.bits == 16 ? 2 : (keep_bytes ? 1 : 1 + 2);
+  check_decoded_size(h.width, h.height, uint64_t(h.channels), bytes_per_value);
 
   DecodedImage img;
   img.width = int(h.width);
@@ -169,7 +170,10 @@ DecodedImage png_decode(const unsigned char* data, size_t size) {
   std::vector<png_bytep> rows(h.height);
   for (png_uint_32 y = 0; y < h.height; ++y) rows[y] = base + size_t(y) * h.rowbytes;
   if (!rows_phase(g.png, g.info, rows.data())) throw Error(io.error);
-  if (h.bits == 8) img.ints.assign(bytes8.begin(), bytes8.end());
+  if (h.bits == 8 && keep_bytes)
+    img.bytes = std::move(bytes8);
+  else if (h.bits == 8)
+    img.ints.assign(bytes8.begin(), bytes8.end());
   return img;
 }
 

@@ -16,7 +16,8 @@ namespace lucent {
 
 // Decodes a whole PNG file held in memory. Throws lucent::Error with the bare
 // reason ("not a PNG file", "IHDR: CRC error", "truncated file", ...).
-DecodedImage png_decode(const unsigned char* data, size_t size);
+// `keep_bytes`: 8-bit values stay bytes (DecodedImage::bytes).
+DecodedImage png_decode(const unsigned char* data, size_t size, bool keep_bytes = false);
 
 struct PngEncodeInput {
   int width = 0;

@@ -11,9 +11,10 @@ namespace {
 Color texel(const ImageDesc& im, int x, int y) {
   x = (x % im.width + im.width) % im.width;  // wraps around in u
   y = std::clamp(y, 0, im.height - 1);
-  const float* p = im.pixels.data() + (size_t(y) * size_t(im.width) + size_t(x)) * size_t(im.channels);
-  if (im.channels >= 3) return {p[0], p[1], p[2]};
-  return Color(p[0]);
+  const size_t first = (size_t(y) * size_t(im.width) + size_t(x)) * size_t(im.channels);
+  const ImagePixels& p = im.pixels;  // read in its own precision, as floats
+  if (im.channels >= 3) return {p[first], p[first + 1], p[first + 2]};
+  return Color(p[first]);
 }
 }  // namespace
 
@@ -31,12 +32,14 @@ Vec3 Environment::uv_to_direction(const Vec2& uv) {
 }
 
 Environment::Environment(const EnvironmentDesc& desc, const ImageDesc* image)
-    : scale_(desc.color * desc.strength), transform_(desc.transform), image_(image) {
-  if (!image_ || image_->width < 1 || image_->height < 1 || image_->channels < 1) {
-    image_ = nullptr;
+    : scale_(desc.color * desc.strength), transform_(desc.transform) {
+  if (!image || image->width < 1 || image->height < 1 || image->channels < 1 ||
+      image->pixels.size() !=
+          size_t(image->width) * size_t(image->height) * size_t(image->channels)) {
     power_ = luminance(scale_) * 4.0 * kPi;
     return;
   }
+  image_ = std::make_unique<ImageDesc>(*image);  // shares the pixels
   // Weights at the texel centres, times sin(theta) for the solid angle.
   const int w = image_->width, h = image_->height;
   std::vector<double> weights(size_t(w) * size_t(h));

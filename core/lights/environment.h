@@ -15,7 +15,8 @@ namespace lucent {
 
 class Environment {
  public:
-  // `image` is desc.image resolved (null for a constant environment).
+  // `image` is desc.image resolved (null for a constant environment); the
+  // environment keeps a copy, which shares the image's pixels.
   Environment(const EnvironmentDesc& desc, const ImageDesc* image);
 
   Color radiance(const Vec3& world_dir) const;
@@ -35,7 +36,7 @@ class Environment {
 
   Color scale_;
   Transform transform_;
-  const ImageDesc* image_ = nullptr;
+  std::unique_ptr<const ImageDesc> image_;  // null: a constant environment
   Distribution2D distribution_;
   double power_ = 0.0;
 };

@@ -1,14 +1,17 @@
-// Image textures for glTF materials: an ImageDesc made ready for sampling
-// (RGBA floats, sRGB decoded once when the slot is a colour one), sampled
-// with glTF's conventions: uv (0, 0) is the top-left corner of the image,
-// KHR_texture_transform applied first, then the sampler's wrap modes
+// Image textures for glTF materials: an ImageDesc made ready for sampling,
+// sampled with glTF's conventions: uv (0, 0) is the top-left corner of the
+// image, KHR_texture_transform applied first, then the sampler's wrap modes
 // (repeat, clamp to edge, mirrored repeat) per texel index as OpenGL does,
 // and nearest or bilinear filtering.
+//
+// The texture shares the image's pixel buffer in its own precision (8-bit
+// stays 8-bit, 16-bit 16-bit, float float) and turns the four texels a
+// lookup reads into floats when sampled: integers through a table (v / max,
+// sRGB-decoded in a colour slot), exactly the floats a float copy decoded
+// once would hold, so sampling gives the same values bit for bit. Only a
+// float image in an sRGB slot (the C ABI's pixels) gets a decoded copy of its
+// own, since decoding floats per lookup would cost a pow per channel.
 #pragma once
-
-#include <vector>
-
-#include <glm/vec4.hpp>
 
 #include "core/math/types.h"
 #include "core/desc/pbr_desc.h"
@@ -18,8 +21,9 @@ namespace lucent {
 class ImageTexture {
  public:
   // `srgb`: the image holds sRGB-encoded colour (glTF baseColor and
-  // emissive); its RGB is decoded to linear here, alpha stays as stored.
+  // emissive); its RGB reads decoded to linear, alpha as stored.
   // Grey images fill RGB from their one channel; a missing alpha is 1.
+  // Throws lucent::Error when the size and the pixel data disagree.
   ImageTexture(const ImageDesc& image, bool srgb);
 
   // The filtered RGBA at the texture slot's uv set (uv0 = TEXCOORD_0,
@@ -37,10 +41,17 @@ class ImageTexture {
 
   int width() const { return width_; }
   int height() const { return height_; }
+  // The values sampled: the image's own buffer, except for a float image in
+  // an sRGB slot (its decoded copy).
+  const ImagePixels& pixels() const { return pixels_; }
 
  private:
-  int width_ = 0, height_ = 0;
-  std::vector<glm::vec4> texels_;
+  int width_ = 0, height_ = 0, channels_ = 0;
+  ImagePixels pixels_;
+  // Integer images: value -> float for the colour channels (sRGB-decoded in
+  // an sRGB slot) and for alpha; null for a 16-bit linear or a float image.
+  const float* color_table_ = nullptr;
+  const float* alpha_table_ = nullptr;
 };
 
 }  // namespace lucent

@@ -158,7 +158,6 @@ class Scene {
   std::unique_ptr<Environment> environment_;
   std::vector<EmissiveTriangle> emitters_;
   std::vector<int> emitter_lookup_;  // per instance with emitters: triangle -> emitter or -1
-  ImageDesc environment_image_;  // the environment's map (Environment points into it)
   std::vector<ImageTexture> textures_;
   std::vector<int> srgb_textures_, linear_textures_;  // per image: index into textures_ or -1
   Vec3 bounds_center_{0.0};

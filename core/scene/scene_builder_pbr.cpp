@@ -84,9 +84,9 @@ void build_physical_side(const SceneDesc& desc, Scene& s) {
         im.pixels.size() != size_t(im.width) * size_t(im.height) * size_t(im.channels))
       throw Error(im.loc, "image '" + im.name + "': its size and pixel data do not agree");
   }
-  // Textures are built straight from the description's images (only the
-  // environment keeps its ImageDesc), so a model's big images are held once
-  // as description and once ready for sampling, not three times.
+  // Textures share the description's pixel buffers (in the images' own
+  // precision), so a model's big images are held once, however many slots,
+  // the environment and render snapshots use them.
   s.srgb_textures_.assign(desc.images.size(), -1);
   s.linear_textures_.assign(desc.images.size(), -1);
   auto use = [&](const TextureRef& ref, bool srgb, const SourceLoc& loc) {
@@ -122,8 +122,7 @@ void build_physical_side(const SceneDesc& desc, Scene& s) {
     if (e.image >= 0) {
       if (size_t(e.image) >= desc.images.size())
         throw Error(e.loc, "environment image " + std::to_string(e.image) + " out of range");
-      s.environment_image_ = desc.images[size_t(e.image)];
-      image = &s.environment_image_;
+      image = &desc.images[size_t(e.image)];  // the environment shares its pixels
     }
     s.environment_ = std::make_unique<Environment>(e, image);
   }

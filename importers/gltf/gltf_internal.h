@@ -13,6 +13,7 @@
 
 #include "core/base/error.h"
 #include "core/desc/scene_desc.h"
+#include "core/image/decoded_image.h"
 #include "importers/gltf/gltf_importer.h"
 
 namespace lucent::gltf {
@@ -96,6 +97,10 @@ class MaterialTable {
 // values as stored. `name` is for messages and ImageDesc::name.
 ImageDesc decode_image(const std::vector<unsigned char>& bytes, const std::string& mime_type,
                        const std::string& name);
+
+// A decoded image's values taken over in their own precision (8-bit ones
+// decoded with keep_bytes, or widened: both become bytes again).
+ImagePixels stored_pixels(DecodedImage&& decoded);
 
 // ---- Meshes (gltf_mesh.cpp) --------------------------------------------------
 // Converts glTF mesh `index` into a MeshDesc (not yet added). Points and

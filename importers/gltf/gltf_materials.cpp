@@ -5,7 +5,6 @@
 // files, data: URIs and GLB bufferViews (tinygltf hands over the encoded
 // bytes): PNG by libpng, other formats by the OpenImageIO plugin
 // (core/image/decoded_image.h). Only what the chosen scene uses is converted.
-#include "core/image/decoded_image.h"
 #include "importers/gltf/gltf_internal.h"
 
 namespace lucent::gltf {
@@ -74,7 +73,7 @@ ImageDesc decode_image(const std::vector<unsigned char>& bytes, const std::strin
   if (ext.empty() && bytes.size() > 2 && bytes[0] == 0xFF && bytes[1] == 0xD8) ext = ".jpg";
   DecodedImage decoded;
   try {
-    decoded = decode_image_memory(bytes.data(), bytes.size(), ext, true);  // values as stored
+    decoded = decode_image_memory(bytes.data(), bytes.size(), ext, true, true);  // values as stored
   } catch (const Error& e) {
     throw Error("cannot decode image " + name + ": " + e.what());
   }
@@ -85,8 +84,15 @@ ImageDesc decode_image(const std::vector<unsigned char>& bytes, const std::strin
   img.channels = decoded.channels;
   if (img.width <= 0 || img.height <= 0 || img.channels <= 0)
     throw Error("cannot decode image " + name + ": unsupported image layout");
-  img.pixels = normalized_pixels(decoded, decoded.channels);
+  img.pixels = stored_pixels(std::move(decoded));
   return img;
+}
+
+ImagePixels stored_pixels(DecodedImage&& d) {
+  if (d.bits == 32) return ImagePixels(std::move(d.floats));
+  if (d.bits == 16) return ImagePixels(std::move(d.ints));
+  if (!d.bytes.empty() || d.ints.empty()) return ImagePixels(std::move(d.bytes));
+  return ImagePixels(std::vector<uint8_t>(d.ints.begin(), d.ints.end()));
 }
 
 int MaterialTable::image(int index, const std::string& path) {

@@ -7,7 +7,6 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "core/image/image_io.h"
 #include "importers/gltf/gltf_internal.h"
 
 namespace lucent::gltf {
@@ -348,13 +347,15 @@ void convert_scene(const Context& ctx, SceneDesc& out) {
     env.strength = o.env_strength;
     env.loc = ctx.loc();
     if (!o.env_file.empty()) {
-      Image img = read_image(o.env_file);
+      // Values as stored, in the file's precision (RGB read; alpha ignored).
+      DecodedImage img = decode_image_file(o.env_file, true, true);
+      keep_channels(img, 4);
       ImageDesc id;
       id.name = o.env_file;
       id.width = img.width;
       id.height = img.height;
-      id.channels = 4;
-      id.pixels = img.pixels;
+      id.channels = img.channels;
+      id.pixels = stored_pixels(std::move(img));
       id.loc = SourceLoc{o.env_file, 0, 0};
       out.images.push_back(std::move(id));
       env.image = int(out.images.size()) - 1;

@@ -16,9 +16,11 @@ ImageDesc ramp() {
   d.width = 4;
   d.height = 2;
   d.channels = 3;
+  std::vector<float> px;
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 4; ++x)
-      d.pixels.insert(d.pixels.end(), {x / 100.0f, y / 100.0f, (10 * x + y) / 100.0f});
+      px.insert(px.end(), {x / 100.0f, y / 100.0f, (10 * x + y) / 100.0f});
+  d.pixels = std::move(px);
   return d;
 }
 
@@ -133,7 +135,7 @@ TEST(ImageTexture, GreyAndGreyAlphaImages) {
   ImageTexture tex(g, false);
   Vec4 v = tex.sample(nearest(TextureWrap::Repeat, TextureWrap::Repeat), Vec2(0.5), Vec2(0.0));
   EXPECT_EQ(v, Vec4(0.25, 0.25, 0.25, 0.75));
-  g.pixels.pop_back();
+  g.pixels = {0.25f};
   EXPECT_THROW(ImageTexture(g, false), Error);  // size and channels disagree
 }
 
