@@ -1,5 +1,5 @@
 # Running and measuring one render for `lucent bench`: wall time and the
-# child's peak RSS (wait4), the renderer's own times (Lucent's --stats-json
+# child's peak RSS (GNU time's %M, else wait4), the renderer's own times (Lucent's --stats-json
 # "seconds" and "build_seconds"; POV-Ray's "Parse Time" and "Trace Time"
 # statistics lines on stderr), and the error of an image against a reference
 # through `lucent diff --json`.
@@ -18,6 +18,14 @@ import zlib
 
 class BenchError(Exception):
     pass
+
+
+# The renderer runs under /usr/bin/time, whose %M is its peak RSS: a child
+# forked from this Python process reports at least Python's own peak RSS
+# after its exec (Linux keeps the larger maxrss across execve, and wait4
+# merges a child's descendants' into it), so every render under ~17 MiB read
+# as ~17 MiB. time forks the renderer from its own ~1.5 MiB process.
+_TIME = "/usr/bin/time" if os.access("/usr/bin/time", os.X_OK) else None
 
 
 # POV-Ray 3.7's statistics (stderr, shown even with -V): e.g.
@@ -39,9 +47,11 @@ def run_measured(cmd, cwd, stats_json=None, timeout=None):
     (user + system, all threads). Raises BenchError on failure, and when
     it runs past timeout seconds (then it is killed)."""
     start = time.perf_counter()
-    with tempfile.TemporaryFile() as err_file:
-        p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=err_file)
-        timer = threading.Timer(timeout, p.kill) if timeout else None
+    with tempfile.TemporaryFile() as err_file, tempfile.NamedTemporaryFile("r") as rss_file:
+        launch = [_TIME, "-f", "%M", "-o", rss_file.name] if _TIME else []
+        p = subprocess.Popen(launch + cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=err_file,
+                             start_new_session=bool(timeout))  # killpg: time and renderer
+        timer = threading.Timer(timeout, os.killpg, (p.pid, 9)) if timeout else None
         if timer:
             timer.start()
         try:
@@ -52,13 +62,15 @@ def run_measured(cmd, cwd, stats_json=None, timeout=None):
         wall = time.perf_counter() - start
         err_file.seek(0)
         err = err_file.read().decode(errors="replace")
+        timed = rss_file.read().split()
     code = os.waitstatus_to_exitcode(status)
     p.returncode = code
     if timeout and code == -9 and wall >= timeout:
         raise BenchError(f"{' '.join(cmd)} ran past {timeout:g} s (killed)")
     if code != 0:
         raise BenchError(f"{' '.join(cmd)} exited with {code}:\n{err[-2000:]}")
-    out = {"wall": wall, "rss_mib": usage.ru_maxrss / 1024.0, "render": None, "build": None,
+    rss_kib = int(timed[-1]) if launch and timed and timed[-1].isdigit() else usage.ru_maxrss
+    out = {"wall": wall, "rss_mib": rss_kib / 1024.0, "render": None, "build": None,
            "cpu": usage.ru_utime + usage.ru_stime}
     if stats_json:
         try:
