@@ -5,7 +5,7 @@
 // sRGB decoded once), for every channel count, in linear and sRGB slots,
 // with nearest and bilinear filtering, every wrap mode and a texture
 // transform; the texture and the environment share the image's buffer; the
-// glTF importer keeps 8- and 16-bit PNGs as they are stored.
+// glTF importer keeps 8- and 16-bit PNGs and 8-bit JPEGs as they are stored.
 #include <gtest/gtest.h>
 
 #include "core/image/image_io.h"
@@ -223,28 +223,41 @@ std::vector<unsigned char> png(int w, int h, int channels, int bits,
   return png_encode(in);
 }
 
+// A 4x4 grey RGB JPEG.
+std::vector<unsigned char> jpeg() {
+  std::filesystem::path p = gltf_test::temp_dir() / "made.jpg";
+  write_image(p.string(), Image(4, 4, 3, 0.5f));
+  std::ifstream in(p, std::ios::binary);
+  return std::vector<unsigned char>(std::istreambuf_iterator<char>(in), {});
+}
+
 TEST(TexturePrecision, GltfKeepsEightAndSixteenBitImagesAsStored) {
   using namespace gltf_test;
   Bin bin;
   json doc = triangle_doc(bin);
   doc["images"] = json::array(
       {{{"uri", data_uri(png(2, 1, 4, 8, {255, 0, 0, 255, 0, 128, 255, 64}), "image/png")}},
-       {{"uri", data_uri(png(2, 1, 1, 16, {0, 40000}), "image/png")}}});
-  doc["textures"] = json::array({{{"source", 0}}, {{"source", 1}}});
+       {{"uri", data_uri(png(2, 1, 1, 16, {0, 40000}), "image/png")}},
+       {{"uri", data_uri(jpeg(), "image/jpeg")}}});
+  doc["textures"] = json::array({{{"source", 0}}, {{"source", 1}}, {{"source", 2}}});
   doc["materials"] = json::array(
       {{{"pbrMetallicRoughness",
          {{"baseColorTexture", {{"index", 0}}}, {"metallicRoughnessTexture", {{"index", 1}}}}},
         {"emissiveTexture", {{"index", 0}}},
+        {"normalTexture", {{"index", 2}}},
         {"occlusionTexture", {{"index", 0}}}}});
   doc["meshes"][0]["primitives"][0]["material"] = 0;
   std::vector<std::string> warnings;
   SceneDesc s = load_gltf_scene(write_gltf(with_buffer(doc, bin)), quiet_options(&warnings));
-  ASSERT_EQ(s.images.size(), 2u);
+  ASSERT_EQ(s.images.size(), 3u);
   EXPECT_EQ(s.images[0].pixels.type(), PixelType::U8);
   EXPECT_EQ(s.images[0].pixels.bytes(), 8u);
   EXPECT_EQ(s.images[0].pixels[5], 128.0f / 255.0f);
   EXPECT_EQ(s.images[1].pixels.type(), PixelType::U16);
   EXPECT_EQ(s.images[1].pixels[1], 40000.0f * (1.0f / 65535.0f));
+  // A JPEG (the OpenImageIO plugin's decoder) stays 8-bit too.
+  EXPECT_EQ(s.images[2].pixels.type(), PixelType::U8);
+  EXPECT_EQ(s.images[2].pixels.bytes(), 4u * 4u * 3u);
   std::unique_ptr<Scene> scene = Scene::build(s);
   // Image 0 in sRGB (base colour, emissive) and linear (occlusion) slots,
   // image 1 in a linear one: every texture reads the description's buffer.
