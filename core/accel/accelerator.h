@@ -29,6 +29,9 @@ struct AccelSolid {
   int object = -1;
   RayKindMask invisible_to = 0;
   bool see_through = false;  // some material lets light through (skipped by opaque-only queries)
+  // Declaration order: of two crossings at exactly the same distance, the
+  // entry with the lower order wins (as POV-Ray's first-declared object).
+  int order = 0;
 };
 
 // Triangle data stays owned by the caller and must outlive the accelerator.
@@ -72,6 +75,10 @@ class Accelerator {
   // nearest-hit search). `opaque_only`: solids marked see_through are
   // skipped (meshes are always tested). Thread-safe.
   bool occluded(const Ray& ray, double tmax, RayKind kind, bool opaque_only = false) const;
+
+  // How many solids it holds (bounded and unbounded; a split union counts
+  // each member).
+  size_t solid_count() const;
 
  private:
   // Bounded solids by a loop over their boxes (small scenes, no meshes).

@@ -24,6 +24,7 @@ struct QueryContext {
   double tmax;
   bool opaque_only;
   AccelHit* best;
+  int best_order;  // AccelSolid::order of the solid that made `best` (-1: none yet)
   const struct AccelState* state;
 };
 
@@ -72,14 +73,14 @@ void solid_bounds(const RTCBoundsFunctionArguments* args) {
 
 void solid_intersect(const RTCIntersectFunctionNArguments* args) {
   if (!args->valid[0]) return;
-  auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
+  auto* ctx = reinterpret_cast<QueryContext*>(args->context);
   auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
   const AccelSolid& s = ctx->state->bounded[args->primID];
-  // Coincident surfaces of two objects (the same t, exactly) go to the one
+  // Coincident surfaces of two entries (the same t, exactly) go to the one
   // declared first, whichever order Embree offers them in: a solid declared
   // before the best hit so far may also take a hit at exactly its t.
   double best = ctx->best->t;
-  bool earlier = ctx->best->object < 0 || s.object < ctx->best->object;
+  bool earlier = ctx->best_order < 0 || s.order < ctx->best_order;
   double limit = earlier && best < kInfinity ? std::nextafter(best, kInfinity) : best;
   double tmax = std::min(limit, std::min(ctx->tmax, double(rayhit->ray.tfar)));
   SurfaceHit hit;
@@ -87,6 +88,7 @@ void solid_intersect(const RTCIntersectFunctionNArguments* args) {
   if (hit.t == best && !earlier) return;
   ctx->best->t = hit.t;
   ctx->best->object = s.object;
+  ctx->best_order = s.order;
   ctx->best->solid_hit = hit;
   ctx->best->instance = -1;
   // Round up so Embree keeps offering candidates that might still be closer in double.
@@ -291,6 +293,10 @@ Accelerator::Accelerator(std::vector<AccelSolid> solids, std::vector<AccelMesh> 
 
 Accelerator::~Accelerator() = default;
 
+size_t Accelerator::solid_count() const {
+  return impl_->state.bounded.size() + impl_->state.unbounded.size();
+}
+
 
 namespace {
 
@@ -302,6 +308,7 @@ void init_context(QueryContext& ctx, const Ray& ray, double tmax, RayKind kind, 
   ctx.tmax = tmax;
   ctx.opaque_only = false;
   ctx.best = best;
+  ctx.best_order = -1;
   ctx.state = state;
 }
 

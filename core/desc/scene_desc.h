@@ -76,6 +76,9 @@ struct CsgDesc {
   enum class Op { Union, Merge, Intersection, Difference };
   Op op = Op::Union;
   std::vector<ObjectDesc> children;
+  // POV-Ray's split_union (on by default): a union's members enter the
+  // scene's bounding hierarchy one by one. Off keeps the union one object.
+  bool split_union = true;
 };
 
 using ShapeDesc = std::variant<SphereDesc, PlaneDesc, BoxDesc, CylinderDesc, ConeDesc, DiscDesc,

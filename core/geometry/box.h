@@ -30,6 +30,7 @@ class Box final : public Shape {
   bool inside(const Vec3& p) const override;
   Vec3 normal(const Vec3& p, const LocalCrossing& c) const override;
   Bounds bounds() const override { return {lo_, hi_}; }
+  bool inside_within_bounds() const override { return true; }
   Vec2 uv(const Vec3& p, const LocalCrossing& c) const override;
 
   const Vec3& lo() const { return lo_; }

@@ -30,6 +30,7 @@ class Cone final : public Shape {
   bool inside(const Vec3& p) const override;
   Vec3 normal(const Vec3& p, const LocalCrossing& c) const override;
   Bounds bounds() const override;
+  bool inside_within_bounds() const override { return true; }
 
   const Vec3& base() const { return base_; }
   const Vec3& cap() const { return cap_; }

@@ -28,6 +28,7 @@ class Lathe : public Shape {
   // revolved (its sign follows the profile's direction).
   Vec3 normal(const Vec3& p, const LocalCrossing& c) const override;
   Bounds bounds() const override;
+  bool inside_within_bounds() const override { return true; }
 
  private:
   std::vector<CubicSegment2> segments_;
@@ -46,6 +47,7 @@ class Sor : public Shape {
   bool inside(const Vec3& p) const override;
   Vec3 normal(const Vec3& p, const LocalCrossing& c) const override;
   Bounds bounds() const override;
+  bool inside_within_bounds() const override { return true; }
 
  private:
   struct Segment {

@@ -27,6 +27,7 @@ class Prism : public Shape {
   // follows the outline's direction), +y on the caps.
   Vec3 normal(const Vec3& p, const LocalCrossing& c) const override;
   Bounds bounds() const override;
+  bool inside_within_bounds() const override { return true; }
 
   const std::vector<CubicSegment2>& segments() const { return segments_; }
 

@@ -45,6 +45,10 @@ class Shape {
   virtual Vec3 normal(const Vec3& p, const LocalCrossing& c) const = 0;
   // Local-space bounds; Bounds::infinite() for unbounded shapes such as a plane.
   virtual Bounds bounds() const = 0;
+  // True when inside() is false everywhere outside bounds() (padded by a
+  // relative 1e-6): true for the closed solids, false for the half-spaces of
+  // triangles, discs and planes and where it is not known.
+  virtual bool inside_within_bounds() const { return false; }
   // Surface parameterisation (for uv-mapped textures); (0, 0) when undefined.
   virtual Vec2 uv(const Vec3& /*p*/, const LocalCrossing& /*c*/) const { return {0.0, 0.0}; }
 };

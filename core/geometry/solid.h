@@ -30,6 +30,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/geometry/box_hierarchy.h"
 #include "core/geometry/shape.h"
 #include "core/math/bounds.h"
 #include "core/math/ray.h"
@@ -68,6 +69,11 @@ class Solid {
   // World bounds; infinite when unbounded (an inverted solid, a plane), empty
   // when the solid is (an intersection of disjoint children).
   virtual Bounds bounds() const = 0;
+  // A box outside which inside() is false when this node is not inverted
+  // (the region this node's own inverse would flip); infinite when no such
+  // box is known (a disc's inside is a half-space). CSG nodes with many
+  // children answer membership from it without asking every child.
+  virtual Bounds inside_bounds() const { return Bounds::infinite(); }
 
   // POV-Ray `inverse`: flips inside() and the normals.
   bool inverted() const { return inverted_; }
@@ -91,6 +97,7 @@ class SolidLeaf final : public Solid {
   bool intersect_nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& out) const override;
   bool inside(const Vec3& p) const override;
   Bounds bounds() const override;
+  Bounds inside_bounds() const override;
   // The shape's own crossings with tmin < t < tmax, sorted (what
   // intersect_all wraps into SurfaceHits), replacing what `out` held.
   void local_crossings(const Ray& ray, double tmin, double tmax, LocalCrossings& out) const {
@@ -140,20 +147,42 @@ class SolidCsg final : public Solid {
   // inverted, hence infinite). Inverted: infinite. Empty when the children's
   // bounds are disjoint in an intersection.
   Bounds bounds() const override;
+  Bounds inside_bounds() const override { return inside_bounds_; }
 
   Op op() const { return op_; }
   const std::vector<std::unique_ptr<Solid>>& children() const { return children_; }
+  // True when the node finds its children through box hierarchies (more than
+  // kLinearChildren children) rather than by testing each one.
+  bool uses_hierarchy() const { return !ray_boxes_.empty(); }
+  static constexpr size_t kLinearChildren = 8;
 
  private:
   enum class Filter { KeepAll, OutsideOthers, InsideOthers };
   Filter filter() const;
   bool keep(size_t child, const Vec3& p, Filter f) const;
+  // Whether some child other than `skip` contains p (union, merge), or every
+  // one does (intersection, difference), asking only the children whose
+  // inside box holds p when the node has a hierarchy.
+  bool any_child_inside(const Vec3& p, size_t skip) const;
+  bool all_children_inside(const Vec3& p, size_t skip) const;
+  void build_hierarchies();
 
   Op op_;
   std::vector<std::unique_ptr<Solid>> children_;
   std::vector<Bounds> child_bounds_;  // cached, padded, for ray culling
   std::vector<const SolidLeaf*> leaf_children_;  // per child: itself when a leaf, else null
   Bounds bounds_;                     // ignoring this node's own inverse
+  Bounds inside_bounds_;              // ignoring this node's own inverse
+  // With more than kLinearChildren children: the children by their padded
+  // bounds (rays), and membership split three ways. Children whose inside
+  // box decides them everywhere outside it in the sense that matters for
+  // this op are found by point queries (`inside_boxes_`); those whose box
+  // decides the other way are scanned (`scanned_`, a box test first); those
+  // without an inside box are always asked (`asked_`).
+  BoxHierarchy ray_boxes_;
+  BoxHierarchy inside_boxes_;
+  std::vector<Bounds> child_inside_boxes_;  // padded; infinite when unknown
+  std::vector<uint32_t> scanned_, asked_;
 };
 
 // POV-Ray `clipped_by { objects }`: the child's surface where it lies inside

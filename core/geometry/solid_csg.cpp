@@ -23,6 +23,26 @@ Bounds padded(const Bounds& b) {
   return {b.lo - Vec3(pad), b.hi + Vec3(pad)};
 }
 
+// An inside box widened by a relative 1e-6 (Shape::inside_within_bounds'
+// promise), so shapes whose inside test has a tolerance stay within it.
+Bounds padded_inside(const Bounds& b) {
+  if (b.empty() || !b.finite()) return b;
+  Vec3 mag = glm::max(glm::abs(b.lo), glm::abs(b.hi));
+  double pad = 1e-6 * std::max(max_component(b.hi - b.lo), max_component(mag)) + 1e-300;
+  return {b.lo - Vec3(pad), b.hi + Vec3(pad)};
+}
+
+bool box_holds(const Bounds& b, const Vec3& p) {
+  return p.x >= b.lo.x && p.x <= b.hi.x && p.y >= b.lo.y && p.y <= b.hi.y && p.z >= b.lo.z &&
+         p.z <= b.hi.z;
+}
+
+// A child's inside box as its parent sees it: infinite when the child is
+// inverted (its inside is then everything outside its region).
+Bounds effective_inside(const Solid& c) {
+  return c.inverted() ? Bounds::infinite() : c.inside_bounds();
+}
+
 }  // namespace
 
 SolidCsg::SolidCsg(Op op, std::vector<std::unique_ptr<Solid>> children)
@@ -51,6 +71,86 @@ SolidCsg::SolidCsg(Op op, std::vector<std::unique_ptr<Solid>> children)
     for (const auto& c : children_) bounds_ = bounds_.intersected(c->bounds());
     if (bounds_.empty()) bounds_ = Bounds{};
   }
+  if (op_ == Op::Union || op_ == Op::Merge) {
+    for (const auto& c : children_) inside_bounds_.extend(effective_inside(*c));
+  } else {
+    inside_bounds_ = Bounds::infinite();
+    for (const auto& c : children_) inside_bounds_ = inside_bounds_.intersected(effective_inside(*c));
+    if (inside_bounds_.empty()) inside_bounds_ = Bounds{};
+  }
+  if (children_.size() > kLinearChildren) build_hierarchies();
+}
+
+// Membership for many children. A child j with an inside box B_j (its own
+// region, before its inversion) answers inside(p) = inverted_j for every p
+// outside B_j. A union or merge asks "does some child hold p?": a plain child
+// can only say yes inside its box, so only those whose box holds p are asked
+// (point queries); an inverted one says yes everywhere outside its box, so it
+// is scanned. An intersection asks "does every child hold p?": a plain child
+// says no outside its box (scanned), an inverted one yes (point queries).
+void SolidCsg::build_hierarchies() {
+  const bool any = op_ == Op::Union || op_ == Op::Merge;
+  std::vector<Bounds> queried(children_.size());  // empty: not in the point hierarchy
+  child_inside_boxes_.resize(children_.size());
+  for (uint32_t j = 0; j < children_.size(); ++j) {
+    const Solid& c = *children_[j];
+    Bounds box = padded_inside(c.inside_bounds());
+    child_inside_boxes_[j] = box;
+    if (!box.finite()) {
+      asked_.push_back(j);
+    } else if (c.inverted() == any) {
+      scanned_.push_back(j);
+    } else if (!box.empty()) {
+      queried[j] = box;
+    }
+    // A plain child of a union with an empty inside box is never inside; an
+    // inverted child of an intersection with one always is: neither is asked.
+  }
+  ray_boxes_ = BoxHierarchy(child_bounds_);
+  inside_boxes_ = BoxHierarchy(queried);
+}
+
+bool SolidCsg::any_child_inside(const Vec3& p, size_t skip) const {
+  if (!uses_hierarchy()) {
+    for (size_t j = 0; j < children_.size(); ++j)
+      if (j != skip && children_[j]->inside(p)) return true;
+    return false;
+  }
+  for (uint32_t j : scanned_)  // inverted: inside wherever their box does not hold p
+    if (j != skip && (!box_holds(child_inside_boxes_[j], p) || children_[j]->inside(p)))
+      return true;
+  for (uint32_t j : asked_)
+    if (j != skip && children_[j]->inside(p)) return true;
+  // A stack per thread: a child's inside() may query a nested node's hierarchy.
+  thread_local std::vector<uint32_t> found;
+  const size_t start = found.size();
+  inside_boxes_.point_query(p, found);
+  bool in = false;
+  for (size_t k = start; k < found.size() && !in; ++k)
+    in = found[k] != skip && children_[found[k]]->inside(p);
+  found.resize(start);
+  return in;
+}
+
+bool SolidCsg::all_children_inside(const Vec3& p, size_t skip) const {
+  if (!uses_hierarchy()) {
+    for (size_t j = 0; j < children_.size(); ++j)
+      if (j != skip && !children_[j]->inside(p)) return false;
+    return true;
+  }
+  for (uint32_t j : scanned_)  // plain: outside wherever their box does not hold p
+    if (j != skip && (!box_holds(child_inside_boxes_[j], p) || !children_[j]->inside(p)))
+      return false;
+  for (uint32_t j : asked_)
+    if (j != skip && !children_[j]->inside(p)) return false;
+  thread_local std::vector<uint32_t> found;
+  const size_t start = found.size();
+  inside_boxes_.point_query(p, found);
+  bool in = true;
+  for (size_t k = start; k < found.size() && in; ++k)
+    in = found[k] == skip || children_[found[k]]->inside(p);
+  found.resize(start);
+  return in;
 }
 
 Bounds SolidCsg::bounds() const {
@@ -58,14 +158,9 @@ Bounds SolidCsg::bounds() const {
 }
 
 bool SolidCsg::inside(const Vec3& p) const {
-  bool in;
-  if (op_ == Op::Union || op_ == Op::Merge) {
-    in = std::any_of(children_.begin(), children_.end(),
-                     [&](const std::unique_ptr<Solid>& c) { return c->inside(p); });
-  } else {
-    in = std::all_of(children_.begin(), children_.end(),
-                     [&](const std::unique_ptr<Solid>& c) { return c->inside(p); });
-  }
+  const size_t none = children_.size();
+  bool in = op_ == Op::Union || op_ == Op::Merge ? any_child_inside(p, none)
+                                                 : all_children_inside(p, none);
   return in != inverted_;
 }
 
@@ -87,15 +182,13 @@ SolidCsg::Filter SolidCsg::filter() const {
 }
 
 bool SolidCsg::keep(size_t child, const Vec3& p, Filter f) const {
-  for (size_t j = 0; j < children_.size(); ++j) {
-    if (j == child) continue;
-    // No shortcut through the child's bounds: they bound its surface, not
-    // always its inside (a disc's inside is a whole half-space).
-    bool in = children_[j]->inside(p);
-    if (f == Filter::OutsideOthers && in) return false;
-    if (f == Filter::InsideOthers && !in) return false;
-  }
-  return true;
+  // No shortcut through the children's surface bounds: they bound a surface,
+  // not always its inside (a disc's inside is a whole half-space); only
+  // inside boxes (Solid::inside_bounds) may skip a child. The filter matches
+  // the op's membership: OutsideOthers for unions and merges, InsideOthers for
+  // intersections and differences.
+  if (f == Filter::OutsideOthers) return !any_child_inside(p, child);
+  return all_children_inside(p, child);
 }
 
 void SolidCsg::intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHits& out) const {
@@ -103,7 +196,15 @@ void SolidCsg::intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHi
   // Each child appends to `out`; its new crossings are filtered in place, so
   // nothing beyond `out` itself is needed, whatever the nesting depth.
   const size_t start = out.size();
-  for (size_t i = 0; i < children_.size(); ++i) {
+  // The children whose bounds the ray meets, in order (all of them, to be
+  // culled one by one below, for a node without a hierarchy).
+  thread_local std::vector<uint32_t> met;
+  const size_t met_start = met.size();
+  const bool listed = uses_hierarchy();
+  if (listed) ray_boxes_.ray_query(ray, tmin, tmax, met);
+  const size_t count = listed ? met.size() - met_start : children_.size();
+  for (size_t k = 0; k < count; ++k) {
+    const size_t i = listed ? met[met_start + k] : k;
     // A child's crossings lie within its bounds (as POV-Ray's Ray_In_Bound).
     if (!ray_meets_bounds(child_bounds_[i], ray, tmin, tmax)) continue;
     const size_t first = out.size();
@@ -115,6 +216,7 @@ void SolidCsg::intersect_all(const Ray& ray, double tmin, double tmax, SurfaceHi
     }
     out.erase(out.begin() + static_cast<std::ptrdiff_t>(write), out.end());
   }
+  met.resize(met_start);
   std::sort(out.begin() + static_cast<std::ptrdiff_t>(start), out.end(),
             [](const SurfaceHit& a, const SurfaceHit& b) { return a.t < b.t; });
   if (inverted_) {
@@ -129,9 +231,15 @@ bool SolidCsg::intersect_nearest(const Ray& ray, double tmin, double tmax,
   // The children's crossings, for the filtered case, above whatever an
   // enclosing call holds (see Solid::intersect_nearest).
   thread_local SurfaceHits stack;
+  thread_local std::vector<uint32_t> met;  // as in intersect_all
+  const size_t met_start = met.size();
+  const bool listed = uses_hierarchy();
+  if (listed) ray_boxes_.ray_query(ray, tmin, tmax, met);
+  const size_t count = listed ? met.size() - met_start : children_.size();
   bool found = false;
   double best = tmax;
-  for (size_t i = 0; i < children_.size(); ++i) {
+  for (size_t k = 0; k < count; ++k) {
+    const size_t i = listed ? met[met_start + k] : k;
     if (!ray_meets_bounds(child_bounds_[i], ray, tmin, best)) continue;
     if (!filtered) {
       // Strictly nearer than an earlier child's: a tie goes to the earlier
@@ -171,6 +279,7 @@ bool SolidCsg::intersect_nearest(const Ray& ray, double tmin, double tmax,
     }
     stack.resize(start);
   }
+  met.resize(met_start);
   if (found && inverted_) out.flip = !out.flip;
   return found;
 }

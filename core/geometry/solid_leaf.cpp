@@ -53,6 +53,11 @@ bool SolidLeaf::intersect_nearest(const Ray& ray, double tmin, double tmax,
   return true;
 }
 
+Bounds SolidLeaf::inside_bounds() const {
+  if (!shape_->inside_within_bounds() || !world_bounds_.finite()) return Bounds::infinite();
+  return world_bounds_;
+}
+
 bool SolidLeaf::inside(const Vec3& p) const {
   bool in = shape_->inside(identity_ ? p : to_world_.inverse_point(p));
   return in != inverted_;

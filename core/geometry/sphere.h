@@ -64,6 +64,7 @@ class Sphere final : public Shape {
   bool inside(const Vec3& p) const override;
   Vec3 normal(const Vec3& p, const LocalCrossing& c) const override;
   Bounds bounds() const override;
+  bool inside_within_bounds() const override { return true; }
   Vec2 uv(const Vec3& p, const LocalCrossing& c) const override;
 
   const Vec3& center() const { return center_; }

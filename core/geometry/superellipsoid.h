@@ -22,6 +22,7 @@ class Superellipsoid : public Shape {
   // powers of zero.
   Vec3 normal(const Vec3& p, const LocalCrossing& c) const override;
   Bounds bounds() const override;
+  bool inside_within_bounds() const override { return true; }
 
   // The surface function minus one: negative inside, zero on the surface.
   double evaluate(const Vec3& p) const;

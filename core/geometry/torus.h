@@ -29,6 +29,7 @@ class Torus : public Shape {
   Vec3 normal(const Vec3& p, const LocalCrossing& c) const override;
   // [-(R + r), -r, -(R + r)] to [R + r, r, R + r].
   Bounds bounds() const override;
+  bool inside_within_bounds() const override { return true; }
   // POV-Ray's torus mapping: u around the y axis, v around the tube, both in [0, 1].
   Vec2 uv(const Vec3& p, const LocalCrossing& c) const override;
 

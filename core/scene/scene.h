@@ -84,6 +84,8 @@ class Scene {
     return accel_->occluded(ray, tmax, kind, true);
   }
   SurfacePoint surface(const Ray& ray, const AccelHit& hit) const;
+  // Analytic solids in the accelerator (each member of a split union counts).
+  size_t accelerator_entries() const { return accel_->solid_count(); }
   // True when no material can let light through (shadow rays need no filtering).
   bool all_opaque() const { return all_opaque_; }
   // True when a shadow ray may ask occluded_by_opaque() before walking the

@@ -73,7 +73,7 @@ class SceneBuilder {
       s.solids_.push_back(build_solid(o, Transform(), material, object));
       bool see_through = !desc_opaque(s, o, material);
       if (see_through && !o.flags.no_shadow) see_through_crossings += shape_crossing_bound(o.shape);
-      solids.push_back({s.solids_.back().get(), object, hidden_mask(o.flags), see_through});
+      add_accel_solids(s, o, *s.solids_.back(), material, object, hidden_mask(o.flags), solids);
     }
     // Shadow rays may first ask for an opaque blocker only when no ray can
     // cross 256 see-through surfaces before one (the filtering walk's cap);
@@ -103,6 +103,35 @@ class SceneBuilder {
     if (f.no_shadow) m |= ray_kind_bit(RayKind::Shadow);
     if (f.no_radiosity) m |= ray_kind_bit(RayKind::Radiosity);
     return m;
+  }
+
+  // The object's entries in the accelerator: one for the whole solid, or,
+  // for a union that POV-Ray splits (split_union, on by default; not
+  // inverted, not clipped), one per member, nested unions flattened, so the
+  // scene's BVH bounds each member and a ray tests O(log n) of them instead
+  // of the union walking all its members. A member keeps the object's id (its
+  // inside tests, interior and flags are the whole union's) and adds its own
+  // no_shadow / no_image / no_reflection / no_radiosity to the union's, as
+  // POV-Ray tests each union member's flags. Entries are numbered in
+  // declaration order, which settles hits at exactly the same distance.
+  void add_accel_solids(const Scene& s, const ObjectDesc& o, const Solid& solid, int material,
+                        int object, RayKindMask hidden, std::vector<AccelSolid>& out) const {
+    const auto* csg = std::get_if<CsgDesc>(&o.shape);
+    const auto* node = dynamic_cast<const SolidCsg*>(&solid);
+    bool split = csg && node && csg->op == CsgDesc::Op::Union && csg->split_union &&
+                 !o.inverse && o.clipped_by.empty() &&
+                 node->children().size() == csg->children.size();
+    if (!split) {
+      bool see_through = !desc_opaque(s, o, material);
+      out.push_back({&solid, object, hidden, see_through, int(out.size())});
+      return;
+    }
+    for (size_t i = 0; i < csg->children.size(); ++i) {
+      const ObjectDesc& c = csg->children[i];
+      int child_material = resolve_material(c.material, material, c.loc);
+      add_accel_solids(s, c, *node->children()[i], child_material, object,
+                       RayKindMask(hidden | hidden_mask(c.flags)), out);
+    }
   }
 
   // True when every material the object's surfaces (children, clips) can

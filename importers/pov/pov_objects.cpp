@@ -325,7 +325,10 @@ bool Parser::try_object_modifier(PovObject& o, const Token& t) {
     o.desc.flags.no_radiosity = parse_bool_optional(true);
   } else if (k == "sturm") {
     parse_bool_optional(true);
-  } else if (k == "split_union" || k == "cutaway_textures" || k == "hierarchy") {
+  } else if (k == "split_union") {
+    bool split = parse_bool_optional(true);
+    if (auto* csg = std::get_if<CsgDesc>(&o.desc.shape)) csg->split_union = split;
+  } else if (k == "cutaway_textures" || k == "hierarchy") {
     parse_bool_optional(true);
   } else if (k == "open") {
     if (auto* c = std::get_if<CylinderDesc>(&o.desc.shape)) c->open = true;
