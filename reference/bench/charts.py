@@ -143,10 +143,15 @@ def _bar_panel(out, top, height, W, L, R, title, bars, lines):
     out.append(f'<line x1="{L}" y1="{y1:.1f}" x2="{W - R}" y2="{y1:.1f}" stroke="black" '
                'stroke-width="1.5"/>')
     out.append(f'<text x="{W - R + 6}" y="{y1 + 4:.1f}">1x</text>')
+    used = [y1]  # label heights taken: a label near another moves down a line
     for v, label, dash in lines:
         y = py(v)
+        ly = y
+        while any(abs(ly - u) < 13 for u in used):
+            ly += 13
+        used.append(ly)
         out.append(f'<line x1="{L}" y1="{y:.1f}" x2="{W - R}" y2="{y:.1f}" stroke="#333" '
-                   f'stroke-dasharray="{dash}"/><text x="{W - R + 6}" y="{y + 4:.1f}">'
+                   f'stroke-dasharray="{dash}"/><text x="{W - R + 6}" y="{ly + 4:.1f}">'
                    f'{html.escape(label)}</text>')
     out.append(f'<rect x="{L}" y="{top + 30}" width="{W - L - R}" height="{height - 30 - B}" '
                'fill="none" stroke="black"/>')
