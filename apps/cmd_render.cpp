@@ -65,7 +65,10 @@ const char* kRenderUsage =
     "                        path depth limits (defaults as Cycles: 12, 4, 4, 12, 8)\n"
     "  --clamp-indirect X    path tracer: clamp indirect samples to luminance X (default off)\n"
     "  --max-depth N         override the scene's max_trace_level\n"
-    "  --radiosity-samples N POV-Ray radiosity: gather rays per point (default 256)\n"
+    "  --radiosity-reference POV-Ray radiosity without its irradiance cache: rays gathered\n"
+    "                        afresh at every point (slow; the cache's reference)\n"
+    "  --radiosity-samples N the reference gather's rays per point (default 256; implies\n"
+    "                        --radiosity-reference)\n"
     "  --radiosity-deeper-samples M   ... per point below the first level (default 1)\n"
     "  --threads N           worker threads (default: all cores)\n"
     "  --max-memory SIZE     memory budget for building the scene (meshes, textures, BVH):\n"
@@ -178,6 +181,12 @@ void print_stats(const RenderStats& s, const std::string& output) {
               (unsigned long long)s.shadow_rays);
   if (s.radiosity_rays)
     std::printf("  radiosity    %llu gather rays\n", (unsigned long long)s.radiosity_rays);
+  if (s.radiosity_gathered || s.radiosity_passes)
+    std::printf("  rad. cache   %llu samples gathered, %llu reused; pretrace %d passes, %llu rays, "
+                "%.3f s\n",
+                (unsigned long long)s.radiosity_gathered, (unsigned long long)s.radiosity_reused,
+                s.radiosity_passes, (unsigned long long)s.radiosity_pretrace_rays,
+                s.radiosity_pretrace_seconds);
   std::printf("  saved        %llu by adc_bailout, %llu at max_trace_level\n",
               (unsigned long long)s.adc_saved, (unsigned long long)s.depth_limited);
   std::printf("  samples      %.3f camera rays per pixel, %llu pixels supersampled\n",
@@ -211,6 +220,11 @@ nlohmann::json stats_json(const RenderStats& s, const RenderOptions& o, uint64_t
                     {"refracted", s.refracted_rays},
                     {"shadow", s.shadow_rays},
                     {"radiosity", s.radiosity_rays}}},
+          {"radiosity_cache", {{"gathered", s.radiosity_gathered},
+                               {"reused", s.radiosity_reused},
+                               {"pretrace_passes", s.radiosity_passes},
+                               {"pretrace_rays", s.radiosity_pretrace_rays},
+                               {"pretrace_seconds", s.radiosity_pretrace_seconds}}},
           {"adc_saved", s.adc_saved},
           {"depth_limited", s.depth_limited},
           {"samples_per_pixel", s.samples_per_pixel()},
@@ -323,6 +337,7 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
     else if (a == "--clamp-indirect") o.settings.path.clamp_indirect = p.double_value(0.0, 1e30);
     else if (a == "--max-depth") o.settings.max_depth = p.int_value(1, 256), o.given.max_depth = true;
     else if (a == "--threads") o.settings.threads = p.int_value(0, 1024);
+    else if (a == "--radiosity-reference") o.settings.radiosity_reference = true;
     else if (a == "--radiosity-samples") o.settings.radiosity_samples = p.int_value(1, 65536);
     else if (a == "--radiosity-deeper-samples")
       o.settings.radiosity_deeper_samples = p.int_value(1, 65536);

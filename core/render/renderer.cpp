@@ -20,6 +20,7 @@
 #include "core/render/camera.h"
 #include "core/render/integrator_choice.h"
 #include "core/render/path_render.h"
+#include "core/render/radiosity_pretrace.h"
 #include "core/render/whitted.h"
 #include "core/scene/scene.h"
 
@@ -153,6 +154,14 @@ Film render_built(const Scene& built, const RenderSettings& settings_in, RenderS
   WhittedIntegrator integrator(*scene, settings.max_depth,
                                {settings.radiosity_samples, settings.radiosity_deeper_samples});
 
+  // POV-Ray's irradiance cache, filled by the pretrace below (radiosity_pretrace.h).
+  std::unique_ptr<RadiosityCache> rad_cache;
+  if (globals.radiosity.enabled && !settings.radiosity_reference && settings.radiosity_samples == 0 &&
+      settings.radiosity_deeper_samples == 0)
+    rad_cache = std::make_unique<RadiosityCache>(globals.radiosity, camera_desc.location);
+  RadiosityPretraceStats rad_pretrace, rad_final;
+  double rad_pretrace_seconds = 0.0;
+
   const std::vector<BlockRect> blocks = make_blocks(w, h, bs);
   const int block_count = int(blocks.size());
   std::atomic<int> blocks_done{0};
@@ -167,30 +176,52 @@ Film render_built(const Scene& built, const RenderSettings& settings_in, RenderS
   tbb::task_arena arena(threads);
   auto t_render = Clock::now();
   arena.execute([&] {
+    if (rad_cache) {
+      auto t_pretrace = Clock::now();
+      rad_pretrace = radiosity_pretrace(
+          *rad_cache, w, h, blocks, bs,
+          [&](double fx, double fy, RadiosityTile& tile, RayCounters& rc) {
+            Ray ray = camera.ray(fx, fy);
+            integrator.trace_camera(ray, rc, camera.tmax(ray), &tile);
+          },
+          totals, settings.cancel);
+      rad_pretrace_seconds = seconds_since(t_pretrace);
+    }
+    // One block of the final render; `tile` is its radiosity cache state.
+    auto render_one = [&](int b, RadiosityTile* tile) {
+      const BlockRect& rect = blocks[size_t(b)];
+      RayCounters counters;
+      SamplerCounts samples;
+      TraceSampleFn trace = [&](double fx, double fy) {
+        Ray ray = camera.ray(fx, fy);
+        return integrator.trace_camera(ray, counters, camera.tmax(ray), tile);
+      };
+      render_block(settings.aa, rect, trace, film, samples);
+      {
+        std::lock_guard<std::mutex> lock(merge_mutex);
+        totals += counters;
+        sample_totals += samples;
+      }
+      int done = ++blocks_done;
+      if (settings.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        if (done == block_count || seconds_since(last_progress) > 0.1) {
+          last_progress = Clock::now();
+          settings.progress(double(done) / block_count);
+        }
+      }
+    };
+    if (rad_cache) {
+      // In waves of blocks that see the samples of the waves before (radiosity_pretrace.h).
+      rad_final = radiosity_final(*rad_cache, blocks, bs,
+                                  [&](int b, RadiosityTile& tile) { render_one(b, &tile); },
+                                  settings.cancel);
+      return;
+    }
     tbb::parallel_for(tbb::blocked_range<int>(0, block_count, 1), [&](const tbb::blocked_range<int>& r) {
       for (int b = r.begin(); b < r.end(); ++b) {
         if (settings.cancel && settings.cancel->load(std::memory_order_relaxed)) return;
-        const BlockRect& rect = blocks[size_t(b)];
-        RayCounters counters;
-        SamplerCounts samples;
-        TraceSampleFn trace = [&](double fx, double fy) {
-          Ray ray = camera.ray(fx, fy);
-          return integrator.trace_camera(ray, counters, camera.tmax(ray));
-        };
-        render_block(settings.aa, rect, trace, film, samples);
-        {
-          std::lock_guard<std::mutex> lock(merge_mutex);
-          totals += counters;
-          sample_totals += samples;
-        }
-        int done = ++blocks_done;
-        if (settings.progress) {
-          std::lock_guard<std::mutex> lock(progress_mutex);
-          if (done == block_count || seconds_since(last_progress) > 0.1) {
-            last_progress = Clock::now();
-            settings.progress(double(done) / block_count);
-          }
-        }
+        render_one(b, nullptr);
       }
     });
   });
@@ -208,6 +239,11 @@ Film render_built(const Scene& built, const RenderSettings& settings_in, RenderS
     st.refracted_rays = totals.refracted;
     st.shadow_rays = totals.shadow;
     st.radiosity_rays = totals.radiosity;
+    st.radiosity_gathered = rad_pretrace.gathered + rad_final.gathered;
+    st.radiosity_reused = rad_pretrace.reused + rad_final.reused;
+    st.radiosity_passes = rad_pretrace.passes;
+    st.radiosity_pretrace_rays = rad_pretrace.rays;
+    st.radiosity_pretrace_seconds = rad_pretrace_seconds;
     st.adc_saved = totals.adc_saved;
     st.depth_limited = totals.depth_limited;
     st.supersampled_pixels = sample_totals.supersampled_pixels;

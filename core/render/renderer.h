@@ -50,8 +50,12 @@ struct RenderSettings {
   // The camera to render through instead of the scene's own (a host's view).
   std::optional<CameraDesc> camera;
   uint64_t seed = 0;
-  // POV-Ray radiosity: gather rays per point at the first level and below it
-  // (0: WhittedIntegrator's defaults).
+  // POV-Ray radiosity: POV-Ray's irradiance cache (pretrace passes, then the
+  // final render reusing the cached samples), or, with radiosity_reference,
+  // rays gathered afresh at every point: radiosity_samples at the first level
+  // and radiosity_deeper_samples below it (0: WhittedIntegrator's defaults;
+  // either one given also selects the reference gather).
+  bool radiosity_reference = false;
   int radiosity_samples = 0;
   int radiosity_deeper_samples = 0;
   // Called now and then, from one worker at a time, with the fraction done (0..1).
@@ -68,6 +72,14 @@ struct RenderStats {
   uint64_t refracted_rays = 0;
   uint64_t shadow_rays = 0;
   uint64_t radiosity_rays = 0;  // radiosity gather rays
+  // The irradiance cache: samples gathered and queries answered by reuse
+  // (pretrace and final render together), the pretrace's passes, camera
+  // rays and wall time (part of `seconds`).
+  uint64_t radiosity_gathered = 0;
+  uint64_t radiosity_reused = 0;
+  int radiosity_passes = 0;
+  uint64_t radiosity_pretrace_rays = 0;
+  double radiosity_pretrace_seconds = 0.0;
   uint64_t adc_saved = 0;       // rays not traced because their weight fell below adc_bailout
   uint64_t depth_limited = 0;   // rays not traced because max_trace_level was reached
   uint64_t supersampled_pixels = 0;

@@ -37,14 +37,18 @@ WhittedIntegrator::WhittedIntegrator(const Scene& scene, int max_depth, Radiosit
       camera_interiors_.push({int(i), &scene.object_material(int(i))});
 }
 
-SampleColor WhittedIntegrator::trace_camera(const Ray& ray, RayCounters& c, double tmax) const {
+SampleColor WhittedIntegrator::trace_camera(const Ray& ray, RayCounters& c, double tmax,
+                                            RadiosityTile* tile) const {
   ++c.camera;
-  Path path{1.0, 0, camera_interiors_, max_level_, adc_bailout_, 0, camera_ray_seed(ray)};
+  Path path{1.0, 0, camera_interiors_, max_level_, adc_bailout_, 0, tile ? 0 : camera_ray_seed(ray),
+            tile};
   return trace(ray, RayKind::Camera, path, false, c, tmax);
 }
 
 SampleColor WhittedIntegrator::trace(const Ray& ray, RayKind kind, const Path& path,
-                                     bool continued, RayCounters& c, double tmax) const {
+                                     bool continued, RayCounters& c, double tmax,
+                                     double* hit_distance) const {
+  if (hit_distance) *hit_distance = kInfinity;
   if (path.level >= path.max_level || path.weight < path.adc_bailout) {
     if (path.weight < path.adc_bailout) ++c.adc_saved;
     else ++c.depth_limited;
@@ -54,14 +58,18 @@ SampleColor WhittedIntegrator::trace(const Ray& ray, RayKind kind, const Path& p
   bool found = scene_.intersect(ray, tmax, kind, hit);
   SampleColor colour;
   if (found) {
+    if (hit_distance) *hit_distance = hit.t;
     Path next = path;
     if (!continued) ++next.level;
     colour = shade(ray, hit, next, c);
   } else {
     colour = sky(ray);
   }
-  // Fog over the ray's stretch, when it travels through air or hollow interiors.
-  if (!scene_.fogs().empty() && hollow(path.interiors))
+  // Fog over the ray's stretch, when it travels through air or hollow
+  // interiors; not below a radiosity gather unless radiosity's `media` is on
+  // (POV-Ray's radiosity tracer drops its volume quality flag).
+  if (!scene_.fogs().empty() && hollow(path.interiors) &&
+      (path.rad_depth == 0 || radiosity_.media))
     apply_fog(ray, found ? hit.t : kInfinity, colour);
   return colour;
 }
@@ -195,19 +203,23 @@ SampleColor WhittedIntegrator::lighted_texture(const Hit& h, const std::vector<T
       // Worth gathering when the layer could show enough of it (POV-Ray's test).
       double most = greyscale(filter * cp.rgb) * opacity;
       if (!front_done && most * f.diffuse > path.adc_bailout) {
-        front_amb = gather_radiosity(h, h.raw_normal, n, 0, c);
+        front_amb = radiosity_ambient(h, h.raw_normal, n, path.weight * most * f.diffuse, 0, c);
         front_done = true;
       }
       own += cp.rgb * front_amb * (opacity * f.diffuse);
       if (f.diffuse_back != 0.0) {
         if (!back_done && most * f.diffuse_back > path.adc_bailout) {
-          back_amb = gather_radiosity(h, -h.raw_normal, -n, 1, c);
+          back_amb = radiosity_ambient(h, -h.raw_normal, -n, path.weight * most * f.diffuse_back,
+                                       1, c);
           back_done = true;
         }
         own += cp.rgb * back_amb * (opacity * f.diffuse_back);
       }
     }
-    if (layer.lit && !scene_.lights().empty())
+    // A pretrace pass keeps only the cache it fills: the camera-level points'
+    // own light is not needed (the gathers below them do light their hits).
+    const bool pretrace_point = path.tile && path.tile->pretrace() && path.rad_depth == 0;
+    if (layer.lit && !scene_.lights().empty() && !pretrace_point)
       own += direct_light(h.sp, layer, n, ray, cp, opacity, path.interiors,
                           path.rad_depth == 0, c);
     result += own * filter;

@@ -5,11 +5,14 @@
 // filtered through transparent objects), and POV-Ray's ray-weight bookkeeping
 // for adc_bailout and max_trace_level. It sees only the Scene's queries.
 // Under global_settings { radiosity } the ambient term gives way to the
-// diffuse reflection of irradiance gathered by Monte Carlo rays traced with
-// this same tracer (whitted_radiosity.cpp).
+// diffuse reflection of irradiance gathered by rays traced with this same
+// tracer (whitted_radiosity.cpp): from POV-Ray's irradiance cache when the
+// camera ray carries a RadiosityTile (radiosity_cache.h), else gathered
+// afresh at every point (the reference mode).
 #pragma once
 
 #include "core/render/interior_stack.h"
+#include "core/render/radiosity_cache.h"
 #include "core/render/ray_counters.h"
 #include "core/sampling/pixel_sampler.h"
 #include "core/scene/scene.h"
@@ -34,7 +37,10 @@ class WhittedIntegrator {
   // Radiance (linear rgb) and transmit (see-through to the background) along
   // a camera ray, which sees surfaces only up to `tmax` (camera clipping).
   // Whitted's camera stays a pinhole: the renderer gives it no lens samples.
-  SampleColor trace_camera(const Ray& ray, RayCounters& counters, double tmax = kInfinity) const;
+  // Radiosity comes from `tile`'s cache when given (the block's state in a
+  // pretrace pass or the final render), else from the reference gather.
+  SampleColor trace_camera(const Ray& ray, RayCounters& counters, double tmax = kInfinity,
+                           RadiosityTile* tile = nullptr) const;
 
  private:
   struct Path {
@@ -45,6 +51,7 @@ class WhittedIntegrator {
     double adc_bailout;  // the scene's, or radiosity's below a gather
     int rad_depth;       // radiosity gathers above this ray (0: not a gather ray)
     uint64_t seed;       // decorrelates the gather patterns of pixels and bounces
+    RadiosityTile* tile;  // the irradiance cache's block state (null: reference gather)
   };
 
   // What the texture walk needs of one hit: the ray, the hit, its surface
@@ -63,8 +70,10 @@ class WhittedIntegrator {
     const WarpChain* outer;
   };
 
+  // `hit_distance`, when given, receives the distance to the first hit
+  // (infinity when the ray hits nothing or is not traced).
   SampleColor trace(const Ray& ray, RayKind kind, const Path& path, bool continued,
-                    RayCounters& c, double tmax = kInfinity) const;
+                    RayCounters& c, double tmax = kInfinity, double* hit_distance = nullptr) const;
   SampleColor shade(const Ray& ray, const AccelHit& hit, const Path& path, RayCounters& c) const;
   // POV-Ray's ComputeOneTextureColour: a patterned node blends the results
   // of its entries; a plain one is lit (lighted_texture).
@@ -82,7 +91,8 @@ class WhittedIntegrator {
   static Color reflectivity(const FinishDesc& f, double cos_incidence,
                             const InteriorStack& interiors, const InteriorRef& self,
                             double& weight);
-  // `highlights` false: no phong or specular (radiosity gather rays, as POV-Ray).
+  // `highlights` false (below a radiosity gather): no phong or specular, and
+  // area lights act as point lights, as POV-Ray's radiosity tracer does.
   Color direct_light(const SurfacePoint& sp, const TextureLayer& layer, const Vec3& n,
                      const Ray& ray, const ColorFT& pigment, double opacity,
                      const InteriorStack& interiors, bool highlights, RayCounters& c) const;
@@ -97,6 +107,22 @@ class WhittedIntegrator {
   // gray_threshold and scaled by brightness.
   Color gather_radiosity(const Hit& h, const Vec3& raw, const Vec3& n, uint64_t stream,
                          RayCounters& c) const;
+  // POV-Ray's ComputeAmbient with the irradiance cache of h.path.tile: reuse
+  // the cached samples near the point or gather a new one (cached_gather,
+  // POV-Ray's GatherLight) and file it. `weight` is the ray's weight times
+  // the most the layer can show of the result (it widens the error bound
+  // where the result hardly matters).
+  Color cached_radiosity(const Hit& h, const Vec3& raw, const Vec3& n, double weight,
+                         RayCounters& c) const;
+  // Returns the new sample's quality; `out` receives its irradiance.
+  double cached_gather(const Hit& h, const Vec3& raw, const Vec3& n, Color& out,
+                       RayCounters& c) const;
+  // The ambient estimate from whichever mode the path is in.
+  Color radiosity_ambient(const Hit& h, const Vec3& raw, const Vec3& n, double weight,
+                          uint64_t stream, RayCounters& c) const {
+    return h.path.tile ? cached_radiosity(h, raw, n, weight, c)
+                       : gather_radiosity(h, raw, n, stream, c);
+  }
   // The seed of a camera ray's gathers: a hash of the ray, so each camera
   // sample has its own pattern and renders repeat for any thread count.
   static uint64_t camera_ray_seed(const Ray& ray);

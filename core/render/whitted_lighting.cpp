@@ -20,23 +20,26 @@ Color WhittedIntegrator::direct_light(const SurfacePoint& sp, const TextureLayer
   bool double_illuminate = scene_.objects()[size_t(sp.object)].flags.double_illuminate;
   Color total(0.0);
   for (const Light& light : scene_.lights()) {
+    // Below a radiosity gather an area light is its centre point (POV-Ray's
+    // radiosity tracer runs without its area-light quality flag).
+    const bool area = light.area() && highlights;
+    const bool full_area = light.area_illumination() && highlights;
     // area_illumination attenuates each grid point on its own, later.
-    LightSample ls =
-        light.area_illumination() ? light.ray_to(sp.point, Vec3(0.0)) : light.sample(sp.point);
+    LightSample ls = full_area ? light.ray_to(sp.point, Vec3(0.0)) : light.sample(sp.point);
     if (near_black(ls.color)) continue;
     bool backside = false;
     double cos_light = glm::dot(n, ls.direction);
-    if (!double_illuminate && !light.area_illumination() && cos_light < kEpsilon) {
+    if (!double_illuminate && !full_area && cos_light < kEpsilon) {
       if (f.diffuse_back == 0.0) continue;
       backside = true;
     }
     Color cl = ls.color;
     if (!light.shadowless()) {
-      cl = light.area() ? area_shadow(sp, ray, light, ls.color, interiors, c)
-                        : shadow_filter(spawn_origin(sp, ls.direction, ray), ls, interiors, c);
+      cl = area ? area_shadow(sp, ray, light, ls.color, interiors, c)
+                : shadow_filter(spawn_origin(sp, ls.direction, ray), ls, interiors, c);
       if (near_black(cl)) continue;
     }
-    if (light.area_illumination()) {
+    if (full_area) {
       total += full_area_light(sp, layer, n, ray, cp, opacity, light, cl, double_illuminate,
                                highlights);
       continue;
