@@ -123,6 +123,16 @@ def _median(values):
     return values[n // 2] if n % 2 else 0.5 * (values[n // 2 - 1] + values[n // 2])
 
 
+def _failure(message, cmd):
+    """A render's failure in a line: how it ended and the renderer's first
+    error line (or its last line), without the command line."""
+    text = message.replace(" ".join(cmd), "").strip()
+    head, _, rest = text.partition("\n")
+    lines = [x.strip() for x in rest.splitlines() if x.strip()]
+    said = next((x for x in lines if "error" in x.lower()), lines[-1] if lines else "")
+    return f"{head.rstrip(':')}{': ' + said if said else ''}"[:300]
+
+
 def bench_corpus_scene(args, scene, size):
     """Renders one scene; returns (rows for bench.csv, the scene's record).
     The first -A pair checks the suite's bar at this size: a scene off it is
@@ -140,7 +150,10 @@ def bench_corpus_scene(args, scene, size):
         png = os.path.join(work, f"{r}_{m.name}.png")
         stats = os.path.join(work, f"{r}_{m.name}.json") if r == "lucent" else None
         cmd = _command(args, r, scene, size, m, png, stats)
-        runs[(m.name, r)].append(measure.run_measured(cmd, cwd, stats, args.timeout))
+        try:
+            runs[(m.name, r)].append(measure.run_measured(cmd, cwd, stats, args.timeout))
+        except BenchError as e:
+            raise BenchError(f"{r} {m.label}: {_failure(str(e), cmd)}") from e
 
     try:
         for rep in range(args.repeats):
