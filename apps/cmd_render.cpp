@@ -43,7 +43,10 @@ const char* kRenderUsage =
     "                        or --builtin NAME (see --list-builtins)\n"
     "  -o, --output FILE     output image: .png (8/16-bit sRGB, as POV-Ray), .exr (linear)\n"
     "  --width W --height H  image size (default 320x240)\n"
-    "  --aa none|adaptive|stratified   antialiasing (default none: one sample per pixel centre)\n"
+    "  --aa none|adaptive|stratified|contrast   antialiasing (default none: one sample per\n"
+    "                        pixel centre; contrast: Lucent's own adaptive sampler, centres then\n"
+    "                        stratified rounds where neighbours differ by --aa-threshold, up to\n"
+    "                        --aa-depth - 1 rounds of 2x2, 4x4, ...)\n"
     "  --aa-threshold T      adaptive threshold, as POV-Ray +A<T> (default 0.3)\n"
     "  --aa-depth D          adaptive depth, as POV-Ray +R<D> (default 3)\n"
     "  --aa-method 1|2       adaptive method, as POV-Ray +AM<n> (default 1)\n"
@@ -303,7 +306,8 @@ RenderOptions parse(const Args& args, bool& list_only, bool& help) {
       if (m == "none") aa.mode = AaSettings::Mode::None;
       else if (m == "adaptive") aa.mode = AaSettings::Mode::Adaptive;
       else if (m == "stratified") aa.mode = AaSettings::Mode::Stratified;
-      else p.fail("--aa takes none, adaptive or stratified, not '" + m + "'");
+      else if (m == "contrast") aa.mode = AaSettings::Mode::Contrast;
+      else p.fail("--aa takes none, adaptive, stratified or contrast, not '" + m + "'");
       o.given.aa = true;
     } else if (a == "--aa-threshold") aa.threshold = p.double_value(0.0, 3.0);
     else if (a == "--aa-depth") aa.depth = p.int_value(1, 9);

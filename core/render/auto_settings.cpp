@@ -226,6 +226,8 @@ std::vector<AutoDecision> describe_settings(const SceneDesc& desc, const RenderS
     const AaSettings& aa = s.aa;
     std::string mode = aa.mode == AaSettings::Mode::None         ? "none"
                        : aa.mode == AaSettings::Mode::Stratified ? std::to_string(aa.spp) + " stratified samples"
+                       : aa.mode == AaSettings::Mode::Contrast   ? "contrast, threshold " + num(aa.threshold) +
+                                                                     ", depth " + std::to_string(aa.depth)
                                                                  : "adaptive, method " + std::to_string(aa.method) +
                                                                        ", threshold " + num(aa.threshold) +
                                                                        ", depth " + std::to_string(aa.depth);

@@ -16,7 +16,10 @@
 namespace lucent {
 
 struct AaSettings {
-  enum class Mode { None, Adaptive, Stratified };
+  // Contrast: Lucent's own adaptive sampler (contrast_sampler.h): centres,
+  // then stratified rounds where a pixel differs from a neighbour by more
+  // than `threshold`, until its samples agree; `depth` rounds at most.
+  enum class Mode { None, Adaptive, Stratified, Contrast };
   Mode mode = Mode::None;
   int method = 1;          // Adaptive: POV-Ray +AM1 or +AM2
   double threshold = 0.3;  // POV-Ray +A<t>, clipped to 0..1

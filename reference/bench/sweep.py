@@ -29,6 +29,13 @@ SDL_SWEEP = [
     _s("am2-r4-t0.03", "AM2 +R4", ["+A0.03", "+AM2", "+R4", "-J"]),
     # Lucent only: it chooses antialiasing, depth etc. itself.
     _s("auto", "auto", ["--auto"], renderers=("lucent",), quick=True, needs="--auto"),
+    # Lucent only: its own contrast-driven adaptive sampler (--aa contrast).
+    _s("contrast-r3-t0.3", "contrast +R3", ["+A0.3", "+R3", "-J", "--aa=contrast"],
+       renderers=("lucent",), needs="contrast"),
+    _s("contrast-r3-t0.1", "contrast +R3", ["+A0.1", "+R3", "-J", "--aa=contrast"],
+       renderers=("lucent",), needs="contrast"),
+    _s("contrast-r4-t0.03", "contrast +R4", ["+A0.03", "+R4", "-J", "--aa=contrast"],
+       renderers=("lucent",), needs="contrast"),
 ]
 
 # The converged reference of an SDL scene (POV-Ray renders it, cached).
