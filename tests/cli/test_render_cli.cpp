@@ -42,6 +42,32 @@ TEST_F(RenderCli, DemoSceneWithStatistics) {
   EXPECT_DOUBLE_EQ(js["samples_per_pixel"].get<double>(), 1.0);
 }
 
+// POV-Ray radiosity renders through the irradiance cache by default and
+// gathers at every point with --radiosity-reference (or --radiosity-samples).
+TEST_F(RenderCli, RadiosityCacheAndReference) {
+  test::write_bytes(dir_.file("rad.pov"),
+                    "#version 3.7;\n"
+                    "global_settings { assumed_gamma 1 radiosity { count 40 recursion_limit 1 } }\n"
+                    "camera { location <0, 1.6, -4.5> look_at <0, 0.6, 0> }\n"
+                    "light_source { <-30, 50, -20> color rgb 0.9 }\n"
+                    "sky_sphere { pigment { rgb <0.5, 0.6, 1.0> } }\n"
+                    "plane { y, 0 pigment { rgb <0.85, 0.55, 0.25> } finish { diffuse 0.7 } }\n"
+                    "sphere { <0, 0.8, 0>, 0.8 pigment { rgb 0.9 } finish { diffuse 0.8 } }\n");
+  CliRun cache = run("render rad.pov -o c.png --width 40 --height 30 --stats-json c.json");
+  ASSERT_EQ(cache.status, 0) << cache.err;
+  EXPECT_NE(cache.out.find("rad. cache"), std::string::npos) << cache.out;
+  nlohmann::json c = nlohmann::json::parse(test::read_bytes(dir_.file("c.json")));
+  EXPECT_GT(c["radiosity_cache"]["gathered"].get<int>(), 0);
+  EXPECT_GT(c["radiosity_cache"]["pretrace_passes"].get<int>(), 0);
+  for (const char* flag : {"--radiosity-reference", "--radiosity-samples 16"}) {
+    CliRun ref = run(std::string("render rad.pov -o r.png --width 40 --height 30 --stats-json r.json ") + flag);
+    ASSERT_EQ(ref.status, 0) << ref.err;
+    nlohmann::json r = nlohmann::json::parse(test::read_bytes(dir_.file("r.json")));
+    EXPECT_EQ(r["radiosity_cache"]["gathered"].get<int>(), 0) << flag;
+    EXPECT_GT(r["rays"]["radiosity"].get<int>(), 0) << flag;
+  }
+}
+
 TEST_F(RenderCli, NoSceneRendersTheDemoAndSaysSo) {
   CliRun r = run("render -o d.png --width 16 --height 12 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
