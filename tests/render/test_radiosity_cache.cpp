@@ -3,7 +3,8 @@
 // sample a query may use, a uniform sky cached exactly, the cache converging
 // to the reference gather (--radiosity-reference) as error_bound falls, the
 // same image for any thread count, and always_sample, nearest_count,
-// maximum_reuse, error_bound and the pretrace passes changing what is done.
+// maximum_reuse, error_bound, the pretrace passes and the adaptive pretrace
+// changing what is done.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -271,6 +272,17 @@ TEST(RadiosityCache, TheOptionsChangeWhatIsDone) {
   EXPECT_EQ(base_st.radiosity_passes, 2);
   EXPECT_EQ(more.radiosity_passes, 3);
   EXPECT_GT(more.radiosity_pretrace_rays, base_st.radiosity_pretrace_rays);
+
+  // Adaptive pretrace (nearest_count's second value): sub-blocks whose
+  // queries already reuse that much stop early, so fewer pretrace rays.
+  s = base;
+  s.globals.radiosity.pretrace_end = 0.01;
+  s.globals.radiosity.nearest_count = 10;
+  RenderStats full, adaptive;
+  gathered(s, &full);
+  s.globals.radiosity.nearest_count_pretrace = 2;
+  gathered(s, &adaptive);
+  EXPECT_LT(adaptive.radiosity_pretrace_rays, full.radiosity_pretrace_rays);
 
   // The reference gathers at every point: no cache at all.
   RenderStats ref;
