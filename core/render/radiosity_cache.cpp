@@ -9,7 +9,7 @@ namespace lucent {
 
 namespace {
 
-constexpr double kInFrontLimit = -0.05;   // samples further in front than this are dropped
+constexpr double kInFrontLimit = -0.05;    // samples further in front than this are dropped
 constexpr double kNearEpsilon = 0.000001;  // below this distance a sample is "at" the point
 constexpr double kWeightEpsilon = 0.001;   // weights below this are dropped
 
@@ -122,7 +122,8 @@ int32_t RadiosityOctree::find_or_make(const Node& cell) {
     nodes_[size_t(mid)].kids[slot_of(nodes_[size_t(mid)], k.level, k.x, k.y, k.z)] = kid;
     if (common.level == cell.level) return mid;  // the cell holds the kid
     const int32_t made = make(cell);
-    nodes_[size_t(mid)].kids[slot_of(nodes_[size_t(mid)], cell.level, cell.x, cell.y, cell.z)] = made;
+    nodes_[size_t(mid)].kids[slot_of(nodes_[size_t(mid)], cell.level, cell.x, cell.y, cell.z)] =
+        made;
     return made;
   }
 }
@@ -199,8 +200,10 @@ void radiosity_accumulate(const RadiositySample& s, double square, const Vec3& p
   }
   if (!(in_front > kInFrontLimit)) return;
   double t = error / bound, w;
-  if (smooth) w = t < 0.5 ? 1.0 - 2.0 * t * t : 2.0 * (1.0 - t) * (1.0 - t);
-  else w = 1.0 - t;
+  if (smooth)
+    w = t < 0.5 ? 1.0 - 2.0 * t * t : 2.0 * (1.0 - t) * (1.0 - t);
+  else
+    w = 1.0 - t;
   if (in_front <= 0.0) w *= 1.0 - in_front / kInFrontLimit;  // fade out over [-0.05, 0]
   if (!(w > kWeightEpsilon)) return;
   w *= s.quality;

@@ -112,7 +112,7 @@ class RadiosityOctree {
     int32_t kids[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
     std::vector<Entry> entries;
   };
-  static void place(Node& n);  // centre and size from x, y, z and level
+  static void place(Node& n);              // centre and size from x, y, z and level
   int32_t find_or_make(const Node& cell);  // the node of `cell`, made if need be
   static bool in_region(const Node& n, const Vec3& u) {
     return std::fabs(u.x - n.centre.x) < n.size && std::fabs(u.y - n.centre.y) < n.size &&

@@ -15,7 +15,8 @@ namespace {
 
 // A number in [-1, 1) from a block, a pass and a ray index (the jitter).
 double jitter_number(uint64_t pass, uint64_t serial, uint64_t index) {
-  uint64_t x = pass * 0x9e3779b97f4a7c15ull ^ (serial + 0x632be59bd9b4e019ull) * 0xbf58476d1ce4e5b9ull ^
+  uint64_t x = pass * 0x9e3779b97f4a7c15ull ^
+               (serial + 0x632be59bd9b4e019ull) * 0xbf58476d1ce4e5b9ull ^
                (index + 1) * 0x94d049bb133111ebull;
   x ^= x >> 30;
   x *= 0xbf58476d1ce4e5b9ull;
@@ -51,7 +52,8 @@ uint32_t reverse_bits(uint32_t v) {
 
 }  // namespace
 
-std::vector<std::vector<int>> radiosity_waves(const std::vector<BlockRect>& blocks, int block_size) {
+std::vector<std::vector<int>> radiosity_waves(const std::vector<BlockRect>& blocks,
+                                              int block_size) {
   // The blocks in bit-reversed Morton order of their grid position: each
   // prefix of this order is spread evenly over the image.
   std::vector<std::pair<uint32_t, int>> order;
@@ -107,77 +109,85 @@ RadiosityPretraceStats radiosity_pretrace(RadiosityCache& cache, int width, int 
       std::vector<RayCounters> counters(members.size());
       std::vector<uint64_t> rays(members.size(), 0);
 
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, members.size(), 1),
-                        [&](const tbb::blocked_range<size_t>& range) {
-        for (size_t m = range.begin(); m < range.end(); ++m) {
-          if (cancelled()) return;
-          const int serial = members[m];
-          const BlockRect& rect = blocks[size_t(serial)];
-          BlockState& bs = state[size_t(serial)];
-          tiles[m] = std::make_unique<RadiosityTile>(cache, pass + 1, serial);
-          RadiosityTile& tile = *tiles[m];
-          const double left = rect.x0, top = rect.y0;
-          const double w = rect.x1 - rect.x0, h = rect.y1 - rect.y0;
-          const double start_x = std::ceil((left - 0.5) / size) * size;
-          const double start_y = std::ceil((top - 0.5) / size) * size;
-          // Sub-blocks for the next pass: as long as each keeps 4x4 rays.
-          int divide_x = 1, divide_y = 1;
-          if (coverage != 0) {
-            double next_px = std::floor((w + next_size - 1.0) / next_size);
-            double next_py = std::floor((h + next_size - 1.0) / next_size);
-            divide_x = std::max(1, int(std::floor(next_px / double(bs.count_x * 4))));
-            divide_y = std::max(1, int(std::floor(next_py / double(bs.count_y * 4))));
-          }
-          uint64_t index = 0;
-          const size_t subs = bs.incomplete.size();
-          for (size_t k = 0; k < subs; ++k) {
-            SubBlock sub = bs.incomplete.front();
-            bs.incomplete.pop_front();
-            tile.top_queries = 0;
-            tile.top_reuse = 0.0;
-            int pixels = 0;
-            const double sx0 = left + w * double(sub.x) / double(bs.count_x);
-            const double sx1 = sx0 + w / double(bs.count_x);
-            const double sy0 = top + h * double(sub.y) / double(bs.count_y);
-            const double sy1 = sy0 + h / double(bs.count_y);
-            for (int j = 0;; ++j) {
-              const double y = start_y + j * size;
-              if (!(y < sy1)) break;
-              if (y < sy0) continue;
-              for (int i = 0;; ++i) {
-                const double x = start_x + i * size;
-                if (!(x < sx1)) break;
-                if (x < sx0) continue;
-                const double jx = jitter * jitter_number(uint64_t(pass), uint64_t(serial), index++);
-                const double jy = jitter * jitter_number(uint64_t(pass), uint64_t(serial), index++);
-                // POV-Ray's pixel coordinates (x, y) are film position (x, y + 1).
-                trace(x + offset + jx, y + offset + jy + 1.0, tile, counters[m]);
-                ++pixels;
+      tbb::parallel_for(
+          tbb::blocked_range<size_t>(0, members.size(), 1),
+          [&](const tbb::blocked_range<size_t>& range) {
+            for (size_t m = range.begin(); m < range.end(); ++m) {
+              if (cancelled()) return;
+              const int serial = members[m];
+              const BlockRect& rect = blocks[size_t(serial)];
+              BlockState& bs = state[size_t(serial)];
+              tiles[m] = std::make_unique<RadiosityTile>(cache, pass + 1, serial);
+              RadiosityTile& tile = *tiles[m];
+              const double left = rect.x0, top = rect.y0;
+              const double w = rect.x1 - rect.x0, h = rect.y1 - rect.y0;
+              const double start_x = std::ceil((left - 0.5) / size) * size;
+              const double start_y = std::ceil((top - 0.5) / size) * size;
+              // Sub-blocks for the next pass: as long as each keeps 4x4 rays.
+              int divide_x = 1, divide_y = 1;
+              if (coverage != 0) {
+                double next_px = std::floor((w + next_size - 1.0) / next_size);
+                double next_py = std::floor((h + next_size - 1.0) / next_size);
+                divide_x = std::max(1, int(std::floor(next_px / double(bs.count_x * 4))));
+                divide_y = std::max(1, int(std::floor(next_py / double(bs.count_y * 4))));
+              }
+              uint64_t index = 0;
+              const size_t subs = bs.incomplete.size();
+              for (size_t k = 0; k < subs; ++k) {
+                SubBlock sub = bs.incomplete.front();
+                bs.incomplete.pop_front();
+                tile.top_queries = 0;
+                tile.top_reuse = 0.0;
+                int pixels = 0;
+                const double sx0 = left + w * double(sub.x) / double(bs.count_x);
+                const double sx1 = sx0 + w / double(bs.count_x);
+                const double sy0 = top + h * double(sub.y) / double(bs.count_y);
+                const double sy1 = sy0 + h / double(bs.count_y);
+                for (int j = 0;; ++j) {
+                  const double y = start_y + j * size;
+                  if (!(y < sy1)) break;
+                  if (y < sy0) continue;
+                  for (int i = 0;; ++i) {
+                    const double x = start_x + i * size;
+                    if (!(x < sx1)) break;
+                    if (x < sx0) continue;
+                    const double jx =
+                        jitter * jitter_number(uint64_t(pass), uint64_t(serial), index++);
+                    const double jy =
+                        jitter * jitter_number(uint64_t(pass), uint64_t(serial), index++);
+                    // POV-Ray's pixel coordinates (x, y) are film position (x, y + 1).
+                    trace(x + offset + jx, y + offset + jy + 1.0, tile, counters[m]);
+                    ++pixels;
+                  }
+                }
+                rays[m] += uint64_t(pixels);
+                bool again;
+                if (pixels < 9)
+                  again = true;
+                else if (tile.top_queries == 0)
+                  again = false;
+                else if (coverage != 0 &&
+                         tile.top_reuse / double(tile.top_queries) >= double(coverage))
+                  again = false;
+                else
+                  again = true;
+                if (again)
+                  for (int dy = 0; dy < divide_y; ++dy)
+                    for (int dx = 0; dx < divide_x; ++dx)
+                      bs.incomplete.push_back({sub.x * divide_x + dx, sub.y * divide_y + dy});
+              }
+              if (pass + 1 < passes.steps && !bs.incomplete.empty()) {
+                bs.count_x *= divide_x;
+                bs.count_y *= divide_y;
+              } else {
+                bs.done = true;
               }
             }
-            rays[m] += uint64_t(pixels);
-            bool again;
-            if (pixels < 9) again = true;
-            else if (tile.top_queries == 0) again = false;
-            else if (coverage != 0 && tile.top_reuse / double(tile.top_queries) >= double(coverage))
-              again = false;
-            else again = true;
-            if (again)
-              for (int dy = 0; dy < divide_y; ++dy)
-                for (int dx = 0; dx < divide_x; ++dx)
-                  bs.incomplete.push_back({sub.x * divide_x + dx, sub.y * divide_y + dy});
-          }
-          if (pass + 1 < passes.steps && !bs.incomplete.empty()) {
-            bs.count_x *= divide_x;
-            bs.count_y *= divide_y;
-          } else {
-            bs.done = true;
-          }
-        }
-      });
+          });
       // The wave's samples join the cache in block order.
       for (size_t m = 0; m < members.size(); ++m) {
-        // Pretrace camera rays are counted apart (POV-Ray's pixel statistics are the final render's).
+        // Pretrace camera rays are counted apart (POV-Ray's pixel statistics are the final
+        // render's).
         RayCounters rc = counters[m];
         rc.camera = 0;
         totals += rc;
@@ -192,7 +202,6 @@ RadiosityPretraceStats radiosity_pretrace(RadiosityCache& cache, int width, int 
   return stats;
 }
 
-
 RadiosityPretraceStats radiosity_final(RadiosityCache& cache, const std::vector<BlockRect>& blocks,
                                        int block_size, const RadiosityBlockFn& render,
                                        const std::atomic<bool>* cancel) {
@@ -203,12 +212,12 @@ RadiosityPretraceStats radiosity_final(RadiosityCache& cache, const std::vector<
     std::vector<std::unique_ptr<RadiosityTile>> tiles(wave.size());
     tbb::parallel_for(tbb::blocked_range<size_t>(0, wave.size(), 1),
                       [&](const tbb::blocked_range<size_t>& range) {
-      for (size_t m = range.begin(); m < range.end(); ++m) {
-        if (cancelled()) return;
-        tiles[m] = std::make_unique<RadiosityTile>(cache, 0, wave[m]);
-        render(wave[m], *tiles[m]);
-      }
-    });
+                        for (size_t m = range.begin(); m < range.end(); ++m) {
+                          if (cancelled()) return;
+                          tiles[m] = std::make_unique<RadiosityTile>(cache, 0, wave[m]);
+                          render(wave[m], *tiles[m]);
+                        }
+                      });
     for (const std::unique_ptr<RadiosityTile>& t : tiles) {
       if (!t) continue;
       for (const RadiositySample& s : t->taken()) cache.add(s);

@@ -42,8 +42,8 @@ struct RadiosityPretraceStats {
 
 // Traces the camera ray through film position (fx, fy) (pixels, as
 // Camera::ray) with the given block state.
-using RadiosityTraceFn = std::function<void(double fx, double fy, RadiosityTile& tile,
-                                            RayCounters& counters)>;
+using RadiosityTraceFn =
+    std::function<void(double fx, double fy, RadiosityTile& tile, RayCounters& counters)>;
 
 // The waves of a pass: block indices, each wave in block order.
 std::vector<std::vector<int>> radiosity_waves(const std::vector<BlockRect>& blocks, int block_size);

@@ -133,7 +133,8 @@ double WhittedIntegrator::cached_gather(const Hit& h, const Vec3& raw, const Vec
   const double saved_quality = tile.quality;
 
   // The pool's +Y turned onto the normal: x to normal x (z, or y near z), z to x x normal.
-  bool raw_mode = std::fabs(raw.x - n.x) + std::fabs(raw.y - n.y) + std::fabs(raw.z - n.z) < kEpsilon;
+  bool raw_mode =
+      std::fabs(raw.x - n.x) + std::fabs(raw.y - n.y) + std::fabs(raw.z - n.z) < kEpsilon;
   Vec3 fx, fy, fz;
   size_t remaining = 0;
   auto start = [&](bool use_raw) {

@@ -60,7 +60,8 @@ TEST_F(RenderCli, RadiosityCacheAndReference) {
   EXPECT_GT(c["radiosity_cache"]["gathered"].get<int>(), 0);
   EXPECT_GT(c["radiosity_cache"]["pretrace_passes"].get<int>(), 0);
   for (const char* flag : {"--radiosity-reference", "--radiosity-samples 16"}) {
-    CliRun ref = run(std::string("render rad.pov -o r.png --width 40 --height 30 --stats-json r.json ") + flag);
+    CliRun ref =
+        run(std::string("render rad.pov -o r.png --width 40 --height 30 --stats-json r.json ") + flag);
     ASSERT_EQ(ref.status, 0) << ref.err;
     nlohmann::json r = nlohmann::json::parse(test::read_bytes(dir_.file("r.json")));
     EXPECT_EQ(r["radiosity_cache"]["gathered"].get<int>(), 0) << flag;

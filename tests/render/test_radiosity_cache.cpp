@@ -83,7 +83,8 @@ double psnr(const Film& a, const Film& b) {
   for (int y = 0; y < a.height(); ++y)
     for (int x = 0; x < a.width(); ++x)
       for (int c = 0; c < 3; ++c) {
-        double d = std::clamp(double(a.get(x, y)[c]), 0.0, 1.0) - std::clamp(double(b.get(x, y)[c]), 0.0, 1.0);
+        double d = std::clamp(double(a.get(x, y)[c]), 0.0, 1.0) -
+                   std::clamp(double(b.get(x, y)[c]), 0.0, 1.0);
         sum += d * d;
         ++n;
       }
@@ -92,7 +93,8 @@ double psnr(const Film& a, const Film& b) {
 
 bool identical(const Film& a, const Film& b) {
   return a.width() == b.width() && a.height() == b.height() &&
-         std::memcmp(a.pixels().data(), b.pixels().data(), a.pixels().size() * sizeof(glm::vec4)) == 0;
+         std::memcmp(a.pixels().data(), b.pixels().data(), a.pixels().size() * sizeof(glm::vec4)) ==
+             0;
 }
 
 TEST(RadiosityCache, DepthSettingsArePovRays) {
@@ -115,7 +117,7 @@ TEST(RadiosityCache, DepthSettingsArePovRays) {
   EXPECT_EQ(d[1].trace_level, 3);
   EXPECT_DOUBLE_EQ(d[1].weight, 0.25);
   EXPECT_DOUBLE_EQ(d[2].error_bound_factor, 4.0);
-  EXPECT_DOUBLE_EQ(d[0].address_factor, 0.4);       // overfill 1
+  EXPECT_DOUBLE_EQ(d[0].address_factor, 0.4);        // overfill 1
   EXPECT_DOUBLE_EQ(d[1].address_factor, 0.8 / 8.0);  // overfill 8
   EXPECT_DOUBLE_EQ(d[1].min_reuse, 2.0 * rs.minimum_reuse);
 }
@@ -303,7 +305,7 @@ TEST(RadiosityCache, PassesFollowPovRaysSizes) {
   rs.pretrace_start = 0.04;
   rs.pretrace_end = 0.01;
   EXPECT_EQ(radiosity_passes(rs, 320, 240).steps, 3);  // 12.8, 6.4, 3.2
-  rs.pretrace_end = 0.001;  // below a pixel: stops at one pixel
+  rs.pretrace_end = 0.001;                             // below a pixel: stops at one pixel
   p = radiosity_passes(rs, 320, 240);
   EXPECT_DOUBLE_EQ(p.end, 1.0);
   EXPECT_EQ(p.steps, 5);  // 12.8, 6.4, 3.2, 1.6, 1
