@@ -41,6 +41,37 @@ bool misses_axis_cylinder(const Vec3& p, const Vec3& d, double r) {
   return axis_dist > r * (1.0 + 1e-9);
 }
 
+// Whether the (re-centred, unit-direction) ray p + k d can meet the solid of
+// revolution of a profile piece within the rectangle lo..hi (x the radius,
+// y the height): some k must have its height in [lo.y, hi.y] and its squared
+// distance from the axis in the squared radius range. POV-Ray's lathe tests
+// each segment's bounding cylinder the same way. `pad` widens the ranges
+// against rounding (the polynomial solve decides exactly).
+bool meets_segment_ring(const Vec3& p, const Vec3& d, const Vec2& lo, const Vec2& hi, double pad) {
+  const double ylo = lo.y - pad, yhi = hi.y + pad;
+  double k0 = -kInfinity, k1 = kInfinity;
+  if (d.y != 0.0) {
+    k0 = (ylo - p.y) / d.y;
+    k1 = (yhi - p.y) / d.y;
+    if (k0 > k1) std::swap(k0, k1);
+  } else if (p.y < ylo || p.y > yhi) {
+    return false;
+  }
+  const double xlo = lo.x <= 0.0 && hi.x >= 0.0 ? 0.0 : std::min(std::abs(lo.x), std::abs(hi.x));
+  const double xhi = std::max(std::abs(lo.x), std::abs(hi.x)) + pad;
+  const double rlo2 = xlo > pad ? (xlo - pad) * (xlo - pad) : 0.0, rhi2 = xhi * xhi;
+  // r^2(k) = a k^2 + 2 m k + p2, convex: its maximum over [k0, k1] is at an
+  // end, its minimum at the vertex when that lies inside.
+  const double a = d.x * d.x + d.z * d.z, m = d.x * p.x + d.z * p.z, p2 = p.x * p.x + p.z * p.z;
+  auto r2 = [&](double k) { return (a * k + 2.0 * m) * k + p2; };
+  double vertex = a > 0.0 ? -m / a : 0.0;
+  double kv = std::clamp(vertex, k0, k1);
+  if (!std::isfinite(kv)) return true;  // an unbounded range: leave it to the solve
+  if (r2(kv) > rhi2) return false;
+  if (std::isfinite(k0) && std::isfinite(k1) && std::max(r2(k0), r2(k1)) < rlo2) return false;
+  return true;
+}
+
 void sort_from(LocalCrossings& out, size_t first) {
   std::sort(out.begin() + std::ptrdiff_t(first), out.end(),
             [](const LocalCrossing& a, const LocalCrossing& b) { return a.t < b.t; });
@@ -103,8 +134,11 @@ void Lathe::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossin
     double t = (k0 + k) / len;
     if (t > tmin && t < tmax) out.push_back({t, 0, s, double(j)});
   };
+  // Rounding slack for the per-segment test: a millionth of the lathe's size.
+  const double pad = 1e-6 * std::max({r2_, h2_ - h1_, std::abs(h1_), std::abs(h2_)});
   for (size_t j = 0; j < segments_.size(); ++j) {
     const CubicSegment2& g = segments_[j];
+    if (!meets_segment_ring(p, d, g.lo, g.hi, pad)) continue;
     double xs[4] = {g.d.x, g.c.x, g.b.x, g.a.x};
     double qs[4] = {g.d.y - p.y, g.c.y, g.b.y, g.a.y};  // Y(s) - p.y
     if (std::abs(d.y) > kEpsilon) {
@@ -239,8 +273,10 @@ void Sor::intersect_all(const Ray& ray, double tmin, double tmax, LocalCrossings
     }
   }
   const double px2 = p.x * p.x + p.z * p.z, m = p.x * d.x + p.z * d.z;
+  const double pad = 1e-6 * std::max({r2_, h2_ - h1_, std::abs(h1_), std::abs(h2_)});
   for (size_t j = 0; j < segments_.size(); ++j) {
     const Segment& s = segments_[j];
+    if (!meets_segment_ring(p, d, Vec2(s.r0, s.y0), Vec2(s.r1, s.y1), pad)) continue;
     // r^2(p.y + k d.y) - |p_xz + k d_xz|^2 = 0, a cubic in k.
     double c[4];
     c[3] = s.a * d.y * d.y * d.y;

@@ -7,6 +7,7 @@
 
 #include "core/base/error.h"
 #include "core/geometry/shape_checks.h"
+#include "core/math/fast_pow.h"
 #include "core/mesh/mesh_builders.h"
 
 namespace lucent {
@@ -20,13 +21,13 @@ constexpr int kSamplesPerPiece = 6;  // catches a piece entered and left again
 // (x^e + y^e)^(1/e) for x, y >= 0, written to avoid overflow (POV-Ray's evaluate_g).
 double combine(double x, double y, double e) {
   if (x > y) {
-    double g = 1.0 + std::pow(y / x, e);
-    if (g != 1.0) g = std::pow(g, 1.0 / e);
+    double g = 1.0 + pow_fast(y / x, e);
+    if (g != 1.0) g = pow_fast(g, 1.0 / e);
     return g * x;
   }
   if (y != 0.0) {
-    double g = 1.0 + std::pow(x / y, e);
-    if (g != 1.0) g = std::pow(g, 1.0 / e);
+    double g = 1.0 + pow_fast(x / y, e);
+    if (g != 1.0) g = pow_fast(g, 1.0 / e);
     return g * y;
   }
   return 0.0;

@@ -15,6 +15,7 @@
 
 #include <cmath>
 
+#include "core/math/fast_pow.h"
 #include "core/base/error.h"
 
 namespace lucent {
@@ -91,11 +92,11 @@ double Light::attenuation(const Vec3& direction, double distance) const {
   if (kind_ == LightDesc::Kind::Spot) {
     double c = -glm::dot(direction, axis_);
     if (c <= 0.0) return 0.0;
-    attenuation = tightness_ != 0.0 ? std::pow(c, tightness_) : 1.0;
+    attenuation = tightness_ != 0.0 ? pow_fast(c, tightness_) : 1.0;
     if (cos_radius_ > 0.0 && c < cos_radius_) attenuation *= smooth_cubic(cos_falloff_, cos_radius_, c);
   }
   if (attenuation > 0.0 && fade_power_ > 0.0 && std::fabs(fade_distance_) > 1e-10)
-    attenuation *= 2.0 / (1.0 + std::pow(distance / fade_distance_, fade_power_));
+    attenuation *= 2.0 / (1.0 + pow_fast(distance / fade_distance_, fade_power_));
   return attenuation;
 }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math/fast_pow.h"
 #include "core/math/ray_offset.h"
 #include "core/render/optics.h"
 #include "core/render/whitted_util.h"
@@ -40,8 +41,9 @@ WhittedIntegrator::WhittedIntegrator(const Scene& scene, int max_depth, Radiosit
 SampleColor WhittedIntegrator::trace_camera(const Ray& ray, RayCounters& c, double tmax,
                                             RadiosityTile* tile) const {
   ++c.camera;
-  Path path{1.0, 0, camera_interiors_, max_level_, adc_bailout_, 0, tile ? 0 : camera_ray_seed(ray),
-            tile};
+  // The seed only drives the reference radiosity gather's sample rotation.
+  const uint64_t seed = !tile && radiosity_.enabled ? camera_ray_seed(ray) : 0;
+  Path path{1.0, 0, camera_interiors_, max_level_, adc_bailout_, 0, seed, tile};
   return trace(ray, RayKind::Camera, path, false, c, tmax);
 }
 
@@ -139,7 +141,7 @@ Color WhittedIntegrator::reflectivity(const FinishDesc& f, double cos_incidence,
   }
   weight *= std::max(max_component(f.reflection_max), max_component(f.reflection_min));
   double frac = std::fabs(f.reflection_falloff - 1.0) > kEpsilon
-                    ? std::pow(1.0 - cos_incidence, f.reflection_falloff)
+                    ? pow_fast(1.0 - cos_incidence, f.reflection_falloff)
                     : 1.0 - cos_incidence;
   if (std::fabs(frac) < kEpsilon) return f.reflection_min;
   if (std::fabs(frac - 1.0) < kEpsilon) return f.reflection_max;

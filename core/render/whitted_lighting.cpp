@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/render/whitted.h"
+#include "core/math/fast_pow.h"
 #include "core/render/whitted_util.h"
 
 using namespace lucent::whitted_detail;
@@ -59,7 +60,7 @@ Color WhittedIntegrator::light_terms(const TextureLayer& layer, const Vec3& n, c
   double cos_light = glm::dot(n, to_light);
   double diffuse = backside ? f.diffuse_back : f.diffuse;
   if (diffuse > 0.0) {
-    double intensity = f.brilliance != 1.0 ? std::pow(std::fabs(cos_light), f.brilliance)
+    double intensity = f.brilliance != 1.0 ? pow_fast(std::fabs(cos_light), f.brilliance)
                                            : std::fabs(cos_light);
     total += intensity * diffuse * opacity * cp.rgb * cl;
   }
@@ -74,14 +75,14 @@ Color WhittedIntegrator::light_terms(const TextureLayer& layer, const Vec3& n, c
     Vec3 r = d - 2.0 * glm::dot(d, n) * n;
     double cos_r = glm::dot(r, to_light);
     if (cos_r > 0.0 && (f.phong_size < 60.0 || cos_r > 0.0008))
-      total += f.phong * std::pow(cos_r, f.phong_size) * highlight;
+      total += f.phong * pow_fast(cos_r, f.phong_size) * highlight;
   }
   if (f.specular > 0.0) {
     Vec3 h = 0.5 * (to_light - d);
     double len = glm::length(h);
     if (len > 0.0) {
       double cos_h = glm::dot(h, n) / len;
-      if (cos_h > 0.0) total += f.specular * std::pow(cos_h, layer.specular_exponent) * highlight;
+      if (cos_h > 0.0) total += f.specular * pow_fast(cos_h, layer.specular_exponent) * highlight;
     }
   }
   return total;
