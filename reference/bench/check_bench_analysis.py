@@ -84,12 +84,18 @@ def main():
     t = measure.povray_times(stats)
     expect(t == {"parse": 0.002, "bounding": 0.01, "trace": 62.125}, f"POV-Ray times {t}")
 
+    # Rows that need a Lucent option (auto; the contrast sampler's) run only
+    # when `lucent render --help` mentions it.
+    needing = [s.name for s in sweep.SDL_SWEEP if s.needs]
     run, skipped = sweep.sdl_settings(False, lambda opt: False)
-    expect([s.name for s, _ in skipped] == ["auto"] and all(s.name != "auto" for s in run),
-           "the auto row runs although Lucent lacks --auto")
+    expect("auto" in needing and [s.name for s, _ in skipped] == needing and
+           all(not s.needs for s in run), "a row runs although Lucent lacks its option")
     run, skipped = sweep.sdl_settings(False, lambda opt: opt == "--auto")
-    expect(not skipped and run[-1].name == "auto" and run[-1].renderers == ("lucent",),
-           "the auto row is missing, or POV-Ray runs it")
+    auto = [s for s in run if s.name == "auto"]
+    expect(auto and auto[0].renderers == ("lucent",) and
+           all(s.needs != "--auto" for s, _ in skipped) and
+           [s.name for s, _ in skipped] == [n for n in needing if n != "auto"],
+           "the auto row is missing, or POV-Ray runs it, or another row ran without its option")
     names = [s.name for s in sweep.SDL_SWEEP]
     expect(len(names) == len(set(names)), f"duplicate setting names {names}")
     quick = [s.name for s in sweep.sdl_settings(True, lambda opt: True)[0]]

@@ -23,6 +23,7 @@ BENCH_DIR = os.path.dirname(os.path.abspath(__file__))
 REPO_ROOT = os.path.dirname(os.path.dirname(BENCH_DIR))
 SAMPLES = "/usr/share/povray-3.7/scenes"
 EXAMPLES_TXT = os.path.join(REPO_ROOT, "reference", "pov", "examples.txt")
+CORPUS_TXT = os.path.join(BENCH_DIR, "corpus.txt")  # the scenes found to meet the bar
 # Where reference/pov/sweep_examples.py writes its summary by default.
 SWEEP_SUMMARY = os.path.join(REPO_ROOT, "build", "reference", "examples", "summary.json")
 MIN_PSNR, MAX_PIXELS_OVER_2 = 40.0, 0.005  # the suite's bar (reference/pov/suite.py)
@@ -66,7 +67,8 @@ def corpus_scenes(args):
     if args.corpus_list:
         sources = list(args.corpus_list)
     else:
-        sources = [EXAMPLES_TXT] + ([SWEEP_SUMMARY] if os.path.exists(SWEEP_SUMMARY) else [])
+        sources = [EXAMPLES_TXT, CORPUS_TXT] + (
+            [SWEEP_SUMMARY] if os.path.exists(SWEEP_SUMMARY) else [])
     rels, notes = set(), []
     for src in sources:
         got = _all_samples() if src == "all" else _read_list(src)
