@@ -13,11 +13,6 @@ namespace {
 constexpr uint32_t kLeafSize = 4;
 constexpr int kStackSize = 64;  // a median split of < 2^32 boxes is at most 32 deep
 
-bool contains(const Bounds& b, const Vec3& p) {
-  return p.x >= b.lo.x && p.x <= b.hi.x && p.y >= b.lo.y && p.y <= b.hi.y && p.z >= b.lo.z &&
-         p.z <= b.hi.z;
-}
-
 }  // namespace
 
 BoxHierarchy::BoxHierarchy(const std::vector<Bounds>& boxes) : boxes_(boxes) {
@@ -65,53 +60,36 @@ void BoxHierarchy::build(uint32_t node, uint32_t begin, uint32_t end,
   build(left + 1, mid, end, centres);
 }
 
-void BoxHierarchy::sort_tail(std::vector<uint32_t>& out, size_t start) {
+template <typename Meets>
+void BoxHierarchy::collect(const Meets& meets, std::vector<uint32_t>& out) const {
+  const size_t start = out.size();
+  out.insert(out.end(), always_.begin(), always_.end());
+  if (!nodes_.empty()) {
+    uint32_t stack[kStackSize];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& n = nodes_[stack[--top]];
+      if (!meets(n.box)) continue;
+      if (n.count == 0) {
+        stack[top++] = n.first;
+        stack[top++] = n.first + 1;
+        continue;
+      }
+      for (uint32_t k = n.first; k < n.first + n.count; ++k)
+        if (meets(boxes_[order_[k]])) out.push_back(order_[k]);
+    }
+  }
   std::sort(out.begin() + std::ptrdiff_t(start), out.end());
 }
 
 void BoxHierarchy::ray_query(const Ray& ray, double tmin, double tmax,
                              std::vector<uint32_t>& out) const {
-  const size_t start = out.size();
-  out.insert(out.end(), always_.begin(), always_.end());
-  if (!nodes_.empty()) {
-    uint32_t stack[kStackSize];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& n = nodes_[stack[--top]];
-      if (!ray_meets_bounds(n.box, ray, tmin, tmax)) continue;
-      if (n.count == 0) {
-        stack[top++] = n.first;
-        stack[top++] = n.first + 1;
-        continue;
-      }
-      for (uint32_t k = n.first; k < n.first + n.count; ++k)
-        if (ray_meets_bounds(boxes_[order_[k]], ray, tmin, tmax)) out.push_back(order_[k]);
-    }
-  }
-  sort_tail(out, start);
+  collect([&](const Bounds& b) { return ray_meets_bounds(b, ray, tmin, tmax); }, out);
 }
 
 void BoxHierarchy::point_query(const Vec3& p, std::vector<uint32_t>& out) const {
-  const size_t start = out.size();
-  out.insert(out.end(), always_.begin(), always_.end());
-  if (!nodes_.empty()) {
-    uint32_t stack[kStackSize];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& n = nodes_[stack[--top]];
-      if (!contains(n.box, p)) continue;
-      if (n.count == 0) {
-        stack[top++] = n.first;
-        stack[top++] = n.first + 1;
-        continue;
-      }
-      for (uint32_t k = n.first; k < n.first + n.count; ++k)
-        if (contains(boxes_[order_[k]], p)) out.push_back(order_[k]);
-    }
-  }
-  sort_tail(out, start);
+  collect([&](const Bounds& b) { return b.contains(p); }, out);
 }
 
 }  // namespace lucent

@@ -36,8 +36,10 @@ class BoxHierarchy {
   };
   // Fills node `node` over order_[begin, end), appending its subtree.
   void build(uint32_t node, uint32_t begin, uint32_t end, const std::vector<Vec3>& centres);
-  // Sorts the indices appended after `start`.
-  static void sort_tail(std::vector<uint32_t>& out, size_t start);
+  // Appends, in increasing order, every box index for which `meets(box)`
+  // holds, descending only into nodes whose box it holds for.
+  template <typename Meets>
+  void collect(const Meets& meets, std::vector<uint32_t>& out) const;
 
   std::vector<Node> nodes_;
   std::vector<uint32_t> order_;   // box indices, grouped by leaf

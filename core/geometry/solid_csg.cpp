@@ -32,11 +32,6 @@ Bounds padded_inside(const Bounds& b) {
   return {b.lo - Vec3(pad), b.hi + Vec3(pad)};
 }
 
-bool box_holds(const Bounds& b, const Vec3& p) {
-  return p.x >= b.lo.x && p.x <= b.hi.x && p.y >= b.lo.y && p.y <= b.hi.y && p.z >= b.lo.z &&
-         p.z <= b.hi.z;
-}
-
 // A child's inside box as its parent sees it: infinite when the child is
 // inverted (its inside is then everything outside its region).
 Bounds effective_inside(const Solid& c) {
@@ -117,7 +112,7 @@ bool SolidCsg::any_child_inside(const Vec3& p, size_t skip) const {
     return false;
   }
   for (uint32_t j : scanned_)  // inverted: inside wherever their box does not hold p
-    if (j != skip && (!box_holds(child_inside_boxes_[j], p) || children_[j]->inside(p)))
+    if (j != skip && (!child_inside_boxes_[j].contains(p) || children_[j]->inside(p)))
       return true;
   for (uint32_t j : asked_)
     if (j != skip && children_[j]->inside(p)) return true;
@@ -139,7 +134,7 @@ bool SolidCsg::all_children_inside(const Vec3& p, size_t skip) const {
     return true;
   }
   for (uint32_t j : scanned_)  // plain: outside wherever their box does not hold p
-    if (j != skip && (!box_holds(child_inside_boxes_[j], p) || !children_[j]->inside(p)))
+    if (j != skip && (!child_inside_boxes_[j].contains(p) || !children_[j]->inside(p)))
       return false;
   for (uint32_t j : asked_)
     if (j != skip && !children_[j]->inside(p)) return false;

@@ -15,6 +15,10 @@ struct Bounds {
   static Bounds infinite() { return {Vec3(-kInfinity), Vec3(kInfinity)}; }
   bool empty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
   bool finite() const { return !empty() && is_finite(lo) && is_finite(hi); }
+  // Closed-box membership.
+  bool contains(const Vec3& p) const {
+    return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
+  }
   void extend(const Vec3& p) {
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);

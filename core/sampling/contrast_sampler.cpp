@@ -17,12 +17,9 @@ namespace {
 struct CentreGrid {
   int x0, y0, w, h;  // the frame's top-left pixel and size
   std::vector<glm::vec4> traced, encoded;
-  std::vector<bool> present;
 
   const glm::vec4& enc(int x, int y) const { return encoded[size_t((y - y0) * w + (x - x0))]; }
-  bool has(int x, int y) const {
-    return x >= x0 && y >= y0 && x < x0 + w && y < y0 + h && present[size_t((y - y0) * w + (x - x0))];
-  }
+  bool has(int x, int y) const { return x >= x0 && y >= y0 && x < x0 + w && y < y0 + h; }
 };
 
 // The largest colour distance from pixel (x, y) to one of its neighbours.
@@ -69,7 +66,6 @@ void render_contrast_block(const AaSettings& s, const BlockRect& b, const TraceS
   const size_t n = size_t(g.w) * size_t(g.h);
   g.traced.resize(n);
   g.encoded.resize(n);
-  g.present.assign(n, true);
   for (int y = g.y0; y < g.y0 + g.h; ++y)
     for (int x = g.x0; x < g.x0 + g.w; ++x) {
       const size_t i = size_t((y - g.y0) * g.w + (x - g.x0));

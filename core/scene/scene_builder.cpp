@@ -119,8 +119,7 @@ class SceneBuilder {
     const auto* csg = std::get_if<CsgDesc>(&o.shape);
     const auto* node = dynamic_cast<const SolidCsg*>(&solid);
     bool split = csg && node && csg->op == CsgDesc::Op::Union && csg->split_union &&
-                 !o.inverse && o.clipped_by.empty() &&
-                 node->children().size() == csg->children.size();
+                 !o.inverse && o.clipped_by.empty();
     if (!split) {
       bool see_through = !desc_opaque(s, o, material);
       out.push_back({&solid, object, hidden, see_through, int(out.size())});
